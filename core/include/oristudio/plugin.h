@@ -1,0 +1,94 @@
+#pragma once
+// The plugin API: three kinds of plugin (pattern generator, constitutive law, objective), each a
+// small interface, registered in one line and described by one parameter declaration.
+//
+//   class OneCrease : public oristudio::PatternGenerator {
+//    public:
+//     static oristudio::ParamSpecList Params();         // declared once
+//     explicit OneCrease(const oristudio::ParamSet& p);
+//     oristudio::Pattern generate() const override;
+//   };
+//   ORISTUDIO_REGISTER_PATTERN(OneCrease, "one-crease", "The paper's Section 2 truss.");
+//
+// A plugin library is built with the CMake function oristudio_add_plugin(<name> SOURCES ...),
+// which names it ori-<name>.so and adds the entry points the loader checks (API version first).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "oristudio/law.h"
+#include "oristudio/objective.h"
+#include "oristudio/params.h"
+#include "oristudio/pattern.h"
+#include "oristudio/version.h"
+
+namespace oristudio {
+
+enum class PluginKind { Pattern, BarLaw, SpringLaw, Objective };
+const char* to_string(PluginKind k);
+
+/// A pattern generator, constructed from its validated parameters.
+class PatternGenerator {
+ public:
+  virtual ~PatternGenerator() = default;
+  virtual Pattern generate() const = 0;
+  /// Optional: exact d(nodes)/d(parameter) for the named real parameters. Return false if not
+  /// provided; the core then differentiates generate() numerically and says so.
+  virtual bool jacobian(const std::vector<std::string>& params, PatternJacobian* out) const {
+    (void)params; (void)out;
+    return false;
+  }
+};
+
+/// Type-erased factories stored in the registry.
+using PatternFactory = std::unique_ptr<PatternGenerator> (*)(const ParamSet&);
+using BarLawFactory = std::unique_ptr<BarLaw> (*)(const ParamSet&);
+using SpringLawFactory = std::unique_ptr<SpringLaw> (*)(const ParamSet&);
+using ObjectiveFactory = std::unique_ptr<Objective> (*)(const ParamSet&);
+using ParamsFunction = ParamSpecList (*)();
+
+/// One registered plugin, as a library exports it.
+struct PluginEntry {
+  PluginKind kind;
+  const char* name;
+  const char* doc;
+  ParamsFunction params;
+  void* factory;  ///< one of the *Factory types above, by kind
+};
+
+namespace detail {
+/// Per-library registry (hidden visibility: every plugin library has its own).
+inline std::vector<PluginEntry>& local_plugin_registry() {
+  static std::vector<PluginEntry> r;
+  return r;
+}
+struct Registrar {
+  Registrar(PluginKind kind, const char* name, const char* doc, ParamsFunction params, void* f) {
+    local_plugin_registry().push_back(PluginEntry{kind, name, doc, params, f});
+  }
+};
+template <class T, class Base>
+std::unique_ptr<Base> make_plugin(const ParamSet& p) {
+  return std::make_unique<T>(p);
+}
+}  // namespace detail
+
+}  // namespace oristudio
+
+#define ORISTUDIO_CONCAT_(a, b) a##b
+#define ORISTUDIO_CONCAT(a, b) ORISTUDIO_CONCAT_(a, b)
+#define ORISTUDIO_REGISTER_(KIND, BASE, CLASS, NAME, DOC)                                   \
+  static ::oristudio::detail::Registrar ORISTUDIO_CONCAT(ori_registrar_, __LINE__)(          \
+      ::oristudio::PluginKind::KIND, NAME, DOC, &CLASS::Params,                             \
+      reinterpret_cast<void*>(&::oristudio::detail::make_plugin<CLASS, ::oristudio::BASE>))
+
+/// Registers a pattern generator class (needs static Params() and a ParamSet constructor).
+#define ORISTUDIO_REGISTER_PATTERN(CLASS, NAME, DOC) \
+  ORISTUDIO_REGISTER_(Pattern, PatternGenerator, CLASS, NAME, DOC)
+#define ORISTUDIO_REGISTER_BAR_LAW(CLASS, NAME, DOC) \
+  ORISTUDIO_REGISTER_(BarLaw, BarLaw, CLASS, NAME, DOC)
+#define ORISTUDIO_REGISTER_SPRING_LAW(CLASS, NAME, DOC) \
+  ORISTUDIO_REGISTER_(SpringLaw, SpringLaw, CLASS, NAME, DOC)
+#define ORISTUDIO_REGISTER_OBJECTIVE(CLASS, NAME, DOC) \
+  ORISTUDIO_REGISTER_(Objective, Objective, CLASS, NAME, DOC)

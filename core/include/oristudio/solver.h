@@ -1,0 +1,95 @@
+#pragma once
+// Equilibrium of a Model under BoundaryConditions: Newton on the free dofs (with line search and
+// step cutting), the displacement-controlled path, and stability of each converged state.
+#include <Eigen/Dense>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "oristudio/boundary.h"
+#include "oristudio/model.h"
+#include "oristudio/summary.h"
+
+namespace oristudio {
+
+struct NewtonOptions {
+  int max_iterations = 50;
+  /// Converged when |R_free| <= residual_tolerance * max(1, load scale) and
+  /// |du| <= correction_tolerance * max(1, |u|).
+  double residual_tolerance = 1e-9;
+  double correction_tolerance = 1e-9;
+  /// Backtracking line search on the energy (Armijo) when a full step increases it.
+  bool line_search = true;
+  int max_line_search = 30;
+  bool IsValid(std::string* error) const;
+};
+
+/// One converged (or last attempted) equilibrium state along a path.
+struct PathState {
+  int step = 0;              ///< 0 = undeformed
+  double load_factor = 0;    ///< t in [0,1] for displacement control, lambda for load control
+  double displacement = 0;   ///< t * |prescribed| (displacement control) or monitored dof
+  double reaction = 0;       ///< dE/d(displacement): force along the imposed displacement
+  EnergySplit energy;
+  int newton_iterations = 0;
+  std::vector<double> lowest_eigenvalues;  ///< of the free-dof tangent, ascending (if computed)
+  bool stable = true;                      ///< all lowest eigenvalues > tolerance (if computed)
+  Eigen::VectorXd u;                       ///< full displacement vector
+};
+
+/// An event along the path: a branch switch (stable tracking) or a critical point.
+struct PathEvent {
+  int step = 0;
+  std::string kind;          ///< "branch-switch", "critical-point"
+  double displacement = 0;
+  double energy_before = 0, energy_after = 0;
+  std::string message;
+};
+
+struct PathOptions {
+  int increments = 20;
+  NewtonOptions newton;
+  /// Adaptive step cutting: on a failed increment, halve the step, at most this many times.
+  int max_cuts = 12;
+  /// Compute the lowest eigenvalues of the free-dof tangent at every converged state.
+  bool stability = true;
+  int num_eigenvalues = 3;
+  /// Relative eigenvalue threshold below which a state is labelled unstable:
+  /// lambda_min < -stability_tolerance * max(1, |lambda_max|).
+  double stability_tolerance = 1e-9;
+  /// Stable tracking: when a converged state is unstable, perturb along the unstable
+  /// eigenvector and re-converge to the nearby stable equilibrium (a branch switch).
+  bool stable_tracking = true;
+  double perturbation = 1e-3;  ///< relative size of the perturbation along the eigenvector
+  bool IsValid(std::string* error) const;
+};
+
+struct PathResult {
+  std::vector<PathState> states;  ///< states[0] is the undeformed state
+  std::vector<PathEvent> events;
+  Summary summary;
+  std::vector<int> free_dofs;
+};
+
+/// Solves R_free(u) = 0 by Newton from the initial guess u (prescribed/fixed entries of u are
+/// kept as given). On return u holds the last iterate.
+Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc,
+                          const std::vector<int>& free_dofs, Eigen::VectorXd& u,
+                          const NewtonOptions& options);
+
+/// Follows the displacement-controlled path t = 0 .. 1 in `options.increments` equal steps
+/// (cut adaptively on failure). Every accepted state is recorded.
+PathResult solve_displacement_path(const Model& model, const BoundaryConditions& bc,
+                                   const PathOptions& options);
+
+/// Lowest `count` eigenvalues (ascending) and their eigenvectors (columns, free dofs) of the
+/// free-dof tangent at u. Dense for small systems, shift-invert Lanczos for large ones.
+void lowest_eigenpairs(const Model& model, const std::vector<int>& free_dofs,
+                       const Eigen::VectorXd& u, int count, Eigen::VectorXd* values,
+                       Eigen::MatrixXd* vectors);
+
+/// Free-dof submatrix of a full sparse matrix (rows and columns restricted to `free_dofs`).
+Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K,
+                                        const std::vector<int>& free_dofs);
+
+}  // namespace oristudio
