@@ -1,0 +1,60 @@
+#pragma once
+// From a Pattern and a law per material family to a Model: triangulation of panels (3D), rest
+// lengths and rest angles from the undeformed geometry.
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "oristudio/law.h"
+#include "oristudio/model.h"
+#include "oristudio/pattern.h"
+
+namespace oristudio {
+
+/// Panel discretisation of quads/polygons (MERLIN's names).
+enum class PanelScheme {
+  N4B5,  ///< shorter diagonal as bar + one bending hinge per quad (MERLIN v1)
+  N5B8   ///< centre node, 4 spokes, 4 bending hinges per quad (MERLIN2 default)
+};
+
+struct ModelOptions {
+  PanelScheme panels = PanelScheme::N4B5;
+  /// Bending hinges rest flat (theta0 = pi, MERLIN v1) or at their initial angle (MERLIN2 "as is").
+  bool bend_rest_flat = true;
+  bool IsValid(std::string* error) const;
+};
+
+/// The law bound to one material family.
+struct FamilyLaw {
+  std::string law_name;
+  std::shared_ptr<const BarLaw> bar_law;        ///< for bar families
+  std::shared_ptr<const SpringLaw> spring_law;  ///< for spring / hinge families
+};
+
+/// Result of triangulating a face-based pattern (nodes may be appended: N5B8 centres).
+struct Triangulation {
+  Eigen::MatrixXd nodes;            ///< #nodes' x 3 (original nodes first)
+  std::vector<BarSpec> bars;        ///< family "bar"
+  std::vector<HingeSpec> hinges;    ///< family "fold" (creases) or "bend" (panel diagonals)
+  std::vector<std::array<int, 3>> triangles;
+};
+
+/// Triangulates the faces of a 3D pattern and creates bars and hinges (see bar-and-hinge.md):
+/// every face edge and triangulation diagonal becomes a bar; every interior edge shared by two
+/// triangles becomes a hinge (fold if it is a crease M/V/U/C/J of the pattern's edges, bend if
+/// it is a diagonal inside a panel or an 'F' edge). Throws std::invalid_argument naming the face
+/// on degenerate input.
+Triangulation triangulate(const Pattern& pattern, PanelScheme scheme);
+
+/// Builds the model. `laws` maps each family the pattern uses to its law; a family absent
+/// from `laws` or bound to a null law is dropped from assembly (it costs nothing).
+/// Throws std::invalid_argument with a message naming the element on degenerate geometry.
+Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws,
+                  const ModelOptions& options);
+
+/// Families a pattern produces (its declared ones, or bar/fold/bend for face-based ones).
+std::vector<std::string> pattern_families(const Pattern& pattern);
+
+}  // namespace oristudio
