@@ -37,7 +37,7 @@ std::vector<int> select_nodes(const Pattern& pattern, const NodeSelector& sel);
 
 struct SupportSpec {
   NodeSelector nodes;
-  std::vector<int> components;  ///< 0=x, 1=y, 2=z
+  std::vector<int> components;  ///< 0=x, 1=y, 2=z; -1 = every component of the model
 };
 
 struct DisplacementSpec {

@@ -1,0 +1,52 @@
+#include "oristudio/adjoint.h"
+
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
+
+namespace oristudio {
+
+AdjointResult adjoint_gradient(const ObjectiveContext& ctx, const ObjectiveValue& value) {
+  AdjointResult res;
+  const Model& m = ctx.model;
+  const int n = m.num_dofs();
+  const auto& free = ctx.path.free_dofs;
+  res.dJ_dX0 = Eigen::VectorXd::Zero(n);
+  for (const auto& term : value.terms) {
+    if (term.state < 0 || term.state >= static_cast<int>(ctx.path.states.size())) {
+      res.ok = false;
+      res.message = "objective term refers to path state " + std::to_string(term.state) + " that does not exist";
+      return res;
+    }
+    const Eigen::VectorXd& u = ctx.path.states[term.state].u;
+    if (term.dJ_dX0.size() == n) res.dJ_dX0 += term.dJ_dX0;
+    if (term.dJ_du.size() != n || free.empty()) continue;
+    Eigen::VectorXd b(free.size());
+    for (size_t k = 0; k < free.size(); ++k) b[k] = term.dJ_du[free[k]];
+    if (b.lpNorm<Eigen::Infinity>() == 0) continue;  // stored energy at equilibrium: lambda = 0
+    Eigen::SparseMatrix<double> K, KuX;
+    m.energy_gradient_hessian(u, nullptr, &K);
+    const Eigen::SparseMatrix<double> Kff = restrict_to(K, free);
+    // K_ff lambda = dJ/du_f (eq. 23-25 in general form).
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kff);
+    Eigen::VectorXd lambda;
+    if (ldlt.info() == Eigen::Success) lambda = ldlt.solve(b);
+    if (ldlt.info() != Eigen::Success || !lambda.allFinite()) {
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(Kff);
+      if (lu.info() == Eigen::Success) lambda = lu.solve(b);
+      if (lu.info() != Eigen::Success || !lambda.allFinite()) {
+        res.ok = false;
+        res.message = "adjoint system is singular at path state " + std::to_string(term.state) +
+                      " (tangent stiffness not invertible: a bifurcation or a mechanism)";
+        return res;
+      }
+    }
+    m.reference_sensitivities(u, nullptr, &KuX);
+    // dJ/dX0 -= lambda^T dR_f/dX0, with dR_f/dX0 = rows `free` of KuX.
+    Eigen::VectorXd lam_full = Eigen::VectorXd::Zero(n);
+    for (size_t k = 0; k < free.size(); ++k) lam_full[free[k]] = lambda[k];
+    res.dJ_dX0 -= KuX.transpose() * lam_full;
+  }
+  return res;
+}
+
+}  // namespace oristudio

@@ -1,0 +1,444 @@
+// Newton equilibrium, displacement-controlled path following, stability labels and stable
+// tracking (branch switching to the nearby stable equilibrium).
+#include "oristudio/solver.h"
+
+#include <Eigen/SparseCholesky>
+#include <Spectra/MatOp/SparseSymShiftSolve.h>
+#include <Spectra/SymEigsShiftSolver.h>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace oristudio {
+
+bool NewtonOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* m) { if (error) *error = m; return false; };
+  if (max_iterations < 1) return fail("newton.max_iterations must be >= 1");
+  if (!(residual_tolerance > 0)) return fail("newton.residual_tolerance must be > 0");
+  if (!(correction_tolerance > 0)) return fail("newton.correction_tolerance must be > 0");
+  if (max_line_search < 0) return fail("newton.max_line_search must be >= 0");
+  return true;
+}
+
+bool PathOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* m) { if (error) *error = m; return false; };
+  if (increments < 1) return fail("increments must be >= 1");
+  if (max_cuts < 0) return fail("max_cuts must be >= 0");
+  if (num_eigenvalues < 1) return fail("num_eigenvalues must be >= 1");
+  if (!(stability_tolerance >= 0)) return fail("stability_tolerance must be >= 0");
+  if (!(perturbation > 0)) return fail("perturbation must be > 0");
+  return newton.IsValid(error);
+}
+
+Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K,
+                                        const std::vector<int>& free_dofs) {
+  std::vector<int> map(K.rows(), -1);
+  for (size_t k = 0; k < free_dofs.size(); ++k) map[free_dofs[k]] = static_cast<int>(k);
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(K.nonZeros());
+  for (int c = 0; c < K.outerSize(); ++c) {
+    if (map[c] < 0) continue;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
+      if (map[it.row()] >= 0) t.emplace_back(map[it.row()], map[c], it.value());
+  }
+  const int n = static_cast<int>(free_dofs.size());
+  Eigen::SparseMatrix<double> R(n, n);
+  R.setFromTriplets(t.begin(), t.end());
+  return R;
+}
+
+namespace {
+
+Eigen::VectorXd gather(const Eigen::VectorXd& v, const std::vector<int>& idx) {
+  Eigen::VectorXd r(idx.size());
+  for (size_t k = 0; k < idx.size(); ++k) r[k] = v[idx[k]];
+  return r;
+}
+
+double structure_size(const Model& m) {
+  const int nn = m.num_nodes();
+  double s = 0;
+  for (int c = 0; c < m.dim && nn > 0; ++c) {
+    double lo = m.X0[c], hi = m.X0[c];
+    for (int k = 0; k < nn; ++k) { lo = std::min(lo, m.X0[k * m.dim + c]); hi = std::max(hi, m.X0[k * m.dim + c]); }
+    s = std::max(s, hi - lo);
+  }
+  return s > 0 ? s : 1.0;
+}
+
+// Force scale for relative residuals: the reactions at constrained dofs, or, when those vanish
+// (an energy-free state), the force that moves a dof by the tolerance-free length scale.
+double force_scale(const Eigen::VectorXd& g, const std::vector<int>& free, const Eigen::SparseMatrix<double>& Kff,
+                   double size) {
+  std::vector<char> isfree(g.size(), 0);
+  for (int d : free) isfree[d] = 1;
+  double react = 0;
+  for (int d = 0; d < g.size(); ++d) if (!isfree[d]) react += g[d] * g[d];
+  react = std::sqrt(react);
+  double kmax = 0;
+  for (int k = 0; k < Kff.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(Kff, k); it; ++it)
+      if (it.row() == it.col()) kmax = std::max(kmax, std::abs(it.value()));
+  return std::max({react, kmax * size, 1e-300});
+}
+
+struct Eval {
+  double E = 0;
+  Eigen::VectorXd g;
+  Eigen::VectorXd r;
+  bool finite = true;
+};
+
+Eval evaluate(const Model& m, const std::vector<int>& free, const Eigen::VectorXd& u) {
+  Eval e;
+  e.E = m.energy_gradient_hessian(u, &e.g, nullptr);
+  e.r = gather(e.g, free);
+  e.finite = std::isfinite(e.E) && e.g.allFinite();
+  return e;
+}
+
+// Solves (K + shift I) x = b; returns false if the factorization fails.
+bool factor_solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  bool* indefinite = nullptr) {
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+  if (ldlt.info() != Eigen::Success) return false;
+  if (indefinite) *indefinite = (ldlt.vectorD().array() <= 0).any();
+  x = ldlt.solve(b);
+  return ldlt.info() == Eigen::Success && x.allFinite();
+}
+
+}  // namespace
+
+namespace detail {
+
+// Newton (or, with `descent`, a shifted Newton with an energy line search that only goes
+// downhill, used to leave an unstable equilibrium for a stable one).
+Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd& u,
+               const NewtonOptions& opt, bool descent) {
+  Summary s;
+  const double size = structure_size(model);
+  if (free.empty()) {
+    s.termination = Termination::Converged;
+    s.message = "no free degrees of freedom";
+    return s;
+  }
+  double last_step = std::numeric_limits<double>::infinity();
+  for (int it = 0; it <= opt.max_iterations; ++it) {
+    Eigen::VectorXd g;
+    Eigen::SparseMatrix<double> K;
+    const double E = model.energy_gradient_hessian(u, &g, &K);
+    if (!std::isfinite(E) || !g.allFinite()) {
+      s.termination = Termination::Diverged;
+      s.iterations = it;
+      s.message = "energy or force became non-finite (element inverted or law out of range)";
+      return s;
+    }
+    const Eigen::SparseMatrix<double> Kff = restrict_to(K, free);
+    const Eigen::VectorXd r = gather(g, free);
+    const double scale = force_scale(g, free, Kff, size);
+    const double rn = r.norm();
+    s.residual = rn / scale;
+    s.iterations = it;
+    const bool small_res = rn <= opt.residual_tolerance * scale;
+    const bool small_step = it == 0 || last_step <= opt.correction_tolerance * std::max(size, u.norm());
+    if (small_res && small_step) {
+      s.termination = Termination::Converged;
+      s.message = "converged";
+      return s;
+    }
+    if (it == opt.max_iterations) break;
+    Eigen::VectorXd du;
+    bool indefinite = false;
+    bool ok = factor_solve(Kff, -r, du, &indefinite);
+    if (descent && (indefinite || !ok || du.dot(r) >= 0)) {
+      // Shift until the system is positive definite: a step that lowers the energy.
+      double kmax = 0;
+      for (int k = 0; k < Kff.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator i2(Kff, k); i2; ++i2)
+          if (i2.row() == i2.col()) kmax = std::max(kmax, std::abs(i2.value()));
+      double mu = std::max(kmax, 1e-300) * 1e-6;
+      Eigen::SparseMatrix<double> I(Kff.rows(), Kff.cols());
+      I.setIdentity();
+      for (int tries = 0; tries < 60; ++tries, mu *= 4) {
+        ok = factor_solve(Kff + mu * I, -r, du, &indefinite);
+        if (ok && !indefinite) break;
+      }
+    }
+    if (!ok) {
+      // Singular tangent: fall back to a regularized step rather than stop.
+      Eigen::SparseMatrix<double> I(Kff.rows(), Kff.cols());
+      I.setIdentity();
+      double kmax = 1e-300;
+      for (int k = 0; k < Kff.outerSize(); ++k)
+        for (Eigen::SparseMatrix<double>::InnerIterator i2(Kff, k); i2; ++i2)
+          if (i2.row() == i2.col()) kmax = std::max(kmax, std::abs(i2.value()));
+      ok = factor_solve(Kff + (1e-10 * kmax) * I, -r, du);
+      if (!ok) {
+        s.termination = Termination::Diverged;
+        s.message = "tangent stiffness could not be factorized (singular at a bifurcation or mechanism)";
+        return s;
+      }
+    }
+    // Line search: on the residual norm (Newton may converge to any equilibrium) or, in
+    // descent mode, on the energy (only stable equilibria attract).
+    double alpha = 1.0;
+    Eigen::VectorXd trial = u;
+    bool accepted = false;
+    for (int ls = 0; ls <= (opt.line_search ? opt.max_line_search : 0); ++ls) {
+      trial = u;
+      for (size_t k = 0; k < free.size(); ++k) trial[free[k]] += alpha * du[k];
+      Eval e = evaluate(model, free, trial);
+      if (e.finite) {
+        if (descent) {
+          if (e.E <= E + 1e-4 * alpha * r.dot(du) + 1e-14 * std::abs(E)) { accepted = true; break; }
+        } else if (e.r.norm() <= (1 - 1e-4 * alpha) * rn || rn <= opt.residual_tolerance * scale) {
+          accepted = true;
+          break;
+        }
+      }
+      if (!opt.line_search) break;
+      alpha *= 0.5;
+    }
+    if (!accepted) {
+      // No decrease: take the full (finite) step anyway if it is finite; Newton's basin is
+      // not always monotone. Detect non-finite states.
+      trial = u;
+      alpha = 1.0;
+      for (size_t k = 0; k < free.size(); ++k) trial[free[k]] += du[k];
+      if (!evaluate(model, free, trial).finite) {
+        s.termination = Termination::Diverged;
+        s.message = "Newton step leads to a non-finite state and the line search found no decrease";
+        return s;
+      }
+    }
+    last_step = alpha * du.norm();
+    u = trial;
+  }
+  s.termination = Termination::StepLimit;
+  std::ostringstream m;
+  m << "Newton did not converge in " << opt.max_iterations << " iterations (relative residual " << s.residual
+    << "); use more increments or raise newton.max_iterations";
+  s.message = m.str();
+  return s;
+}
+
+}  // namespace detail
+
+Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, const std::vector<int>& free_dofs,
+                          Eigen::VectorXd& u, const NewtonOptions& options) {
+  (void)bc;
+  return detail::newton(model, free_dofs, u, options, false);
+}
+
+void lowest_eigenpairs(const Model& model, const std::vector<int>& free, const Eigen::VectorXd& u, int count,
+                       Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
+  Eigen::SparseMatrix<double> K;
+  model.energy_gradient_hessian(u, nullptr, &K);
+  const Eigen::SparseMatrix<double> Kff = restrict_to(K, free);
+  const int n = static_cast<int>(free.size());
+  count = std::min(count, n);
+  if (n == 0) {
+    if (values) values->resize(0);
+    if (vectors) vectors->resize(0, 0);
+    return;
+  }
+  if (n <= 400 || count >= n - 1) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(Kff), vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+    if (values) *values = es.eigenvalues().head(count);
+    if (vectors) *vectors = es.eigenvectors().leftCols(count);
+    return;
+  }
+  // Large systems: shift-invert Lanczos around a shift just below zero finds the eigenvalues
+  // nearest zero, which decide stability.
+  double kmax = 0;
+  for (int k = 0; k < Kff.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(Kff, k); it; ++it)
+      if (it.row() == it.col()) kmax = std::max(kmax, std::abs(it.value()));
+  const double sigma = -1e-6 * std::max(kmax, 1e-300);
+  Spectra::SparseSymShiftSolve<double> op(Kff);
+  Spectra::SymEigsShiftSolver<Spectra::SparseSymShiftSolve<double>> eigs(op, count, std::min(n, std::max(2 * count + 1, 20)), sigma);
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
+  if (eigs.info() != Spectra::CompInfo::Successful) {
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(Kff), vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+    if (values) *values = es.eigenvalues().head(count);
+    if (vectors) *vectors = es.eigenvectors().leftCols(count);
+    return;
+  }
+  if (values) *values = eigs.eigenvalues();
+  if (vectors) *vectors = eigs.eigenvectors();
+}
+
+namespace {
+
+void label(const Model& model, const std::vector<int>& free, const PathOptions& opt, PathState& st,
+           Eigen::MatrixXd* vecs) {
+  Eigen::VectorXd vals;
+  lowest_eigenpairs(model, free, st.u, opt.num_eigenvalues, &vals, vecs);
+  st.lowest_eigenvalues.assign(vals.data(), vals.data() + vals.size());
+  Eigen::SparseMatrix<double> K;
+  model.energy_gradient_hessian(st.u, nullptr, &K);
+  const auto Kff = restrict_to(K, free);
+  double kmax = 0;
+  for (int k = 0; k < Kff.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(Kff, k); it; ++it)
+      if (it.row() == it.col()) kmax = std::max(kmax, std::abs(it.value()));
+  st.stable = vals.size() == 0 || vals[0] >= -opt.stability_tolerance * std::max(kmax, 1e-300);
+}
+
+void fill_state(const Model& model, const BoundaryConditions& bc, PathState& st) {
+  st.energy = model.energy(st.u);
+  Eigen::VectorXd g;
+  model.energy_gradient_hessian(st.u, &g, nullptr);
+  const double nv = bc.prescribed_norm();
+  double r = 0;
+  for (const auto& p : bc.prescribed) r += g[p.dof] * p.value;
+  st.reaction = nv > 0 ? r / nv : 0;
+  st.displacement = st.load_factor * nv;
+}
+
+}  // namespace
+
+PathResult solve_displacement_path(const Model& model, const BoundaryConditions& bc, const PathOptions& opt) {
+  PathResult res;
+  std::string err;
+  if (!opt.IsValid(&err) || !bc.check(model.num_dofs(), &err)) {
+    res.summary.termination = Termination::Failed;
+    res.summary.message = err;
+    return res;
+  }
+  if (!model.check(&err)) {
+    res.summary.termination = Termination::Infeasible;
+    res.summary.message = err;
+    return res;
+  }
+  const auto free = bc.free_dofs(model.num_dofs());
+  res.free_dofs = free;
+  std::vector<char> isfree(model.num_dofs(), 0);
+  for (int d : free) isfree[d] = 1;
+
+  PathState s0;
+  s0.u = Eigen::VectorXd::Zero(model.num_dofs());
+  fill_state(model, bc, s0);
+  if (opt.stability) label(model, free, opt, s0, nullptr);
+  res.states.push_back(s0);
+
+  const double nominal = 1.0 / opt.increments;
+  double t = 0, dt = nominal;
+  int cuts = 0, total_newton = 0, step = 0;
+  Eigen::VectorXd u = s0.u;
+  while (t < 1.0 - 1e-12) {
+    // Never step past the next grid point so states land on t = k/N.
+    const double next_grid = std::min(1.0, (std::floor(t / nominal + 1e-9) + 1) * nominal);
+    dt = std::min(dt, next_grid - t);
+    const double t1 = t + dt;
+    Eigen::VectorXd trial = u;
+    // Tangent predictor: K_ff du_f = -K_fp du_p.
+    {
+      Eigen::VectorXd dup = Eigen::VectorXd::Zero(model.num_dofs());
+      for (const auto& p : bc.prescribed) dup[p.dof] = p.value * dt;
+      Eigen::SparseMatrix<double> K;
+      model.energy_gradient_hessian(u, nullptr, &K);
+      const Eigen::VectorXd rhs = gather(-(K * dup), free);
+      Eigen::VectorXd duf;
+      for (const auto& p : bc.prescribed) trial[p.dof] = p.value * t1;
+      if (!free.empty() && factor_solve(restrict_to(K, free), rhs, duf))
+        for (size_t k = 0; k < free.size(); ++k) trial[free[k]] += duf[k];
+    }
+    Eigen::VectorXd guess = trial;
+    Summary ns = detail::newton(model, free, trial, opt.newton, false);
+    if (!ns.ok()) {
+      // Retry from the last converged state without the predictor before cutting the step.
+      trial = u;
+      for (const auto& p : bc.prescribed) trial[p.dof] = p.value * t1;
+      ns = detail::newton(model, free, trial, opt.newton, false);
+    }
+    total_newton += ns.iterations;
+    if (!ns.ok()) {
+      if (++cuts > opt.max_cuts) {
+        res.summary.termination = ns.termination == Termination::StepLimit ? Termination::Diverged : ns.termination;
+        std::ostringstream m;
+        m << "increment " << step + 1 << " (t = " << t1 << ") failed after " << opt.max_cuts
+          << " step cuts: " << ns.message << "; the path stops at t = " << t;
+        res.summary.message = m.str();
+        res.summary.iterations = total_newton;
+        return res;
+      }
+      dt *= 0.5;
+      continue;
+    }
+    ++step;
+    t = t1;
+    PathState st;
+    st.step = step;
+    st.load_factor = t;
+    st.u = trial;
+    st.newton_iterations = ns.iterations;
+    fill_state(model, bc, st);
+    Eigen::MatrixXd vecs;
+    if (opt.stability) label(model, free, opt, st, opt.stable_tracking ? &vecs : nullptr);
+    if (opt.stability && opt.stable_tracking && !st.stable && vecs.cols() > 0) {
+      // Leave the unstable equilibrium along its unstable mode, to the lower stable state.
+      const double size = structure_size(model);
+      const Eigen::VectorXd v = vecs.col(0).normalized();
+      PathState best;
+      bool found = false;
+      for (double sign : {1.0, -1.0}) {
+        Eigen::VectorXd up = st.u;
+        for (size_t k = 0; k < free.size(); ++k) up[free[k]] += sign * opt.perturbation * size * v[k];
+        NewtonOptions dn = opt.newton;
+        dn.max_iterations = std::max(dn.max_iterations, 200);
+        Summary ds = detail::newton(model, free, up, dn, true);
+        if (!ds.ok()) continue;
+        PathState cand = st;
+        cand.u = up;
+        fill_state(model, bc, cand);
+        label(model, free, opt, cand, nullptr);
+        if (!cand.stable) continue;
+        if (!found || cand.energy.total() < best.energy.total()) { best = cand; found = true; }
+      }
+      if (found) {
+        PathEvent ev;
+        ev.step = step;
+        ev.kind = "branch-switch";
+        ev.displacement = st.displacement;
+        ev.energy_before = st.energy.total();
+        ev.energy_after = best.energy.total();
+        std::ostringstream m;
+        m << "unstable equilibrium at t = " << t << " (lowest eigenvalue " << st.lowest_eigenvalues[0]
+          << "); switched to the stable branch, energy " << ev.energy_before << " -> " << ev.energy_after;
+        ev.message = m.str();
+        res.events.push_back(ev);
+        st = best;
+      }
+    }
+    // Critical point between the previous and this state: the lowest eigenvalue changed sign.
+    const PathState& prev = res.states.back();
+    if (opt.stability && !prev.lowest_eigenvalues.empty() && !st.lowest_eigenvalues.empty() &&
+        (prev.lowest_eigenvalues[0] > 0) != (st.lowest_eigenvalues[0] > 0)) {
+      PathEvent ev;
+      ev.step = step;
+      ev.kind = "critical-point";
+      const double a = prev.lowest_eigenvalues[0], b = st.lowest_eigenvalues[0];
+      ev.displacement = prev.displacement + (st.displacement - prev.displacement) * (a / (a - b));
+      ev.energy_before = prev.energy.total();
+      ev.energy_after = st.energy.total();
+      ev.message = "lowest eigenvalue of the tangent crosses zero between increments " + std::to_string(step - 1) +
+                   " and " + std::to_string(step);
+      res.events.push_back(ev);
+    }
+    u = st.u;
+    res.states.push_back(std::move(st));
+    cuts = 0;
+    // Grow the step back after easy increments.
+    if (ns.iterations <= 4) dt = std::min(nominal, dt * 2);
+  }
+  res.summary.termination = Termination::Converged;
+  res.summary.iterations = total_newton;
+  std::ostringstream m;
+  m << "path completed: " << res.states.size() - 1 << " increments, " << total_newton << " Newton iterations";
+  res.summary.message = m.str();
+  return res;
+}
+
+}  // namespace oristudio

@@ -1,0 +1,45 @@
+// stored-energy: the total elastic energy at the end of the prescribed path (paper eq. 10, 32).
+#include <oristudio/plugin.h>
+
+namespace {
+
+class StoredEnergy : public oristudio::Objective {
+ public:
+  static oristudio::ParamSpecList Params() {
+    oristudio::ParamSpecList p;
+    p.integer("state", -1L, "path state to evaluate: -1 = the end of the path, k = increment k");
+    return p;
+  }
+  explicit StoredEnergy(const oristudio::ParamSet& p) : state_(p.integer("state")) {}
+  oristudio::ObjectiveValue evaluate(const oristudio::ObjectiveContext& ctx, bool with_gradient) const override {
+    oristudio::ObjectiveValue v;
+    const int n = static_cast<int>(ctx.path.states.size());
+    const int k = state_ < 0 ? n + static_cast<int>(state_) : static_cast<int>(state_);
+    if (k < 0 || k >= n) {
+      v.ok = false;
+      v.message = "state " + std::to_string(state_) + " does not exist on a path of " + std::to_string(n) + " states";
+      return v;
+    }
+    const Eigen::VectorXd& u = ctx.path.states[k].u;
+    oristudio::StateSensitivity s;
+    s.state = k;
+    if (with_gradient) {
+      // dJ/du = internal force; its free part vanishes at equilibrium, so the adjoint adds
+      // only round-off, but the general path is kept for non-equilibrium states.
+      v.value = ctx.model.energy_gradient_hessian(u, &s.dJ_du, nullptr);
+      ctx.model.reference_sensitivities(u, &s.dJ_dX0, nullptr);
+    } else {
+      v.value = ctx.model.energy(u).total();
+    }
+    v.terms.push_back(std::move(s));
+    return v;
+  }
+
+ private:
+  long state_;
+};
+
+}  // namespace
+
+ORISTUDIO_REGISTER_OBJECTIVE(StoredEnergy, "stored-energy",
+                             "Total elastic energy stored at the end of the prescribed path (the paper's objective).");

@@ -1,0 +1,11 @@
+# studio: wires workflows (YAML) to the core and the render layer; the oristudio CLI.
+add_library(oristudio_studio STATIC workflow.cpp run.cpp io.cpp)
+target_include_directories(oristudio_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(oristudio_studio PUBLIC oristudio_core yaml-cpp nlohmann_json::nlohmann_json)
+if(TARGET oristudio_render)
+  target_link_libraries(oristudio_studio PUBLIC oristudio_render)
+  target_compile_definitions(oristudio_studio PUBLIC ORISTUDIO_HAVE_RENDER=1)
+endif()
+add_executable(oristudio main.cpp)
+target_link_libraries(oristudio PRIVATE oristudio_studio CLI11::CLI11)
+install(TARGETS oristudio RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

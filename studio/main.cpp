@@ -1,0 +1,96 @@
+// oristudio: the command line of OriStudio.
+#include <CLI/CLI.hpp>
+
+#include <iostream>
+
+#include <oristudio/plugin_loader.h>
+#include <oristudio/version.h>
+
+#include "run.h"
+#include "workflow.h"
+
+using namespace oristudio;
+using namespace oristudio::studio;
+
+namespace {
+
+int print_plugins(PluginLoader& loader, const std::vector<std::string>& extra) {
+  for (const auto& d : extra) loader.prepend_path(d);
+  std::vector<std::string> errors;
+  auto all = loader.load_all(&errors);
+  std::cout << "Plugin search path:\n";
+  for (const auto& d : loader.search_path()) std::cout << "  " << d << "\n";
+  for (PluginKind kind : {PluginKind::Pattern, PluginKind::BarLaw, PluginKind::SpringLaw, PluginKind::Objective}) {
+    std::cout << "\n" << to_string(kind) << " plugins:\n";
+    for (const auto* p : all) {
+      if (p->entry.kind != kind) continue;
+      std::cout << "\n  " << p->entry.name << "  (" << p->library << ")\n    " << p->entry.doc << "\n";
+      for (const auto& s : p->params.specs()) {
+        std::cout << "    - " << s.name << " (" << to_string(s.type);
+        const std::string r = s.range_string();
+        if (!r.empty()) std::cout << ", " << r;
+        std::cout << ", " << (s.required() ? "required" : "default " + to_string(*s.default_value)) << "): " << s.doc << "\n";
+      }
+    }
+  }
+  for (const auto& e : errors) std::cerr << "oristudio: error: " << e << "\n";
+  return errors.empty() ? kExitOk : kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"OriStudio: shape optimization of non-rigid origami (bar-and-hinge model)"};
+  app.set_version_flag("--version", std::string("oristudio ") + ORISTUDIO_VERSION_STRING + " (plugin API " +
+                                        std::to_string(ORISTUDIO_API_VERSION) + ")");
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 ok, 1 internal error, 2 bad input, 3 solver/optimizer failure, 4 output not written.");
+
+  std::string file, outdir;
+  std::vector<std::string> sets, plugin_dirs;
+  bool quiet = false;
+  auto* run = app.add_subcommand("run", "Validate and run a workflow, writing every output");
+  run->add_option("FILE", file, "workflow YAML file")->required();
+  run->add_option("-o,--output", outdir, "output folder (overrides output.dir)");
+  run->add_option("--set", sets, "override a workflow value: key.path=value (repeatable)");
+  run->add_flag("-q,--quiet", quiet, "only warnings and errors");
+  auto* validate = app.add_subcommand("validate", "Check a workflow against the plugins' declarations; write nothing");
+  validate->add_option("FILE", file, "workflow YAML file")->required();
+  validate->add_option("--set", sets, "override a workflow value: key.path=value (repeatable)");
+  auto* plugins = app.add_subcommand("plugins", "List every plugin on the search path with its parameters");
+  plugins->add_option("--path", plugin_dirs, "extra plugin folder (repeatable)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    PluginLoader loader;
+    if (*plugins) return print_plugins(loader, plugin_dirs);
+    Workflow w;
+    try {
+      w = load_workflow(file, sets, loader);
+    } catch (const WorkflowError& e) {
+      for (const auto& m : e.messages()) std::cerr << m << "\n";
+      std::cerr << "oristudio: " << e.messages().size() << " error(s) in " << file << "; nothing was written\n";
+      return kExitBadInput;
+    } catch (const PluginError& e) {
+      std::cerr << file << ": " << e.what() << "\noristudio: nothing was written\n";
+      return kExitBadInput;
+    }
+    if (*validate) {
+      std::cout << file << ": valid (" << (w.optimize ? "optimization of " + std::to_string(w.design.size()) + " variable(s)" : "analysis only")
+                << ")\n";
+      return kExitOk;
+    }
+    RunOptions ro;
+    ro.output_dir = outdir;
+    ro.quiet = quiet;
+    return run_workflow(w, loader, ro);
+  } catch (const std::exception& e) {
+    std::cerr << "oristudio: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+}

@@ -1,0 +1,385 @@
+#include "run.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include <oristudio/version.h>
+
+#include "io.h"
+#ifdef ORISTUDIO_HAVE_RENDER
+#include <oristudio/render/render.h>
+#endif
+
+namespace oristudio::studio {
+
+namespace {
+
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// A progress line on a terminal, plain log lines otherwise.
+class Log {
+ public:
+  explicit Log(bool quiet) : quiet_(quiet), tty_(isatty(2)) {}
+  void info(const std::string& m) {
+    if (quiet_) return;
+    end_progress();
+    std::cerr << "oristudio: " << m << "\n";
+  }
+  void warn(const std::string& m) {
+    end_progress();
+    std::cerr << "oristudio: warning: " << m << "\n";
+  }
+  void progress(const std::string& m) {
+    if (quiet_) return;
+    if (tty_) {
+      std::cerr << "\r\033[K" << m << std::flush;
+      open_ = true;
+    } else {
+      std::cerr << "oristudio: " << m << "\n";
+    }
+  }
+  void end_progress() {
+    if (open_) std::cerr << "\n";
+    open_ = false;
+  }
+  bool tty() const { return tty_; }
+
+ private:
+  bool quiet_, tty_, open_ = false;
+};
+
+json path_json(const PathResult& p) {
+  json j;
+  j["status"] = to_string(p.summary.termination);
+  j["message"] = p.summary.message;
+  j["increments"] = p.states.empty() ? 0 : static_cast<int>(p.states.size()) - 1;
+  j["newton_iterations"] = p.summary.iterations;
+  if (!p.states.empty()) {
+    const auto& s = p.states.back();
+    j["final"] = {{"displacement", s.displacement}, {"reaction", s.reaction}, {"E_total", s.energy.total()},
+                  {"E_bar", s.energy.bar}, {"E_spring", s.energy.spring}, {"E_fold", s.energy.fold},
+                  {"E_bend", s.energy.bend}, {"stable", s.stable}};
+  }
+  json ev = json::array();
+  for (const auto& e : p.events)
+    ev.push_back({{"step", e.step}, {"kind", e.kind}, {"displacement", e.displacement}, {"energy_before", e.energy_before},
+                  {"energy_after", e.energy_after}, {"message", e.message}});
+  j["events"] = ev;
+  return j;
+}
+
+CsvTable profile_table(const PathResult& p) {
+  CsvTable t({"step", "load_factor", "displacement", "reaction", "E_total", "E_bar", "E_spring", "E_fold", "E_bend",
+              "newton_iterations", "min_eigenvalue", "stable"});
+  for (const auto& s : p.states)
+    t.add({double(s.step), s.load_factor, s.displacement, s.reaction, s.energy.total(), s.energy.bar, s.energy.spring,
+           s.energy.fold, s.energy.bend, double(s.newton_iterations),
+           s.lowest_eigenvalues.empty() ? std::nan("") : s.lowest_eigenvalues[0], s.stable ? 1.0 : 0.0});
+  return t;
+}
+
+json design_json(const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p) {
+  json j = json::object();
+  for (size_t k = 0; k < vars.size() && k < static_cast<size_t>(p.size()); ++k) j[vars[k].name] = p[k];
+  return j;
+}
+
+#ifdef ORISTUDIO_HAVE_RENDER
+std::vector<render::Frame> frames_of(const SceneInstance& sc, const PathResult& p) {
+  std::vector<render::Frame> out;
+  const Model& m = sc.model;
+  std::vector<std::vector<int>> polys;
+  if (!sc.pattern.faces.empty()) {
+    try {
+      for (const auto& t : triangulate(sc.pattern, PanelScheme::N4B5).triangles) polys.push_back({t[0], t[1], t[2]});
+    } catch (...) {
+    }
+    // N5B8 adds centre nodes; draw the original faces instead so indices stay valid.
+    if (m.num_nodes() != sc.pattern.num_nodes()) polys = sc.pattern.faces;
+  }
+  for (const auto& s : p.states) {
+    render::Frame f;
+    const int n = m.num_nodes();
+    f.points = Eigen::MatrixXd::Zero(n, 3);
+    Eigen::MatrixXd disp = Eigen::MatrixXd::Zero(n, 3);
+    for (int i = 0; i < n; ++i)
+      for (int c = 0; c < m.dim; ++c) {
+        f.points(i, c) = m.X0[i * m.dim + c] + s.u[i * m.dim + c];
+        disp(i, c) = s.u[i * m.dim + c];
+      }
+    f.point_data["displacement"] = disp;
+    Eigen::VectorXd strain(m.bars.size());
+    for (size_t b = 0; b < m.bars.size(); ++b) {
+      f.lines.push_back({m.bars[b].n[0], m.bars[b].n[1]});
+      strain[b] = (f.points.row(m.bars[b].n[1]) - f.points.row(m.bars[b].n[0])).norm() / m.bars[b].L0 - 1;
+    }
+    f.line_data["bar_strain"] = strain;
+    f.polygons = polys;
+    f.time = s.displacement;
+    out.push_back(std::move(f));
+  }
+  return out;
+}
+#endif
+
+struct Outputs {
+  std::string dir;
+  std::vector<std::string> files;
+  std::vector<std::string> warnings;
+  void add(const std::string& abs) {
+    files.push_back(abs.compare(0, dir.size() + 1, dir + "/") == 0 ? abs.substr(dir.size() + 1) : abs);
+  }
+};
+
+void write_design_outputs(const std::string& tag, const SceneInstance& sc, const PathResult& p, const Workflow& w,
+                          Outputs& out, bool can_render, Log& log) {
+  if (w.output.csv) {
+    const std::string f = out.dir + "/profile_" + tag + ".csv";
+    profile_table(p).write(f);
+    out.add(f);
+  }
+#ifdef ORISTUDIO_HAVE_RENDER
+  const auto frames = frames_of(sc, p);
+  if (w.output.vtu) {
+    const std::string d = out.dir + "/vtu_" + tag;
+    make_dirs(d);
+    for (const auto& f : render::write_vtu_series(frames, d, tag)) out.add(f);
+  }
+  if (w.output.png && can_render) {
+    const std::string d = out.dir + "/frames_" + tag;
+    make_dirs(d);
+    render::SnapshotOptions so;
+    so.width = w.output.width;
+    so.height = w.output.height;
+    so.bounds = render::frames_bounds(frames);
+    for (size_t k = 0; k < frames.size(); ++k) {
+      if (k % w.output.png_every != 0 && k + 1 != frames.size()) continue;
+      char name[64];
+      std::snprintf(name, sizeof(name), "/%s_%04zu.png", tag.c_str(), k);
+      std::ostringstream title;
+      title << w.name << " (" << tag << "): displacement " << p.states[k].displacement << ", energy "
+            << p.states[k].energy.total() << (p.states[k].stable ? "" : "  [unstable]");
+      so.title = title.str();
+      render::render_snapshot(frames[k], so, d + name);
+      out.add(d + name);
+      log.progress("rendering " + tag + " frame " + std::to_string(k + 1) + "/" + std::to_string(frames.size()));
+    }
+    log.end_progress();
+  }
+  if (w.output.plots && can_render) {
+    std::vector<render::Series> series(4);
+    series[0].name = "bars";
+    series[1].name = "springs / folds";
+    series[2].name = "bending";
+    series[3].name = "total";
+    for (const auto& s : p.states) {
+      for (auto& se : series) se.x.push_back(s.displacement);
+      series[0].y.push_back(s.energy.bar);
+      series[1].y.push_back(s.energy.spring + s.energy.fold);
+      series[2].y.push_back(s.energy.bend);
+      series[3].y.push_back(s.energy.total());
+    }
+    if (sc.model.hinges.empty()) series.erase(series.begin() + 2);
+    render::PlotOptions po;
+    po.title = "Energy profile, " + tag + " design";
+    po.xlabel = "prescribed displacement";
+    po.ylabel = "stored energy";
+    const std::string f = out.dir + "/energy_" + tag + ".png";
+    render::render_plot(series, po, f);
+    out.add(f);
+  }
+#else
+  (void)sc; (void)can_render; (void)log;
+  out.warnings.push_back("built without the render layer: no VTU or PNG output");
+#endif
+}
+
+}  // namespace
+
+int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) {
+  const auto t0 = Clock::now();
+  Log log(ro.quiet);
+  Outputs out;
+  out.dir = ro.output_dir.empty() ? w.output.dir : ro.output_dir;
+  while (out.dir.size() > 1 && out.dir.back() == '/') out.dir.pop_back();
+  json summary;
+  summary["oristudio_version"] = ORISTUDIO_VERSION_STRING;
+  summary["workflow"] = w.file;
+  summary["name"] = w.name;
+  int code = kExitOk;
+
+  // Objectives are plugins named by the workflow (already loaded by validation).
+  std::vector<WeightedObjective> objectives;
+  for (size_t k = 0; k < w.objective_names.size(); ++k) {
+    WeightedObjective wo;
+    wo.name = w.objective_names[k].first;
+    wo.weight = w.objective_names[k].second;
+    wo.objective = std::shared_ptr<const Objective>(loader.make_objective(wo.name, w.objective_params[k]));
+    objectives.push_back(wo);
+  }
+  SceneBuilder scene(loader, w.scene);
+
+  auto analyse = [&](const std::string& tag, const Eigen::VectorXd& p, DesignEvaluation& ev) {
+    const auto ta = Clock::now();
+    log.info("analysing the " + tag + " design");
+    ev = evaluate_design(scene, w.design, objectives, w.path, p, false);
+    if (ev.scene.model.num_dofs() == 0 && !ev.ok) {
+      ev.ok = false;
+    }
+    summary["timings"]["analysis_" + tag + "_s"] = seconds_since(ta);
+  };
+
+  Eigen::VectorXd p0(w.design.size());
+  for (size_t k = 0; k < w.design.size(); ++k) p0[k] = w.design[k].initial;
+  DesignEvaluation initial;
+  analyse("initial", p0, initial);
+  summary["analysis"]["initial"] = path_json(initial.path);
+  if (!objectives.empty() && initial.ok) summary["objective"]["initial"] = initial.objective;
+  summary["initial_design"] = design_json(w.design, p0);
+  std::string status = initial.ok ? "converged" : to_string(initial.path.summary.termination);
+  std::string message = initial.ok ? "analysis completed" : initial.message;
+  if (!initial.ok) code = kExitSolver;
+
+  DesignEvaluation optimal;
+  bool have_optimal = false;
+  if (w.optimize && initial.ok) {
+    const auto to = Clock::now();
+    log.info("optimizing " + std::to_string(w.design.size()) + " design variable(s) with " + w.optimizer.algorithm);
+    CsvTable hist([&] {
+      std::vector<std::string> h = {"iteration", "evaluation", "objective"};
+      for (const auto& v : w.design) h.push_back(v.name);
+      h.push_back("first_order_optimality");
+      h.push_back("step");
+      return h;
+    }());
+    OptimizationSummary os = optimize_design(scene, w.design, objectives, w.path, w.optimizer, [&](const IterationRecord& r) {
+      std::vector<double> row = {double(r.iteration), double(r.evaluation), r.objective};
+      for (int k = 0; k < r.design.size(); ++k) row.push_back(r.design[k]);
+      row.push_back(r.first_order_optimality);
+      row.push_back(r.step);
+      hist.add(row);
+      std::ostringstream m;
+      m << "iteration " << r.iteration << "  objective " << r.objective << "  optimality " << r.first_order_optimality
+        << "  elapsed " << static_cast<int>(seconds_since(to)) << " s";
+      log.progress(m.str());
+    });
+    log.end_progress();
+    summary["timings"]["optimization_s"] = seconds_since(to);
+    summary["optimizer"] = {{"algorithm", w.optimizer.algorithm},
+                            {"status", to_string(os.termination)},
+                            {"nlopt_result", os.nlopt_result},
+                            {"message", os.message},
+                            {"iterations", os.iterations},
+                            {"evaluations", os.evaluations},
+                            {"numerical_geometry_jacobian", os.numerical_geometry_jacobian}};
+    if (os.numerical_geometry_jacobian)
+      out.warnings.push_back("the pattern provides no exact node Jacobian: d(X0)/d(parameters) by central differences");
+    status = to_string(os.termination);
+    message = os.message;
+    if (os.termination != Termination::Converged) code = kExitSolver;
+    summary["design"] = design_json(w.design, os.design);
+    summary["objective"]["optimal"] = os.objective;
+    summary["iterations"] = os.iterations;
+    analyse("optimal", os.design, optimal);
+    have_optimal = optimal.ok;
+    summary["analysis"]["optimal"] = path_json(optimal.path);
+    if (w.output.csv) {
+      try {
+        make_dirs(out.dir);
+        hist.write(out.dir + "/history.csv");
+        out.add(out.dir + "/history.csv");
+      } catch (const std::exception& e) {
+        log.warn(e.what());
+        code = kExitOutput;
+      }
+    }
+    // Convergence plots (the paper's Fig. 2c,d).
+#ifdef ORISTUDIO_HAVE_RENDER
+    summary["_history"] = json::array();
+    for (const auto& r : os.history) summary["_history"].push_back({r.iteration, r.objective, r.first_order_optimality});
+#endif
+  } else {
+    summary["design"] = design_json(w.design, p0);
+  }
+  summary["status"] = status;
+  summary["message"] = message;
+
+  // Outputs.
+  const auto tw = Clock::now();
+  try {
+    make_dirs(out.dir);
+    bool can_render = false;
+#ifdef ORISTUDIO_HAVE_RENDER
+    std::unique_ptr<render::DisplayGuard> display;
+    if (w.output.png || w.output.plots) {
+      display = std::make_unique<render::DisplayGuard>();
+      can_render = display->available();
+      if (!can_render) {
+        out.warnings.push_back("no PNG images: " + display->message());
+        log.warn("no PNG images: " + display->message() + " (every other output is written)");
+      }
+    }
+#endif
+    if (initial.path.states.size() > 0) write_design_outputs("initial", initial.scene, initial.path, w, out, can_render, log);
+    if (have_optimal) write_design_outputs("optimal", optimal.scene, optimal.path, w, out, can_render, log);
+#ifdef ORISTUDIO_HAVE_RENDER
+    if (can_render && w.output.plots && summary.contains("_history") && !summary["_history"].empty()) {
+      render::Series obj, opt;
+      obj.name = "objective";
+      opt.name = "first-order optimality";
+      for (const auto& r : summary["_history"]) {
+        obj.x.push_back(r[0].get<double>());
+        obj.y.push_back(r[1].get<double>());
+        const double o = r[2].is_number() ? r[2].get<double>() : std::nan("");
+        if (std::isfinite(o) && o > 0) { opt.x.push_back(r[0].get<double>()); opt.y.push_back(o); }
+      }
+      render::PlotOptions po;
+      po.xlabel = "iteration";
+      po.title = "Convergence of the objective";
+      po.ylabel = "objective";
+      render::render_plot({obj}, po, out.dir + "/convergence_objective.png");
+      out.add(out.dir + "/convergence_objective.png");
+      if (!opt.x.empty()) {
+        po.title = "Convergence of the first-order optimality";
+        po.ylabel = "first-order optimality";
+        po.log_y = true;
+        render::render_plot({opt}, po, out.dir + "/convergence_optimality.png");
+        out.add(out.dir + "/convergence_optimality.png");
+      }
+    }
+    summary.erase("_history");
+#endif
+  } catch (const std::exception& e) {
+    log.warn(std::string("output failed: ") + e.what());
+    out.warnings.push_back(std::string("output failed: ") + e.what());
+    code = kExitOutput;
+  }
+  summary["timings"]["output_s"] = seconds_since(tw);
+  summary["timings"]["total_s"] = seconds_since(t0);
+  summary["warnings"] = out.warnings;
+  summary["exit_code"] = code;
+  out.files.push_back("summary.json");
+  summary["files"] = out.files;
+  try {
+    make_dirs(out.dir);
+    write_file_atomic(out.dir + "/summary.json", summary.dump(2) + "\n");
+  } catch (const std::exception& e) {
+    std::cerr << "oristudio: error: " << e.what() << "\n";
+    return kExitOutput;
+  }
+  if (code == kExitOk) log.info(message + "; outputs in " + out.dir);
+  else std::cerr << "oristudio: " << (code == kExitSolver ? "solver/optimizer failure: " : "error: ") << message
+                 << " (outputs in " << out.dir << ")\n";
+  return code;
+}
+
+}  // namespace oristudio::studio

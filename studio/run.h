@@ -1,0 +1,27 @@
+#pragma once
+// Runs a validated workflow: analysis of the initial design, optional optimization, analysis of
+// the optimum, and every output (summary.json, CSV, VTU/PVD, PNG snapshots and plots).
+#include <string>
+
+#include "workflow.h"
+
+namespace oristudio::studio {
+
+/// Exit codes of `oristudio` (documented in docs/cli.md).
+enum ExitCode {
+  kExitOk = 0,
+  kExitInternal = 1,   ///< a bug or an unexpected exception
+  kExitBadInput = 2,   ///< malformed workflow, unknown key, plugin problems, degenerate pattern
+  kExitSolver = 3,     ///< the analysis or the optimization did not converge
+  kExitOutput = 4      ///< an output file could not be written
+};
+
+struct RunOptions {
+  std::string output_dir;  ///< overrides the workflow's output.dir when not empty
+  bool quiet = false;
+};
+
+/// Runs `w` and returns the exit code. Messages go to stderr.
+int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& options);
+
+}  // namespace oristudio::studio

@@ -1,0 +1,607 @@
+#include "workflow.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <oristudio/text.h>
+
+namespace oristudio::studio {
+
+WorkflowError::WorkflowError(std::vector<std::string> m)
+    : std::runtime_error(m.empty() ? "invalid workflow" : m.front()), messages_(std::move(m)) {}
+
+namespace {
+
+// Collects errors with their location; stops parsing a branch on the first error in it.
+class Checker {
+ public:
+  explicit Checker(std::string file) : file_(std::move(file)) {}
+
+  std::string where(const YAML::Node& n, const std::string& path) const {
+    std::ostringstream s;
+    s << file_;
+    const YAML::Mark m = n.Mark();
+    if (m.line >= 0) s << ":" << m.line + 1 << ":" << m.column + 1;
+    else s << ":(--set)";
+    s << ": " << (path.empty() ? "<top>" : path);
+    return s.str();
+  }
+  void error(const YAML::Node& n, const std::string& path, const std::string& msg) {
+    errors_.push_back(where(n, path) + ": " + msg);
+  }
+  bool ok() const { return errors_.empty(); }
+  void raw(const std::string& msg) { errors_.push_back(msg); }
+  const std::vector<std::string>& errors() const { return errors_; }
+
+  // Every key of `map` must be one of `allowed`; every key of `required` must be present.
+  bool keys(const YAML::Node& map, const std::string& path, const std::vector<std::string>& allowed,
+            const std::vector<std::string>& required = {}) {
+    if (!map.IsMap()) {
+      error(map, path, "expected a mapping (key: value lines)");
+      return false;
+    }
+    bool good = true;
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+        error(kv.first, join(path, k), "unknown key '" + k + "'" + did_you_mean(k, allowed) + "; allowed: " + list(allowed));
+        good = false;
+      }
+    }
+    for (const auto& r : required)
+      if (!map[r]) {
+        error(map, join(path, r), "missing required key '" + r + "'");
+        good = false;
+      }
+    return good;
+  }
+
+  std::optional<double> real(const YAML::Node& n, const std::string& path, double lo = -INFINITY, double hi = INFINITY,
+                             bool lo_open = false) {
+    if (!n.IsScalar()) { error(n, path, "expected a number"); return std::nullopt; }
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (...) {
+      error(n, path, "expected a number, got '" + n.Scalar() + "'");
+      return std::nullopt;
+    }
+    if (!std::isfinite(v) || (lo_open ? !(v > lo) : !(v >= lo)) || !(v <= hi)) {
+      std::ostringstream s;
+      s << "value " << n.Scalar() << " is out of range " << (lo_open ? "(" : "[") << lo << ", " << hi << "]";
+      error(n, path, s.str());
+      return std::nullopt;
+    }
+    return v;
+  }
+  std::optional<long> integer(const YAML::Node& n, const std::string& path, long lo = LONG_MIN, long hi = LONG_MAX) {
+    if (!n.IsScalar()) { error(n, path, "expected an integer"); return std::nullopt; }
+    long v;
+    try {
+      v = n.as<long>();
+    } catch (...) {
+      error(n, path, "expected an integer, got '" + n.Scalar() + "'");
+      return std::nullopt;
+    }
+    if (v < lo || v > hi) {
+      error(n, path, "value " + n.Scalar() + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return std::nullopt;
+    }
+    return v;
+  }
+  std::optional<bool> boolean(const YAML::Node& n, const std::string& path) {
+    if (n.IsScalar()) {
+      const std::string s = n.Scalar();
+      if (s == "true" || s == "yes" || s == "on") return true;
+      if (s == "false" || s == "no" || s == "off") return false;
+    }
+    error(n, path, "expected true or false");
+    return std::nullopt;
+  }
+  std::optional<std::string> string(const YAML::Node& n, const std::string& path) {
+    if (!n.IsScalar()) { error(n, path, "expected a string"); return std::nullopt; }
+    return n.Scalar();
+  }
+
+  // A plugin parameter block: keys are validated against the plugin's declaration.
+  std::optional<ParamSet> params(const YAML::Node& map, const std::string& path, const LoadedPlugin& lp,
+                                 const std::vector<std::string>& extra_keys = {}) {
+    ParamSet ps;
+    if (map && !map.IsNull() && !map.IsMap()) { error(map, path, "expected a mapping of parameters"); return std::nullopt; }
+    std::vector<std::string> names;
+    for (const auto& s : lp.params.specs()) names.push_back(s.name);
+    bool good = true;
+    if (map && map.IsMap())
+      for (const auto& kv : map) {
+        const std::string k = kv.first.as<std::string>();
+        if (std::find(extra_keys.begin(), extra_keys.end(), k) != extra_keys.end()) continue;
+        const ParamSpec* spec = lp.params.find(k);
+        const std::string p = join(path, k);
+        if (!spec) {
+          std::vector<std::string> all = names;
+          all.insert(all.end(), extra_keys.begin(), extra_keys.end());
+          error(kv.first, p, "unknown parameter '" + k + "' for " + to_string(lp.entry.kind) + " '" + lp.entry.name + "'" +
+                                 did_you_mean(k, all) + "; it accepts: " + (names.empty() ? "no parameters" : list(names)));
+          good = false;
+          continue;
+        }
+        std::optional<ParamValue> v = value(kv.second, p, *spec);
+        if (!v) { good = false; continue; }
+        std::string why;
+        if (!spec->admits(*v, &why)) { error(kv.second, p, why); good = false; continue; }
+        ps.set(k, *v);
+      }
+    for (const auto& s : lp.params.specs())
+      if (s.required() && !ps.has(s.name)) {
+        error(map ? map : YAML::Node(), join(path, s.name),
+              "missing required parameter '" + s.name + "' of " + to_string(lp.entry.kind) + " '" + lp.entry.name + "' (" +
+                  s.doc + ")");
+        good = false;
+      }
+    if (!good) return std::nullopt;
+    std::string err;
+    if (!ps.complete(lp.params, &err)) { error(map, path, err); return std::nullopt; }
+    return ps;
+  }
+
+  std::optional<ParamValue> value(const YAML::Node& n, const std::string& path, const ParamSpec& spec) {
+    switch (spec.type) {
+      case ParamType::Real: {
+        if (!n.IsScalar()) { error(n, path, "expected a real number"); return std::nullopt; }
+        try { return ParamValue(n.as<double>()); } catch (...) {}
+        error(n, path, "expected a real number, got '" + n.Scalar() + "'");
+        return std::nullopt;
+      }
+      case ParamType::Integer: {
+        if (n.IsScalar()) {
+          try { return ParamValue(n.as<long>()); } catch (...) {}
+        }
+        error(n, path, "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
+        return std::nullopt;
+      }
+      case ParamType::Boolean: {
+        auto b = boolean(n, path);
+        if (!b) return std::nullopt;
+        return ParamValue(*b);
+      }
+      case ParamType::String: {
+        auto s = string(n, path);
+        if (!s) return std::nullopt;
+        return ParamValue(*s);
+      }
+      case ParamType::RealList: {
+        if (!n.IsSequence()) { error(n, path, "expected a list of real numbers, e.g. [1, 2, 3]"); return std::nullopt; }
+        std::vector<double> v;
+        for (size_t k = 0; k < n.size(); ++k) {
+          try { v.push_back(n[k].as<double>()); } catch (...) {
+            error(n[k], path + "[" + std::to_string(k) + "]", "expected a real number");
+            return std::nullopt;
+          }
+        }
+        return ParamValue(v);
+      }
+    }
+    return std::nullopt;
+  }
+
+  static std::string join(const std::string& a, const std::string& b) { return a.empty() ? b : a + "." + b; }
+  static std::string list(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+    return s;
+  }
+
+ private:
+  std::string file_;
+  std::vector<std::string> errors_;
+};
+
+// --set key.path=value: walks (and creates) the path; numeric segments index sequences.
+void apply_override(YAML::Node root, const std::string& spec, const std::string& file) {
+  const auto eq = spec.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw WorkflowError({file + ":(--set): " + spec + ": expected key.path=value"});
+  const std::string path = spec.substr(0, eq), value = spec.substr(eq + 1);
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string p;
+  while (std::getline(ss, p, '.')) parts.push_back(p);
+  std::vector<YAML::Node> chain{root};
+  for (size_t k = 0; k + 1 < parts.size(); ++k) {
+    YAML::Node cur = chain.back();
+    const std::string& key = parts[k];
+    const bool idx = !key.empty() && key.find_first_not_of("0123456789") == std::string::npos;
+    if (idx && cur.IsSequence()) {
+      const size_t i = std::stoul(key);
+      if (i >= cur.size()) throw WorkflowError({file + ":(--set): " + path + ": index " + key + " is out of range"});
+      chain.push_back(cur[i]);
+    } else {
+      chain.push_back(cur[key]);
+    }
+  }
+  YAML::Node leaf = chain.back();
+  YAML::Node v = YAML::Load(value);
+  const std::string& last = parts.back();
+  const bool idx = !last.empty() && last.find_first_not_of("0123456789") == std::string::npos;
+  if (idx && leaf.IsSequence()) {
+    const size_t i = std::stoul(last);
+    if (i >= leaf.size()) throw WorkflowError({file + ":(--set): " + path + ": index " + last + " is out of range"});
+    leaf[i] = v;
+  } else {
+    leaf[last] = v;
+  }
+}
+
+int component_index(const std::string& c) {
+  if (c == "x") return 0;
+  if (c == "y") return 1;
+  if (c == "z") return 2;
+  return -1;
+}
+
+std::optional<NodeSelector> parse_nodes(Checker& ck, const YAML::Node& n, const std::string& path) {
+  NodeSelector s;
+  s.where = ck.where(n, path);
+  if (n.IsSequence()) {
+    s.kind = NodeSelector::Kind::Ids;
+    for (size_t k = 0; k < n.size(); ++k) {
+      auto v = ck.integer(n[k], path + "[" + std::to_string(k) + "]", 0);
+      if (!v) return std::nullopt;
+      s.ids.push_back(static_cast<int>(*v));
+    }
+    return s;
+  }
+  if (n.IsScalar()) {
+    const std::string v = n.Scalar();
+    if (v == "all") { s.kind = NodeSelector::Kind::All; return s; }
+    if (v == "boundary") { s.kind = NodeSelector::Kind::Boundary; return s; }
+    s.kind = NodeSelector::Kind::Set;  // a named set of the pattern
+    s.set = v;
+    return s;
+  }
+  if (!ck.keys(n, path, {"ids", "set", "nearest", "below", "above", "axis"})) return std::nullopt;
+  if (n["ids"]) return parse_nodes(ck, n["ids"], path + ".ids");
+  if (n["set"]) {
+    auto v = ck.string(n["set"], path + ".set");
+    if (!v) return std::nullopt;
+    s.kind = NodeSelector::Kind::Set;
+    s.set = *v;
+    return s;
+  }
+  if (n["nearest"]) {
+    const YAML::Node p = n["nearest"];
+    if (!p.IsSequence() || p.size() < 2 || p.size() > 3) { ck.error(p, path + ".nearest", "expected a point [x, y] or [x, y, z]"); return std::nullopt; }
+    s.kind = NodeSelector::Kind::Nearest;
+    for (size_t k = 0; k < p.size(); ++k) {
+      auto v = ck.real(p[k], path + ".nearest");
+      if (!v) return std::nullopt;
+      s.point[k] = *v;
+    }
+    return s;
+  }
+  for (const char* key : {"below", "above"}) {
+    if (!n[key]) continue;
+    s.kind = std::string(key) == "below" ? NodeSelector::Kind::Below : NodeSelector::Kind::Above;
+    auto v = ck.real(n[key], path + "." + key);
+    if (!v) return std::nullopt;
+    s.value = *v;
+    s.axis = 2;
+    if (n["axis"]) {
+      auto a = ck.string(n["axis"], path + ".axis");
+      if (!a || component_index(*a) < 0) { ck.error(n["axis"], path + ".axis", "expected x, y or z"); return std::nullopt; }
+      s.axis = component_index(*a);
+    }
+    return s;
+  }
+  ck.error(n, path, "a node selection needs one of: ids, set, nearest, below, above (or a list of ids, or 'all' / 'boundary')");
+  return std::nullopt;
+}
+
+}  // namespace
+
+Workflow load_workflow(const std::string& file, const std::vector<std::string>& overrides, PluginLoader& loader) {
+  Workflow w;
+  w.file = file;
+  YAML::Node root;
+  {
+    std::ifstream in(file);
+    if (!in) throw WorkflowError({file + ": cannot open the workflow file"});
+    try {
+      root = YAML::Load(in);
+    } catch (const YAML::ParserException& e) {
+      throw WorkflowError({file + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                           ": <yaml>: malformed YAML: " + e.msg});
+    }
+  }
+  if (!root || !root.IsMap()) throw WorkflowError({file + ":1:1: <top>: a workflow is a YAML mapping with keys pattern, materials, ..."});
+  for (const auto& o : overrides) apply_override(root, o, file);
+
+  Checker ck(file);
+  const std::vector<std::string> top = {"name", "plugin_paths", "pattern", "model", "materials", "supports",
+                                        "displacements", "analysis", "objective", "design", "optimizer", "output"};
+  ck.keys(root, "", top, {"pattern", "materials"});
+  if (root["name"]) if (auto v = ck.string(root["name"], "name")) w.name = *v;
+  if (root["plugin_paths"]) {
+    const YAML::Node pp = root["plugin_paths"];
+    if (!pp.IsSequence()) ck.error(pp, "plugin_paths", "expected a list of folders");
+    else
+      for (size_t k = 0; k < pp.size(); ++k)
+        if (auto v = ck.string(pp[k], "plugin_paths[" + std::to_string(k) + "]")) {
+          std::string d = *v;
+          // Relative folders are relative to the workflow file.
+          if (!d.empty() && d[0] != '/') {
+            const auto slash = file.find_last_of('/');
+            d = (slash == std::string::npos ? std::string(".") : file.substr(0, slash)) + "/" + d;
+          }
+          w.plugin_paths.push_back(d);
+        }
+    for (auto it = w.plugin_paths.rbegin(); it != w.plugin_paths.rend(); ++it) loader.prepend_path(*it);
+  }
+  if (w.name.empty()) {
+    auto s = file.find_last_of('/');
+    std::string b = s == std::string::npos ? file : file.substr(s + 1);
+    w.name = b.substr(0, b.find_last_of('.'));
+  }
+
+  auto plugin = [&](PluginKind kind, const YAML::Node& at, const std::string& path, const std::string& name) -> const LoadedPlugin* {
+    try {
+      return &loader.get(kind, name);
+    } catch (const PluginError& e) {
+      ck.error(at, path, e.what());
+      return nullptr;
+    }
+  };
+
+  // pattern
+  std::vector<std::string> pattern_real_params;
+  if (const YAML::Node p = root["pattern"]) {
+    if (ck.keys(p, "pattern", {"name", "params"}, {"name"})) {
+      if (auto name = ck.string(p["name"], "pattern.name")) {
+        w.scene.pattern = *name;
+        w.scene.pattern_where = ck.where(p, "pattern");
+        if (const LoadedPlugin* lp = plugin(PluginKind::Pattern, p["name"], "pattern.name", *name)) {
+          if (auto ps = ck.params(p["params"], "pattern.params", *lp)) w.scene.pattern_params = *ps;
+          for (const auto& s : lp->params.specs()) if (s.type == ParamType::Real) pattern_real_params.push_back(s.name);
+        }
+      }
+    }
+  }
+
+  // model
+  if (const YAML::Node m = root["model"]) {
+    if (ck.keys(m, "model", {"panels", "bend_rest"})) {
+      if (m["panels"]) if (auto v = ck.string(m["panels"], "model.panels")) {
+        if (*v == "N4B5") w.scene.model_options.panels = PanelScheme::N4B5;
+        else if (*v == "N5B8") w.scene.model_options.panels = PanelScheme::N5B8;
+        else ck.error(m["panels"], "model.panels", "expected N4B5 or N5B8" + did_you_mean(*v, {"N4B5", "N5B8"}));
+      }
+      if (m["bend_rest"]) if (auto v = ck.string(m["bend_rest"], "model.bend_rest")) {
+        if (*v == "flat") w.scene.model_options.bend_rest_flat = true;
+        else if (*v == "as-is") w.scene.model_options.bend_rest_flat = false;
+        else ck.error(m["bend_rest"], "model.bend_rest", "expected flat or as-is" + did_you_mean(*v, {"flat", "as-is"}));
+      }
+    }
+  }
+
+  // materials: family -> {law, params...}
+  if (const YAML::Node mats = root["materials"]) {
+    if (!mats.IsMap()) ck.error(mats, "materials", "expected a mapping: family: {law: NAME, parameters...}");
+    else
+      for (const auto& kv : mats) {
+        const std::string fam = kv.first.as<std::string>();
+        const std::string path = "materials." + fam;
+        const YAML::Node body = kv.second;
+        if (!body.IsMap() || !body["law"]) { ck.error(body, path, "expected {law: NAME, ...parameters}"); continue; }
+        auto law = ck.string(body["law"], path + ".law");
+        if (!law) continue;
+        const LoadedPlugin* lp = nullptr;
+        try {
+          lp = &loader.get(PluginKind::BarLaw, *law);
+        } catch (const PluginError& e) {
+          try {
+            lp = &loader.get(PluginKind::SpringLaw, *law);
+          } catch (const PluginError&) {
+            ck.error(body["law"], path + ".law", e.what());
+            continue;
+          }
+        }
+        if (auto ps = ck.params(body, path, *lp, {"law"})) {
+          MaterialSpec ms;
+          ms.family = fam;
+          ms.law = *law;
+          ms.params = *ps;
+          ms.where = ck.where(kv.first, path);
+          w.scene.materials.push_back(ms);
+        }
+      }
+  }
+
+  // supports
+  if (const YAML::Node s = root["supports"]) {
+    if (!s.IsSequence()) ck.error(s, "supports", "expected a list of {nodes: ..., fix: [x, y, z]}");
+    else
+      for (size_t k = 0; k < s.size(); ++k) {
+        const std::string path = "supports[" + std::to_string(k) + "]";
+        if (!ck.keys(s[k], path, {"nodes", "fix"}, {"nodes", "fix"})) continue;
+        auto sel = parse_nodes(ck, s[k]["nodes"], path + ".nodes");
+        SupportSpec sp;
+        const YAML::Node fix = s[k]["fix"];
+        std::vector<std::string> comps;
+        if (fix.IsScalar() && fix.Scalar() == "all") comps = {"x", "y", "z"};
+        else if (fix.IsSequence()) for (const auto& c : fix) comps.push_back(c.as<std::string>());
+        else { ck.error(fix, path + ".fix", "expected a list of components, e.g. [x, y], or 'all'"); continue; }
+        for (const auto& c : comps) {
+          if (component_index(c) < 0) { ck.error(fix, path + ".fix", "unknown component '" + c + "': expected x, y or z"); continue; }
+          sp.components.push_back(component_index(c));
+        }
+        if (fix.IsScalar()) sp.components = {-1};  // 'all': every component the model has
+        if (sel) { sp.nodes = *sel; w.scene.supports.push_back(sp); }
+      }
+  }
+
+  // displacements
+  if (const YAML::Node d = root["displacements"]) {
+    if (!d.IsSequence()) ck.error(d, "displacements", "expected a list of {nodes: ..., value: {y: -1.5}}");
+    else
+      for (size_t k = 0; k < d.size(); ++k) {
+        const std::string path = "displacements[" + std::to_string(k) + "]";
+        if (!ck.keys(d[k], path, {"nodes", "value"}, {"nodes", "value"})) continue;
+        auto sel = parse_nodes(ck, d[k]["nodes"], path + ".nodes");
+        DisplacementSpec ds;
+        const YAML::Node v = d[k]["value"];
+        if (!ck.keys(v, path + ".value", {"x", "y", "z"})) continue;
+        for (const auto& kv : v) {
+          const std::string c = kv.first.as<std::string>();
+          if (auto x = ck.real(kv.second, path + ".value." + c)) ds.value[component_index(c)] = *x;
+        }
+        if (sel) { ds.nodes = *sel; w.scene.displacements.push_back(ds); }
+      }
+  }
+  if (!root["displacements"] || (root["displacements"].IsSequence() && root["displacements"].size() == 0))
+    ck.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");
+
+  // analysis
+  if (const YAML::Node a = root["analysis"]) {
+    if (ck.keys(a, "analysis", {"increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "newton"})) {
+      if (a["increments"]) if (auto v = ck.integer(a["increments"], "analysis.increments", 1, 1000000)) w.path.increments = static_cast<int>(*v);
+      if (a["max_cuts"]) if (auto v = ck.integer(a["max_cuts"], "analysis.max_cuts", 0, 60)) w.path.max_cuts = static_cast<int>(*v);
+      if (a["stability"]) if (auto v = ck.boolean(a["stability"], "analysis.stability")) w.path.stability = *v;
+      if (a["stable_tracking"]) if (auto v = ck.boolean(a["stable_tracking"], "analysis.stable_tracking")) w.path.stable_tracking = *v;
+      if (a["eigenvalues"]) if (auto v = ck.integer(a["eigenvalues"], "analysis.eigenvalues", 1, 100)) w.path.num_eigenvalues = static_cast<int>(*v);
+      if (const YAML::Node n = a["newton"]) {
+        if (ck.keys(n, "analysis.newton", {"max_iterations", "residual_tolerance", "correction_tolerance", "line_search"})) {
+          if (n["max_iterations"]) if (auto v = ck.integer(n["max_iterations"], "analysis.newton.max_iterations", 1, 100000)) w.path.newton.max_iterations = static_cast<int>(*v);
+          if (n["residual_tolerance"]) if (auto v = ck.real(n["residual_tolerance"], "analysis.newton.residual_tolerance", 0, 1, true)) w.path.newton.residual_tolerance = *v;
+          if (n["correction_tolerance"]) if (auto v = ck.real(n["correction_tolerance"], "analysis.newton.correction_tolerance", 0, 1, true)) w.path.newton.correction_tolerance = *v;
+          if (n["line_search"]) if (auto v = ck.boolean(n["line_search"], "analysis.newton.line_search")) w.path.newton.line_search = *v;
+        }
+      }
+    }
+  }
+
+  // objective: a name, {name, weight, params...}, or a list of those (weighted sum)
+  if (const YAML::Node o = root["objective"]) {
+    std::vector<std::pair<YAML::Node, std::string>> items;
+    if (o.IsSequence()) for (size_t k = 0; k < o.size(); ++k) items.push_back({o[k], "objective[" + std::to_string(k) + "]"});
+    else items.push_back({o, "objective"});
+    for (auto& it : items) {
+      const YAML::Node n = it.first;
+      std::string name;
+      double weight = 1;
+      if (n.IsScalar()) name = n.Scalar();
+      else if (n.IsMap() && n["name"]) {
+        if (auto v = ck.string(n["name"], it.second + ".name")) name = *v;
+        if (n["weight"]) if (auto v = ck.real(n["weight"], it.second + ".weight")) weight = *v;
+      } else {
+        ck.error(n, it.second, "expected an objective name or {name: NAME, weight: W, parameters...}");
+        continue;
+      }
+      if (name.empty()) continue;
+      const LoadedPlugin* lp = plugin(PluginKind::Objective, n.IsMap() ? n["name"] : n, it.second + (n.IsMap() ? ".name" : ""), name);
+      if (!lp) continue;
+      auto ps = ck.params(n.IsMap() ? n : YAML::Node(), it.second, *lp, {"name", "weight"});
+      if (!ps) continue;
+      w.objective_names.push_back({name, weight});
+      w.objective_params.push_back(*ps);
+    }
+  }
+
+  // design variables
+  if (const YAML::Node d = root["design"]) {
+    if (!d.IsSequence()) ck.error(d, "design", "expected a list of {param: NAME, lower: L, upper: U}");
+    else
+      for (size_t k = 0; k < d.size(); ++k) {
+        const std::string path = "design[" + std::to_string(k) + "]";
+        if (!ck.keys(d[k], path, {"param", "lower", "upper", "initial"}, {"param", "lower", "upper"})) continue;
+        DesignVariable v;
+        auto name = ck.string(d[k]["param"], path + ".param");
+        if (!name) continue;
+        if (std::find(pattern_real_params.begin(), pattern_real_params.end(), *name) == pattern_real_params.end()) {
+          if (!w.scene.pattern.empty() && !pattern_real_params.empty())
+            ck.error(d[k]["param"], path + ".param", "'" + *name + "' is not a real parameter of pattern '" + w.scene.pattern + "'" +
+                                                         did_you_mean(*name, pattern_real_params) + "; design parameters: " +
+                                                         Checker::list(pattern_real_params));
+          continue;
+        }
+        v.name = *name;
+        auto lo = ck.real(d[k]["lower"], path + ".lower");
+        auto hi = ck.real(d[k]["upper"], path + ".upper");
+        if (!lo || !hi) continue;
+        if (!(*lo < *hi)) { ck.error(d[k], path, "lower must be smaller than upper"); continue; }
+        v.lower = *lo;
+        v.upper = *hi;
+        v.initial = w.scene.pattern_params.has(v.name) ? w.scene.pattern_params.real(v.name) : 0.5 * (*lo + *hi);
+        if (d[k]["initial"]) if (auto x = ck.real(d[k]["initial"], path + ".initial", *lo, *hi)) v.initial = *x;
+        if (v.initial < v.lower || v.initial > v.upper)
+          ck.error(d[k], path, "the initial value " + std::to_string(v.initial) + " (from pattern.params) is outside [lower, upper]");
+        w.design.push_back(v);
+      }
+  }
+  w.optimize = !w.design.empty();
+  if (w.optimize && w.objective_names.empty()) ck.error(root, "objective", "design variables are given but no objective");
+
+  // optimizer
+  if (const YAML::Node o = root["optimizer"]) {
+    if (ck.keys(o, "optimizer", {"algorithm", "inner_algorithm", "xtol_rel", "ftol_rel", "ftol_abs", "optimality_tolerance",
+                                 "max_evaluations", "max_time"})) {
+      if (o["algorithm"]) if (auto v = ck.string(o["algorithm"], "optimizer.algorithm")) w.optimizer.algorithm = *v;
+      if (o["inner_algorithm"]) if (auto v = ck.string(o["inner_algorithm"], "optimizer.inner_algorithm")) w.optimizer.inner_algorithm = *v;
+      if (o["xtol_rel"]) if (auto v = ck.real(o["xtol_rel"], "optimizer.xtol_rel", 0)) w.optimizer.xtol_rel = *v;
+      if (o["ftol_rel"]) if (auto v = ck.real(o["ftol_rel"], "optimizer.ftol_rel", 0)) w.optimizer.ftol_rel = *v;
+      if (o["ftol_abs"]) if (auto v = ck.real(o["ftol_abs"], "optimizer.ftol_abs", 0)) w.optimizer.ftol_abs = *v;
+      if (o["optimality_tolerance"]) if (auto v = ck.real(o["optimality_tolerance"], "optimizer.optimality_tolerance", 0)) w.optimizer.optimality_tolerance = *v;
+      if (o["max_evaluations"]) if (auto v = ck.integer(o["max_evaluations"], "optimizer.max_evaluations", 1)) w.optimizer.max_evaluations = static_cast<int>(*v);
+      if (o["max_time"]) if (auto v = ck.real(o["max_time"], "optimizer.max_time", 0)) w.optimizer.max_time_seconds = *v;
+      std::string err;
+      if (!w.optimizer.IsValid(&err)) ck.error(o["algorithm"] ? o["algorithm"] : o, "optimizer.algorithm", err);
+    }
+  }
+
+  // output
+  if (const YAML::Node o = root["output"]) {
+    if (ck.keys(o, "output", {"dir", "vtu", "png", "plots", "csv"})) {
+      if (o["dir"]) if (auto v = ck.string(o["dir"], "output.dir")) w.output.dir = *v;
+      if (o["vtu"]) if (auto v = ck.boolean(o["vtu"], "output.vtu")) w.output.vtu = *v;
+      if (o["plots"]) if (auto v = ck.boolean(o["plots"], "output.plots")) w.output.plots = *v;
+      if (o["csv"]) if (auto v = ck.boolean(o["csv"], "output.csv")) w.output.csv = *v;
+      if (const YAML::Node p = o["png"]) {
+        if (p.IsScalar()) {
+          if (auto v = ck.boolean(p, "output.png")) w.output.png = *v;
+        } else if (ck.keys(p, "output.png", {"every", "width", "height"})) {
+          w.output.png = true;
+          if (p["every"]) if (auto v = ck.integer(p["every"], "output.png.every", 1)) w.output.png_every = static_cast<int>(*v);
+          if (p["width"]) if (auto v = ck.integer(p["width"], "output.png.width", 16, 8192)) w.output.width = static_cast<int>(*v);
+          if (p["height"]) if (auto v = ck.integer(p["height"], "output.png.height", 16, 8192)) w.output.height = static_cast<int>(*v);
+        }
+      }
+    }
+  }
+
+  if (!ck.ok()) throw WorkflowError(ck.errors());
+
+  // Semantic checks that need the pattern itself: families and node selections.
+  try {
+    SceneBuilder sb(loader, w.scene);
+    SceneInstance inst = sb.build();
+    const auto fams = pattern_families(inst.pattern);
+    for (const auto& f : fams) {
+      bool have = false;
+      for (const auto& m : w.scene.materials) have |= m.family == f;
+      if (!have) ck.error(root["materials"], "materials." + f, "missing material for element family '" + f + "' of pattern '" + w.scene.pattern + "'");
+    }
+    if (inst.bc.prescribed.empty()) ck.error(root["displacements"], "displacements", "no degree of freedom is prescribed");
+  } catch (const std::exception& e) {
+    const std::string m = e.what();
+    // Messages from node selections and materials already carry their location.
+    if (m.rfind(file + ":", 0) == 0) ck.raw(m);
+    else ck.error(root["pattern"], "pattern", m);
+  }
+  if (!ck.ok()) throw WorkflowError(ck.errors());
+  return w;
+}
+
+}  // namespace oristudio::studio

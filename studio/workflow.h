@@ -1,0 +1,56 @@
+#pragma once
+// Workflow files: YAML -> a validated Workflow, with every problem reported as
+// `file:line:column: key.path: message`. Validation uses the plugins' own parameter
+// declarations, so what `oristudio plugins` documents is exactly what a workflow accepts.
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <oristudio/design.h>
+#include <oristudio/plugin_loader.h>
+#include <oristudio/scene.h>
+#include <oristudio/solver.h>
+
+namespace oristudio::studio {
+
+/// Bad input: carries every message found (each already `file:line:col: key: message`).
+class WorkflowError : public std::runtime_error {
+ public:
+  explicit WorkflowError(std::vector<std::string> messages);
+  const std::vector<std::string>& messages() const { return messages_; }
+
+ private:
+  std::vector<std::string> messages_;
+};
+
+struct OutputOptions {
+  std::string dir = "out";
+  bool vtu = true;
+  bool png = true;
+  int png_every = 1;
+  int width = 800, height = 600;
+  bool plots = true;
+  bool csv = true;
+};
+
+struct Workflow {
+  std::string file;
+  std::string name;
+  std::vector<std::string> plugin_paths;
+  SceneDescription scene;
+  PathOptions path;
+  std::vector<std::pair<std::string, double>> objective_names;  ///< (plugin, weight)
+  std::vector<ParamSet> objective_params;
+  std::vector<DesignVariable> design;
+  bool optimize = false;
+  OptimizerOptions optimizer;
+  OutputOptions output;
+};
+
+/// Parses and validates `file`, applying `overrides` ("key.path=value") first.
+/// Loads exactly the plugins the workflow names. Throws WorkflowError on bad input.
+Workflow load_workflow(const std::string& file, const std::vector<std::string>& overrides, PluginLoader& loader);
+
+}  // namespace oristudio::studio
