@@ -3,6 +3,7 @@
 // The render layer knows VTK and nothing of YAML or the CLI; it takes plain data (below) so the
 // core stays free of VTK.
 #include <Eigen/Dense>
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -28,6 +29,8 @@ std::vector<std::string> write_vtu_series(const std::vector<Frame>& frames, cons
 struct SnapshotOptions {
   int width = 800, height = 600;
   /// Camera: "auto" picks a 2D view for planar frames (all z == 0) and an isometric view otherwise.
+  /// With fixed `bounds`, "auto" decides from the bounds (zmin == zmax == 0), so a sequence that
+  /// starts flat and folds keeps one camera. "2d" and "3d" force a view.
   std::string view = "auto";
   /// Fixed bounds over all frames (xmin,xmax,ymin,ymax,zmin,zmax) so the camera does not jump;
   /// empty: computed from the frames given.
@@ -72,6 +75,8 @@ class DisplayGuard {
   bool available() const { return available_; }
   const std::string& message() const { return message_; }
   bool started_xvfb() const { return pid_ > 0; }
+  /// Process id of the private Xvfb, -1 when none was started.
+  int xvfb_pid() const { return pid_; }
 
  private:
   bool available_ = false;
