@@ -15,7 +15,9 @@ double bar_length(const double* xa, const double* xb, int dim, Eigen::VectorXd* 
 
 /// Signed planar angle at joint b, counter-clockwise from ray b->a to ray b->c, from atan2.
 /// The value is continued to the branch nearest to `reference` (the rest angle), so it is
-/// continuous through pi and beyond: phi in (reference - pi, reference + pi].
+/// continuous through pi and beyond: phi in (reference - pi, reference + pi]. A spring turned
+/// more than half a turn away from its rest angle wraps (the choice is stateless on purpose:
+/// energies depend on the configuration only, never on the path that led to it).
 /// Outputs: grad (6: [a, b, c] x/y) and hess (6x6), each optional.
 double planar_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
                     double reference, Eigen::Matrix<double, 6, 1>* grad,

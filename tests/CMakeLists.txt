@@ -1,0 +1,52 @@
+# Test suite: Catch2 v2 executables mirroring the source layout, registered with ctest.
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# MERLIN reference outputs (copied from shared/reference/merlin so the repo is self-contained).
+set(ORISTUDIO_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+add_library(oristudio_test_main OBJECT test_main.cpp)
+target_link_libraries(oristudio_test_main PUBLIC Catch2::Catch2)
+
+function(oristudio_test_executable name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:oristudio_test_main>)
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    ORISTUDIO_REFERENCE_DIR="${ORISTUDIO_REFERENCE_DIR}"
+    ORISTUDIO_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    ORISTUDIO_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    ORISTUDIO_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
+    ORISTUDIO_CLI="$<TARGET_FILE:oristudio>")
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+endfunction()
+
+# core: mechanics, solvers, adjoint, loader (tests/core/*_test.cpp)
+file(GLOB _core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
+if(_core_tests)
+  oristudio_test_executable(core_tests SOURCES ${_core_tests} LIBS oristudio_core)
+endif()
+
+# plugins: built-in plugin sources compiled into the test, found through their registry.
+file(GLOB _plugin_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/plugins/*_test.cpp")
+file(GLOB_RECURSE _plugin_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/plugins/*.cpp" "${CMAKE_SOURCE_DIR}/patterns/*.cpp")
+if(_plugin_tests)
+  oristudio_test_executable(plugin_tests SOURCES ${_plugin_tests} ${_plugin_sources} LIBS oristudio_core)
+endif()
+
+# studio: workflows end to end through the CLI and the library.
+file(GLOB _studio_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/studio/*_test.cpp")
+if(_studio_tests)
+  oristudio_test_executable(studio_tests SOURCES ${_studio_tests} LIBS oristudio_studio)
+  add_dependencies(studio_tests oristudio)
+endif()
+
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt" AND TARGET oristudio_render)
+  add_subdirectory(render)
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/loader/CMakeLists.txt")
+  add_subdirectory(loader)
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/example/CMakeLists.txt")
+  add_subdirectory(example)
+endif()

@@ -1,0 +1,137 @@
+// The general adjoint (adjoint.h) against central finite differences, on a planar truss where
+// the adjoint term does not vanish: the objective depends on free displacements.
+#include <catch2/catch.hpp>
+
+#include <memory>
+
+#include <oristudio/adjoint.h>
+#include <oristudio/solver.h>
+
+#include "test_laws.h"
+
+using namespace oristudio;
+
+namespace {
+
+// An asymmetric truss: 5 nodes on a shallow arch, bars between neighbours and second
+// neighbours, springs at the interior joints. Nodes 0 and 4 pinned, node 2 pushed down.
+Model make_arch(const Eigen::VectorXd& X0) {
+  Model m;
+  m.dim = 2;
+  m.X0 = X0;
+  Family fb, fs;
+  fb.name = "bar"; fb.kind = ElementKind::Bar; fb.bar_law = std::make_shared<test::TestLinearBar>(2.0);
+  fs.name = "spring"; fs.kind = ElementKind::PlanarSpring; fs.bucket = "spring";
+  fs.spring_law = std::make_shared<test::TestLinearSpring>(0.05);
+  m.families = {fb, fs};
+  for (int k = 0; k < 4; ++k) m.bars.push_back(Bar{{k, k + 1}, 0, 0});
+  for (int k = 1; k < 4; ++k) m.springs.push_back(PlanarSpring{{k - 1, k, k + 1}, 1, 0});
+  m.update_rest_state();
+  return m;
+}
+
+Eigen::VectorXd arch_X0() {
+  Eigen::VectorXd X(10);
+  X << 0, 0, 1.0, 0.55, 2.1, 0.8, 3.05, 0.5, 4.0, 0.0;
+  return X;
+}
+
+BoundaryConditions arch_bc() {
+  BoundaryConditions bc;
+  bc.fixed = {0, 1, 8, 9};
+  bc.prescribed = {{5, -0.9}};  // node 2, y
+  return bc;
+}
+
+// J = c . u_final (free dofs matter) + the stored energy: exercises both adjoint terms.
+struct MixedObjective : Objective {
+  Eigen::VectorXd c;
+  ObjectiveValue evaluate(const ObjectiveContext& ctx, bool with_gradient) const override {
+    ObjectiveValue v;
+    const auto& u = ctx.path.states.back().u;
+    StateSensitivity s;
+    s.state = static_cast<int>(ctx.path.states.size()) - 1;
+    Eigen::VectorXd g;
+    const double E = ctx.model.energy_gradient_hessian(u, &g, nullptr);
+    v.value = c.dot(u) + E;
+    if (with_gradient) {
+      s.dJ_du = c + g;
+      ctx.model.reference_sensitivities(u, &s.dJ_dX0, nullptr);
+    }
+    v.terms.push_back(s);
+    return v;
+  }
+};
+
+double objective_at(const Eigen::VectorXd& X0, const MixedObjective& obj, const PathOptions& po) {
+  const Model m = make_arch(X0);
+  const BoundaryConditions bc = arch_bc();
+  const PathResult p = solve_displacement_path(m, bc, po);
+  REQUIRE(p.summary.ok());
+  return obj.evaluate(ObjectiveContext{m, bc, p}, false).value;
+}
+
+}  // namespace
+
+TEST_CASE("adjoint gradient matches central finite differences", "[adjoint][fd]") {
+  MixedObjective obj;
+  obj.c = Eigen::VectorXd::Zero(10);
+  obj.c[2] = 0.7;   // node 1 x
+  obj.c[3] = -1.3;  // node 1 y
+  obj.c[7] = 0.4;   // node 3 y
+  PathOptions po;
+  po.increments = 10;
+  po.newton.residual_tolerance = 1e-14;
+  po.newton.correction_tolerance = 1e-14;
+  po.stable_tracking = false;
+  const Eigen::VectorXd X0 = arch_X0();
+  const Model m = make_arch(X0);
+  const BoundaryConditions bc = arch_bc();
+  const PathResult path = solve_displacement_path(m, bc, po);
+  REQUIRE(path.summary.ok());
+  ObjectiveContext ctx{m, bc, path};
+  const ObjectiveValue v = obj.evaluate(ctx, true);
+  const AdjointResult a = adjoint_gradient(ctx, v);
+  REQUIRE(a.ok);
+  // The free displacements respond to the design: the adjoint term is not zero here.
+  Eigen::VectorXd explicit_only = v.terms[0].dJ_dX0;
+  CHECK((a.dJ_dX0 - explicit_only).norm() > 1e-3 * a.dJ_dX0.norm());
+  const double h = 1e-6;
+  Eigen::VectorXd fd(10);
+  for (int i = 0; i < 10; ++i) {
+    Eigen::VectorXd Xp = X0, Xm = X0;
+    Xp[i] += h;
+    Xm[i] -= h;
+    fd[i] = (objective_at(Xp, obj, po) - objective_at(Xm, obj, po)) / (2 * h);
+  }
+  INFO("adjoint " << a.dJ_dX0.transpose() << "\nfd      " << fd.transpose());
+  CHECK((a.dJ_dX0 - fd).norm() <= 1e-6 * fd.norm());
+}
+
+TEST_CASE("displacement path reports stability and energy split", "[path]") {
+  const Model m = make_arch(arch_X0());
+  PathOptions po;
+  po.increments = 20;
+  const PathResult p = solve_displacement_path(m, arch_bc(), po);
+  REQUIRE(p.summary.ok());
+  REQUIRE(p.states.size() >= 21);
+  for (const auto& s : p.states) {
+    CHECK(std::isfinite(s.energy.total()));
+    CHECK(s.energy.total() == Approx(s.energy.bar + s.energy.spring));
+    CHECK_FALSE(s.lowest_eigenvalues.empty());
+  }
+  // Reaction is dE/d(displacement): check it against the energy profile by the trapezoid rule.
+  double work = 0;
+  for (size_t k = 1; k < p.states.size(); ++k)
+    work += 0.5 * (p.states[k].reaction + p.states[k - 1].reaction) * (p.states[k].displacement - p.states[k - 1].displacement);
+  CHECK(work == Approx(p.states.back().energy.total()).epsilon(2e-2));
+}
+
+TEST_CASE("invalid boundary conditions are rejected with a message", "[path][errors]") {
+  const Model m = make_arch(arch_X0());
+  BoundaryConditions bc = arch_bc();
+  bc.prescribed.push_back({0, 1.0});  // dof 0 is also fixed
+  const PathResult p = solve_displacement_path(m, bc, PathOptions{});
+  CHECK_FALSE(p.summary.ok());
+  CHECK(p.summary.message.find("both supported and prescribed") != std::string::npos);
+}

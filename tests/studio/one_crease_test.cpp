@@ -1,0 +1,130 @@
+// The paper's Section 2 acceptance figures, through the workflow and the plugins exactly as a
+// user runs them (workflows/one-crease.yaml).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <oristudio/design.h>
+#include <oristudio/solver.h>
+
+#include "workflow.h"
+
+using namespace oristudio;
+using namespace oristudio::studio;
+
+namespace {
+
+const std::string kWorkflow = std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/one-crease.yaml";
+
+struct Loaded {
+  PluginLoader loader;
+  Workflow w;
+  std::vector<WeightedObjective> objectives;
+  explicit Loaded(const std::vector<std::string>& sets) {
+    w = load_workflow(kWorkflow, sets, loader);
+    for (size_t k = 0; k < w.objective_names.size(); ++k)
+      objectives.push_back({w.objective_names[k].first, w.objective_names[k].second,
+                            std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
+  }
+};
+
+// Closed form of the paper's eq. (5)-(9) read geometrically: the total energy after the joint
+// moved down by u (symmetric deformation).
+double closed_form_energy(double h0, double l0, double u, double kb, double ks) {
+  const double s = std::sqrt(l0 * l0 - h0 * h0);
+  const double l = std::sqrt(s * s + (h0 - u) * (h0 - u));
+  const double th0 = std::atan2(s, h0), th = std::atan2(s, h0 - u);
+  return kb * (l - l0) * (l - l0) + 2 * ks * (th - th0) * (th - th0);
+}
+
+}  // namespace
+
+TEST_CASE("one-crease: the energy profile matches the closed form", "[one-crease]") {
+  Loaded L({});
+  SceneBuilder sb(L.loader, L.w.scene);
+  const auto ev = evaluate_design(sb, L.w.design, L.objectives, L.w.path, Eigen::VectorXd::Constant(1, 1.0), false);
+  REQUIRE(ev.ok);
+  for (const auto& s : ev.path.states)
+    CHECK(s.energy.total() == Approx(closed_form_energy(1.0, 2.0, s.displacement, 1.0, 0.025)).margin(1e-12));
+}
+
+TEST_CASE("one-crease: optimum h0* = 0.7396 (paper) from h0 = 1", "[one-crease][acceptance]") {
+  Loaded L({});
+  SceneBuilder sb(L.loader, L.w.scene);
+  const auto os = optimize_design(sb, L.w.design, L.objectives, L.w.path, L.w.optimizer);
+  INFO(os.message);
+  REQUIRE(os.termination == Termination::Converged);
+  // The paper reports 0.7396; our optimum agrees to 1e-4 (measured: 0.739555).
+  CHECK(std::abs(os.design[0] - 0.7396) <= 1e-4);
+  CHECK(os.objective < 0.5 * os.initial_objective);
+  // History: objective non-increasing, optimality recorded.
+  for (size_t k = 1; k < os.history.size(); ++k) CHECK(os.history[k].objective <= os.history[k - 1].objective);
+  CHECK(os.history.back().first_order_optimality < 1e-6);
+}
+
+TEST_CASE("one-crease with K_spr = 0: h0* = u/2 and no stored energy", "[one-crease][acceptance]") {
+  Loaded L({"materials.spring.k=0"});
+  SceneBuilder sb(L.loader, L.w.scene);
+  const auto os = optimize_design(sb, L.w.design, L.objectives, L.w.path, L.w.optimizer);
+  INFO(os.message);
+  CHECK(std::abs(os.design[0] - 0.75) <= 1e-6);
+  CHECK(os.objective < 1e-10);
+}
+
+TEST_CASE("one-crease: the optimal design is bistable", "[one-crease][acceptance][bistable]") {
+  Loaded L({});
+  SceneBuilder sb(L.loader, L.w.scene);
+  const auto os = optimize_design(sb, L.w.design, L.objectives, L.w.path, L.w.optimizer);
+  REQUIRE(os.termination == Termination::Converged);
+  const auto ev = evaluate_design(sb, L.w.design, L.objectives, L.w.path, os.design, false);
+  REQUIRE(ev.ok);
+  const auto& st = ev.path.states;
+  // An interior local minimum of the computed energy profile...
+  int kmin = -1;
+  for (size_t k = 1; k + 1 < st.size(); ++k)
+    if (st[k].energy.total() < st[k - 1].energy.total() && st[k].energy.total() <= st[k + 1].energy.total() && k > st.size() / 2)
+      kmin = static_cast<int>(k);
+  REQUIRE(kmin > 0);
+  // ... where the reaction changes sign (zero reaction between the neighbours).
+  CHECK(st[kmin - 1].reaction < 0);
+  CHECK(st[kmin + 1].reaction > 0);
+  CHECK(st[kmin].energy.total() > 0);  // metastable: the spring keeps some energy (Fig. 2b)
+  // Release the load there: the joint stays, in a stable equilibrium with zero reaction.
+  const Model& m = ev.scene.model;
+  BoundaryConditions released = ev.scene.bc;
+  released.prescribed.clear();
+  const auto free = released.free_dofs(m.num_dofs());
+  Eigen::VectorXd u = st[kmin].u;
+  NewtonOptions no;
+  no.residual_tolerance = 1e-13;
+  const Summary s = solve_equilibrium(m, released, free, u, no);
+  REQUIRE(s.ok());
+  CHECK(std::abs(u[3] - st[kmin].u[3]) < 0.05);  // stays near the second state (joint y)
+  CHECK(-u[3] > 1.3);                              // far from the undeformed state
+  Eigen::VectorXd vals;
+  lowest_eigenpairs(m, free, u, 2, &vals, nullptr);
+  CHECK(vals[0] > 0);  // a strict local minimum of the energy: a second stable state
+}
+
+TEST_CASE("one-crease: design gradient matches central finite differences", "[one-crease][fd]") {
+  // Two design variables so the geometry Jacobian of the pattern is exercised too.
+  Loaded L({"analysis.newton.residual_tolerance=1e-14"});
+  std::vector<DesignVariable> vars = {{"h0", 0.01, 1.99, 1.0}, {"l0", 1.5, 3.0, 2.0}};
+  SceneBuilder sb(L.loader, L.w.scene);
+  for (const Eigen::Vector2d p : {Eigen::Vector2d(1.0, 2.0), Eigen::Vector2d(0.8, 2.2), Eigen::Vector2d(0.3, 1.9)}) {
+    const auto ev = evaluate_design(sb, vars, L.objectives, L.w.path, p, true);
+    REQUIRE(ev.ok);
+    CHECK_FALSE(ev.numerical_geometry_jacobian);
+    Eigen::Vector2d fd;
+    for (int i = 0; i < 2; ++i) {
+      const double h = 1e-5;
+      Eigen::Vector2d pp = p, pm = p;
+      pp[i] += h;
+      pm[i] -= h;
+      fd[i] = (evaluate_design(sb, vars, L.objectives, L.w.path, pp, false).objective -
+               evaluate_design(sb, vars, L.objectives, L.w.path, pm, false).objective) / (2 * h);
+    }
+    INFO("p = " << p.transpose() << " adjoint " << ev.gradient.transpose() << " fd " << fd.transpose());
+    CHECK((ev.gradient - fd).norm() <= 1e-6 * fd.norm());
+  }
+}
