@@ -58,3 +58,9 @@ export(EXPORT OriStudioTargets NAMESPACE OriStudio:: FILE "${CMAKE_BINARY_DIR}/O
 install(FILES "${CMAKE_BINARY_DIR}/OriStudioConfig.cmake" "${CMAKE_BINARY_DIR}/OriStudioConfigVersion.cmake"
   cmake/OriStudioPlugin.cmake cmake/oristudio_plugin_entry.cpp.in
   DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/OriStudio")
+# Installed binaries find the installed core (and render) library relative to themselves.
+foreach(_t oristudio oristudio_core oristudio_render)
+  if(TARGET ${_t})
+    set_target_properties(${_t} PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN")
+  endif()
+endforeach()

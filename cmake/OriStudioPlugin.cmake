@@ -26,6 +26,8 @@ function(oristudio_add_plugin name)
     set_target_properties(${_tgt} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${P_OUTPUT_DIRECTORY}")
   elseif(DEFINED ORISTUDIO_BUILD_PLUGIN_DIR)
     set_target_properties(${_tgt} PROPERTIES LIBRARY_OUTPUT_DIRECTORY "${ORISTUDIO_BUILD_PLUGIN_DIR}")
+    # Installed into <libdir>/oristudio/plugins: the core is two folders up.
+    set_target_properties(${_tgt} PROPERTIES INSTALL_RPATH "$ORIGIN/../..")
     install(TARGETS ${_tgt} LIBRARY DESTINATION "${ORISTUDIO_PLUGIN_INSTALL_DIR}")
   endif()
 endfunction()

@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# Builds examples/pattern-plugin out of tree against an OriStudio package and runs its workflow.
+#
+# usage: build_and_run.sh CLI EXAMPLE_SRC ORISTUDIO_DIR WORK CMAKE GENERATOR CXX CC [NEEDED_FILE...]
+#   CLI            the oristudio executable
+#   EXAMPLE_SRC    examples/pattern-plugin
+#   ORISTUDIO_DIR  folder holding OriStudioConfig.cmake (a build tree or <prefix>/lib/cmake/OriStudio)
+#   WORK           scratch folder (wiped first)
+#   NEEDED_FILE    files that must exist first (the core, the built-in plugins the workflow uses)
+set -u
+if [ $# -lt 8 ]; then
+  echo "usage: $0 CLI EXAMPLE_SRC ORISTUDIO_DIR WORK CMAKE GENERATOR CXX CC [NEEDED_FILE...]" >&2
+  exit 2
+fi
+cli=$1 src=$2 pkg=$3 work=$4 cmake=$5 gen=$6 cxx=$7 cc=$8
+shift 8
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+step() { echo; echo "=== $*"; }
+
+for f in "$cli" "$@"; do
+  [ -e "$f" ] || fail "$f does not exist: build OriStudio first (cmake --build <build folder>), then run ctest"
+done
+[ -f "$pkg/OriStudioConfig.cmake" ] || [ -f "$pkg/oristudio-config.cmake" ] || fail "no OriStudioConfig.cmake in $pkg"
+
+unset ORISTUDIO_PLUGIN_PATH
+rm -rf "$work"
+mkdir -p "$work"
+# The workflow's `plugin_paths: [build/plugins]` is relative to the workflow file: build next to a copy.
+cp "$src/zigzag.yaml" "$work/zigzag.yaml" || fail "cannot copy $src/zigzag.yaml"
+
+step "configure the example against $pkg"
+"$cmake" -S "$src" -B "$work/build" -G "$gen" -DOriStudio_DIR="$pkg" -DCMAKE_BUILD_TYPE=Release \
+  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_C_COMPILER="$cc" || fail "configuring $src against $pkg failed"
+step "build the example"
+"$cmake" --build "$work/build" -j2 || fail "building $src failed"
+plugin="$work/build/plugins/ori-zigzag.so"
+[ -f "$plugin" ] || fail "the build did not produce $plugin"
+
+step "oristudio plugins --path $work/build/plugins"
+"$cli" plugins --path "$work/build/plugins" > "$work/plugins.txt" 2> "$work/plugins.err"
+rc=$?
+cat "$work/plugins.txt"
+cat "$work/plugins.err" >&2
+[ $rc -eq 0 ] || fail "oristudio plugins exited with $rc"
+grep -q "zigzag  ($plugin)" "$work/plugins.txt" || fail "oristudio plugins does not list zigzag from $plugin"
+for p in "- n (integer" "- span (real" "- height (real"; do
+  grep -qF -- "$p" "$work/plugins.txt" || fail "oristudio plugins does not document zigzag parameter '$p'"
+done
+
+step "without the plugin folder the workflow is refused (exit 2)"
+sed '/^plugin_paths:/d' "$work/zigzag.yaml" > "$work/no-path.yaml"
+"$cli" run "$work/no-path.yaml" -o "$work/out-no-path" > "$work/no-path.log" 2>&1
+rc=$?
+cat "$work/no-path.log"
+[ $rc -eq 2 ] || fail "expected exit 2 without the plugin on the path, got $rc"
+grep -q "no pattern plugin named 'zigzag'" "$work/no-path.log" || fail "no 'missing plugin' message"
+[ ! -e "$work/out-no-path" ] || fail "a refused workflow created its output folder"
+
+step "oristudio validate / run $work/zigzag.yaml (plugin_paths)"
+"$cli" validate "$work/zigzag.yaml" || fail "oristudio validate failed"
+"$cli" run "$work/zigzag.yaml" -o "$work/out"
+rc=$?
+[ $rc -eq 0 ] || fail "oristudio run exited with $rc"
+[ -f "$work/out/summary.json" ] || fail "no $work/out/summary.json"
+grep -q '"status"' "$work/out/summary.json" || fail "summary.json has no \"status\""
+grep -q 'zigzag' "$work/out/summary.json" || fail "summary.json does not mention the zigzag pattern"
+
+step "oristudio run with ORISTUDIO_PLUGIN_PATH instead of plugin_paths"
+mkdir -p "$work/env"
+cp "$work/no-path.yaml" "$work/env/zigzag.yaml"
+ORISTUDIO_PLUGIN_PATH="$work/build/plugins" "$cli" run "$work/env/zigzag.yaml" -o "$work/out-env" -q
+rc=$?
+[ $rc -eq 0 ] || fail "oristudio run with ORISTUDIO_PLUGIN_PATH exited with $rc"
+grep -q '"status"' "$work/out-env/summary.json" || fail "no status in $work/out-env/summary.json"
+
+echo
+echo "OK: the out-of-tree zigzag plugin builds against $pkg and its workflow runs"

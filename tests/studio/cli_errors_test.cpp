@@ -1,0 +1,488 @@
+// The oristudio CLI on bad input (studio/main.cpp, studio/workflow.cpp): every workflow below is
+// derived from workflows/one-crease.yaml with one defect, written to a scratch folder, and run
+// with `oristudio run FILE -o OUT`. Each must
+//   * exit with 2 (bad input),
+//   * report the defect as `FILE:LINE:COLUMN: key.path: message`, with the line and column of the
+//     defect in the file written here (found by searching the written text, not hard-coded),
+//   * write nothing: OUT is not created, the workflow's own output.dir neither, and an existing
+//     OUT with a marker file is left byte for byte as it was.
+// Plus the happy paths of `validate`, `--version` and `plugins`, and usage errors.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <oristudio/version.h>
+
+#ifndef ORISTUDIO_CLI
+#error "ORISTUDIO_CLI must be the path of the oristudio executable"
+#endif
+#ifndef ORISTUDIO_SOURCE_DIR
+#error "ORISTUDIO_SOURCE_DIR must be the repository root"
+#endif
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+void spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary);
+  out << text;
+}
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+struct CliResult {
+  int rc = -1;
+  std::string out, err;
+};
+
+// Scratch folders of this process, under the build tree; removed when the process ends.
+const fs::path& scratch_root() {
+  static const fs::path root = fs::path(ORISTUDIO_BINARY_DIR) / "test-tmp" / ("cli_errors_" + std::to_string(getpid()));
+  static struct Cleanup {
+    ~Cleanup() {
+      std::error_code ec;
+      fs::remove_all(root, ec);
+    }
+  } cleanup;
+  return root;
+}
+// A fresh scratch folder per test case.
+fs::path scratch(const std::string& name) {
+  const fs::path d = scratch_root() / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// Runs `oristudio ARGS` in `cwd` without any ORISTUDIO_PLUGIN_PATH of the caller.
+CliResult cli(const std::string& args, const fs::path& cwd) {
+  const fs::path o = cwd / "cli.stdout", e = cwd / "cli.stderr";
+  const std::string cmd = "cd " + quote(cwd.string()) + " && env -u ORISTUDIO_PLUGIN_PATH " + quote(ORISTUDIO_CLI) + " " +
+                          args + " > " + quote(o.string()) + " 2> " + quote(e.string());
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.rc = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(o);
+  r.err = slurp(e);
+  fs::remove(o);
+  fs::remove(e);
+  return r;
+}
+
+const std::string& base_workflow() {
+  static const std::string text = slurp(fs::path(ORISTUDIO_SOURCE_DIR) / "workflows" / "one-crease.yaml");
+  return text;
+}
+
+// `text` with the single occurrence of `from` replaced by `to`.
+std::string derive(const std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  INFO("looking for '" << from << "' in the workflow");
+  REQUIRE(at != std::string::npos);
+  REQUIRE(text.find(from, at + 1) == std::string::npos);
+  return text.substr(0, at) + to + text.substr(at + from.size());
+}
+std::string derive(const std::string& from, const std::string& to) { return derive(base_workflow(), from, to); }
+
+// Drops the design block (the lines from "design:" to the next top-level key).
+std::string without_design(const std::string& text) {
+  std::istringstream in(text);
+  std::string line, out;
+  bool in_design = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("design:", 0) == 0) { in_design = true; continue; }
+    if (in_design && !line.empty() && line[0] != ' ' && line[0] != '#') in_design = false;
+    if (!in_design) out += line + "\n";
+  }
+  return out;
+}
+
+struct Loc {
+  int line = 0, column = 0;
+};
+// 1-based line and column of the first `needle` in `text`, plus `offset` characters.
+Loc locate(const std::string& text, const std::string& needle, size_t offset = 0) {
+  const auto at = text.find(needle);
+  INFO("locating '" << needle << "'");
+  REQUIRE(at != std::string::npos);
+  const size_t pos = at + offset;
+  Loc l;
+  l.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+  const auto bol = text.rfind('\n', pos == 0 ? 0 : pos - 1);
+  l.column = static_cast<int>(bol == std::string::npos || pos == 0 ? pos + 1 : pos - bol);
+  return l;
+}
+std::string prefix(const fs::path& file, Loc l, const std::string& key) {
+  return file.string() + ":" + std::to_string(l.line) + ":" + std::to_string(l.column) + ": " + key + ": ";
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> v;
+  std::istringstream in(s);
+  std::string l;
+  while (std::getline(in, l)) v.push_back(l);
+  return v;
+}
+// The stderr line that starts with `start` (empty if none).
+std::string line_starting(const std::string& err, const std::string& start) {
+  for (const auto& l : lines_of(err))
+    if (l.rfind(start, 0) == 0) return l;
+  return "";
+}
+
+// Writes `text` as NAME.yaml into a scratch folder, runs it, checks exit 2 and that nothing was
+// written. Returns stderr and the path of the workflow.
+struct BadRun {
+  fs::path file;
+  std::string err;
+};
+BadRun run_bad(const std::string& name, const std::string& text, const std::string& extra = "") {
+  const fs::path dir = scratch(name);
+  const fs::path file = dir / (name + ".yaml");
+  spit(file, text);
+  const fs::path out = dir / "new-out";
+  const CliResult r = cli("run " + quote(file.string()) + " -o " + quote(out.string()) + " " + extra, dir);
+  INFO("stderr:\n" << r.err);
+  CHECK(r.rc == 2);
+  CHECK_THAT(r.err, Contains("nothing was written"));
+  CHECK_FALSE(fs::exists(out));          // -o folder not created
+  CHECK_FALSE(fs::exists(dir / "out"));  // nor the workflow's own output.dir (relative to cwd)
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
+  CHECK(left == std::vector<std::string>{file.filename().string()});
+  return {file, r.err};
+}
+
+// The message of one located error: FILE:LINE:COL: KEY: ... containing every `parts`.
+void expect_message(const BadRun& r, Loc at, const std::string& key, const std::vector<std::string>& parts) {
+  const std::string start = prefix(r.file, at, key);
+  const std::string line = line_starting(r.err, start);
+  INFO("expected a line starting with: " << start << "\nstderr:\n" << r.err);
+  REQUIRE_FALSE(line.empty());
+  for (const auto& p : parts) CHECK_THAT(line, Contains(p));
+}
+
+int count_lines_with(const std::string& err, const std::string& part) {
+  int n = 0;
+  for (const auto& l : lines_of(err)) n += l.find(part) != std::string::npos;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("cli: unknown top-level key with a typo", "[cli][errors]") {
+  const std::string text = derive("\nmaterials:", "\nmaterails:");
+  const BadRun r = run_bad("typo-top", text);
+  expect_message(r, locate(text, "\nmaterails:", 1), "materails",
+                 {"unknown key 'materails'", "did you mean 'materials'"});
+}
+
+TEST_CASE("cli: unknown plugin parameter", "[cli][errors]") {
+  const std::string text = derive("h0: 1.0}", "h00: 1.0}");
+  const BadRun r = run_bad("unknown-param", text);
+  expect_message(r, locate(text, "h00:"), "pattern.params.h00",
+                 {"unknown parameter 'h00'", "one-crease", "did you mean 'h0'"});
+}
+
+TEST_CASE("cli: several errors are all reported", "[cli][errors]") {
+  const std::string text = derive(derive("h0: 1.0}", "h00: 1.0}"), "increments: 60", "incremnts: 60");
+  const BadRun r = run_bad("two-errors", text);
+  expect_message(r, locate(text, "h00:"), "pattern.params.h00", {"did you mean 'h0'"});
+  expect_message(r, locate(text, "incremnts:"), "analysis.incremnts", {"did you mean 'increments'"});
+}
+
+TEST_CASE("cli: wrong type of a plugin parameter", "[cli][errors]") {
+  const std::string text = derive("{law: linear-bar, k: 1.0}", "{law: linear-bar, k: abc}");
+  const BadRun r = run_bad("wrong-type", text);
+  expect_message(r, locate(text, "k: abc", 3), "materials.bar.k", {"expected a real number", "'abc'"});
+  // The value is there, only wrong: it must not also be reported as missing.
+  INFO("stderr:\n" << r.err);
+  CHECK(count_lines_with(r.err, "materials.bar.k:") == 1);
+  CHECK_THAT(r.err, !Contains("missing required parameter 'k'"));
+}
+
+TEST_CASE("cli: wrong type of a core key", "[cli][errors]") {
+  const std::string text = derive("increments: 60", "increments: sixty");
+  const BadRun r = run_bad("wrong-type-core", text);
+  expect_message(r, locate(text, "sixty"), "analysis.increments", {"expected an integer", "'sixty'"});
+}
+
+TEST_CASE("cli: plugin parameter out of its declared range", "[cli][errors]") {
+  SECTION("k: -1 for linear-bar (k >= 0)") {
+    const std::string text = derive("{law: linear-bar, k: 1.0}", "{law: linear-bar, k: -1}");
+    const BadRun r = run_bad("range-k", text);
+    expect_message(r, locate(text, "k: -1", 3), "materials.bar.k", {"out of range", "[0, "});
+    INFO("stderr:\n" << r.err);
+    CHECK(count_lines_with(r.err, "materials.bar.k:") == 1);
+    CHECK_THAT(r.err, !Contains("missing required parameter 'k'"));
+  }
+  SECTION("h0: -1 for one-crease (h0 > 0)") {
+    const std::string text = derive("h0: 1.0}", "h0: -1}");
+    const BadRun r = run_bad("range-h0", text);
+    expect_message(r, locate(text, "h0: -1", 4), "pattern.params.h0", {"out of range", "(0, "});
+  }
+}
+
+TEST_CASE("cli: h0: 3 is inside h0's declared range but not a valid design", "[cli][errors]") {
+  SECTION("with the design block, the design variable's bounds catch it first") {
+    const std::string text = derive("h0: 1.0}", "h0: 3}");
+    const BadRun r = run_bad("h0-3-design", text);
+    expect_message(r, locate(text, "{param: h0"), "design[0]", {"initial value", "outside [lower, upper]"});
+  }
+  SECTION("without it, the pattern generator refuses h0 >= l0, located at the pattern block") {
+    const std::string text = without_design(derive("h0: 1.0}", "h0: 3}"));
+    REQUIRE(text.find("design:") == std::string::npos);
+    const BadRun r = run_bad("h0-3-pattern", text);
+    INFO("stderr:\n" << r.err);
+    // The pattern block: its first line (the mapping) or its params line.
+    const Loc block = locate(text, "\npattern:\n  name:", 12), params = locate(text, "params: {l0");
+    const std::string a = line_starting(r.err, prefix(r.file, block, "pattern"));
+    const std::string b = line_starting(r.err, prefix(r.file, params, "pattern.params"));
+    const std::string b2 = line_starting(r.err, prefix(r.file, params, "pattern"));
+    const std::string line = !a.empty() ? a : !b.empty() ? b : b2;
+    REQUIRE_FALSE(line.empty());
+    CHECK_THAT(line, Contains("h0 = 3") && Contains("l0 = 2"));
+  }
+}
+
+TEST_CASE("cli: missing required parameter", "[cli][errors]") {
+  const std::string text = derive("{law: linear-bar, k: 1.0}", "{law: linear-bar}");
+  const BadRun r = run_bad("missing-k", text);
+  expect_message(r, locate(text, "{law: linear-bar}"), "materials.bar.k",
+                 {"missing required parameter 'k'", "linear-bar"});
+}
+
+TEST_CASE("cli: missing required parameter of a plugin without its params block", "[cli][errors]") {
+  // test-good (tests/loader/plugins/good.cpp) declares a required `length`.
+  const std::string good = std::string(ORISTUDIO_TEST_PLUGIN_DIR) + "/good";
+  INFO("the loader test plugins are built by tests/loader (target ori-test-good)");
+  REQUIRE(fs::exists(good + "/ori-test-good.so"));
+  std::string text = derive("pattern:\n  name: one-crease\n", "pattern:\n  name: test-good\n");
+  text = derive(text, "  params: {l0: 2.0, h0: 1.0}", "");
+  text = without_design("plugin_paths: [" + good + "]\n" + text);
+  const BadRun r = run_bad("missing-no-block", text);
+  INFO("stderr:\n" << r.err);
+  const std::string line = line_starting(r.err, r.file.string() + ":");
+  REQUIRE_THAT(line, Contains("pattern.params.length: missing required parameter 'length'"));
+  // Located in the file (the pattern block), not as if it came from --set.
+  CHECK_THAT(line, !Contains("(--set)"));
+  const Loc block = locate(text, "\npattern:\n", 1), name = locate(text, "name: test-good");
+  const bool at_block = line.rfind(prefix(r.file, block, "pattern.params.length"), 0) == 0 ||
+                        line.rfind(prefix(r.file, name, "pattern.params.length"), 0) == 0 ||
+                        line.rfind(r.file.string() + ":" + std::to_string(name.line) + ":", 0) == 0;
+  CHECK(at_block);
+}
+
+TEST_CASE("cli: unknown plugins", "[cli][errors]") {
+  SECTION("law") {
+    const std::string text = derive("law: linear-bar,", "law: linear-barr,");
+    const BadRun r = run_bad("unknown-law", text);
+    expect_message(r, locate(text, "linear-barr"), "materials.bar.law",
+                   {"'linear-barr'", "did you mean 'linear-bar'", "oristudio plugins"});
+  }
+  SECTION("pattern") {
+    const std::string text = derive("  name: one-crease\n", "  name: one-creas\n");
+    const BadRun r = run_bad("unknown-pattern", text);
+    expect_message(r, locate(text, "one-creas\n"), "pattern.name", {"'one-creas'", "did you mean 'one-crease'"});
+  }
+  SECTION("objective") {
+    const std::string text = derive("objective: stored-energy", "objective: stored-energie");
+    const BadRun r = run_bad("unknown-objective", text);
+    expect_message(r, locate(text, "stored-energie"), "objective", {"'stored-energie'", "did you mean 'stored-energy'"});
+  }
+}
+
+TEST_CASE("cli: a plugin built against another API version, listed through plugin_paths", "[cli][errors]") {
+  const std::string dir = std::string(ORISTUDIO_TEST_PLUGIN_DIR) + "/badver";
+  const std::string lib = dir + "/ori-test-badver.so";
+  REQUIRE(fs::exists(lib));
+  const std::string text =
+      without_design("plugin_paths: [" + dir + "]\n" + derive("  name: one-crease\n", "  name: test-badver\n"));
+  const BadRun r = run_bad("bad-version", text);
+  expect_message(r, locate(text, "test-badver\n"), "pattern.name",
+                 {lib, "version 999", "version " + std::to_string(ORISTUDIO_API_VERSION)});
+}
+
+TEST_CASE("cli: malformed YAML", "[cli][errors]") {
+  const std::regex yaml_error("^(.*):([0-9]+):([0-9]+): <yaml>: malformed YAML: .+$");
+  auto located_line = [&](const BadRun& r) {
+    for (const auto& l : lines_of(r.err)) {
+      std::smatch m;
+      if (std::regex_match(l, m, yaml_error) && m[1] == r.file.string()) return std::stoi(m[2]);
+    }
+    return -1;
+  };
+  SECTION("a tab in the indentation") {
+    const std::string text = derive("\n  increments: 60", "\n\tincrements: 60");
+    const BadRun r = run_bad("tab", text);
+    INFO("stderr:\n" << r.err);
+    CHECK(located_line(r) == locate(text, "\tincrements").line);
+  }
+  // yaml-cpp notices a missing ] or } where the next mapping key starts: the bracket's line or the next.
+  SECTION("an unclosed [") {
+    const std::string text = derive("fix: [x, y]", "fix: [x, y");
+    const BadRun r = run_bad("unclosed-seq", text);
+    INFO("stderr:\n" << r.err);
+    const int at = located_line(r), bracket = locate(text, "fix: [x, y").line;
+    CHECK((at == bracket || at == bracket + 1));
+  }
+  SECTION("an unclosed {") {
+    const std::string text = derive("h0: 1.0}", "h0: 1.0");
+    const BadRun r = run_bad("unclosed-map", text);
+    INFO("stderr:\n" << r.err);
+    const int at = located_line(r), bracket = locate(text, "params: {").line;
+    CHECK((at == bracket || at == bracket + 1));
+  }
+}
+
+TEST_CASE("cli: unknown node set", "[cli][errors]") {
+  const std::string text = derive("nodes: joint", "nodes: jiont");
+  const BadRun r = run_bad("node-set", text);
+  expect_message(r, locate(text, "jiont"), "displacements[0].nodes",
+                 {"unknown node set 'jiont'", "did you mean 'joint'"});
+}
+
+TEST_CASE("cli: --set overrides with bad values", "[cli][errors]") {
+  const std::string& text = base_workflow();
+  SECTION("wrong type: reported as coming from --set, not from a line of the file") {
+    const BadRun r = run_bad("set-type", text, "--set materials.bar.k=abc");
+    INFO("stderr:\n" << r.err);
+    const std::string line = line_starting(r.err, r.file.string() + ":");
+    REQUIRE_THAT(line, Contains("materials.bar.k: expected a real number, got 'abc'"));
+    CHECK_THAT(line, Contains("(--set)"));
+    CHECK(line.rfind(r.file.string() + ":1:1:", 0) != 0);  // line 1 of the file is a comment
+    CHECK(count_lines_with(r.err, "materials.bar.k:") == 1);
+  }
+  SECTION("out of range") {
+    const BadRun r = run_bad("set-range", text, "--set pattern.params.h0=-2");
+    INFO("stderr:\n" << r.err);
+    const std::string line = line_starting(r.err, r.file.string() + ":");
+    REQUIRE_THAT(line, Contains("pattern.params.h0: value -2 is out of range"));
+    CHECK_THAT(line, Contains("(--set)"));
+  }
+  SECTION("unknown key") {
+    const BadRun r = run_bad("set-key", text, "--set materials.bar.kk=1");
+    INFO("stderr:\n" << r.err);
+    const std::string line = line_starting(r.err, r.file.string() + ":(--set): materials.bar.kk: ");
+    REQUIRE_FALSE(line.empty());
+    CHECK_THAT(line, Contains("did you mean 'k'"));
+  }
+  SECTION("no =") {
+    const BadRun r = run_bad("set-noeq", text, "--set materials.bar.k");
+    INFO("stderr:\n" << r.err);
+    CHECK_THAT(r.err, Contains("(--set)") && Contains("expected key.path=value"));
+  }
+}
+
+TEST_CASE("cli: a refused workflow leaves an existing output folder byte for byte untouched", "[cli][errors]") {
+  const fs::path dir = scratch("existing-out");
+  const fs::path out = dir / "existing";
+  fs::create_directories(out / "sub");
+  spit(out / "marker.txt", "do not touch\n");
+  spit(out / "sub" / "summary.json", "{\"status\": \"old\"}\n");
+  const auto t0 = fs::last_write_time(out / "marker.txt");
+  for (const std::string& bad : {derive("\nmaterials:", "\nmaterails:"), derive("nodes: joint", "nodes: jiont"),
+                                  derive("fix: [x, y]", "fix: [x, y")}) {
+    const fs::path file = dir / "bad.yaml";
+    spit(file, bad);
+    const CliResult r = cli("run " + quote(file.string()) + " -o " + quote(out.string()), dir);
+    INFO("stderr:\n" << r.err);
+    CHECK(r.rc == 2);
+    std::vector<std::string> entries;
+    for (const auto& e : fs::recursive_directory_iterator(out)) entries.push_back(fs::relative(e.path(), out).string());
+    std::sort(entries.begin(), entries.end());
+    CHECK(entries == std::vector<std::string>{"marker.txt", "sub", "sub/summary.json"});
+    CHECK(slurp(out / "marker.txt") == "do not touch\n");
+    CHECK(slurp(out / "sub" / "summary.json") == "{\"status\": \"old\"}\n");
+    CHECK(fs::last_write_time(out / "marker.txt") == t0);
+  }
+}
+
+TEST_CASE("cli: validate a good workflow", "[cli]") {
+  const fs::path dir = scratch("validate-good");
+  const fs::path file = dir / "good.yaml";
+  spit(file, base_workflow());
+  const CliResult r = cli("validate " + quote(file.string()), dir);
+  INFO("stdout:\n" << r.out << "\nstderr:\n" << r.err);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out, Contains("valid"));
+  CHECK_FALSE(fs::exists(dir / "out"));  // validate writes nothing
+  // --set with a good value is accepted.
+  const CliResult s = cli("validate " + quote(file.string()) + " --set analysis.increments=10 --set materials.bar.k=2", dir);
+  INFO("stderr:\n" << s.err);
+  CHECK(s.rc == 0);
+}
+
+TEST_CASE("cli: --version", "[cli]") {
+  const fs::path dir = scratch("version");
+  const CliResult r = cli("--version", dir);
+  CHECK(r.rc == 0);
+  CHECK_THAT(r.out + r.err, Contains(ORISTUDIO_VERSION_STRING));
+}
+
+TEST_CASE("cli: plugins lists the built-in plugins with their parameters and docs", "[cli]") {
+  const fs::path dir = scratch("plugins");
+  const CliResult r = cli("plugins", dir);
+  INFO("stdout:\n" << r.out << "\nstderr:\n" << r.err);
+  CHECK(r.rc == 0);
+  const std::string& o = r.out;
+  CHECK_THAT(o, Contains("Plugin search path:"));
+  CHECK_THAT(o, Contains(std::string(ORISTUDIO_BINARY_DIR) + "/plugins"));
+  CHECK_THAT(o, Contains("\npattern plugins:"));
+  CHECK_THAT(o, Contains("\n  one-crease  (") && Contains("/ori-one-crease.so)"));
+  CHECK_THAT(o, Contains("- l0 (real, (0, ") && Contains("default 2): length of each bar"));
+  CHECK_THAT(o, Contains("- h0 (real, (0, ") && Contains("height of the middle joint"));
+  CHECK_THAT(o, Contains("\nbar-law plugins:"));
+  CHECK_THAT(o, Contains("\n  linear-bar  (") && Contains("/ori-linear-bar.so)"));
+  CHECK_THAT(o, Contains("- k (real, [0, inf], required): axial stiffness"));
+  CHECK_THAT(o, Contains("\nspring-law plugins:"));
+  CHECK_THAT(o, Contains("\n  linear-spring  (") && Contains("- k (real, [0, inf], required): rotational stiffness"));
+  CHECK_THAT(o, Contains("\nobjective plugins:"));
+  CHECK_THAT(o, Contains("\n  stored-energy  (") && Contains("- state (integer, default -1): path state"));
+  // Each plugin's doc line follows its name line.
+  const auto lines = lines_of(o);
+  for (const std::string n : {"one-crease", "linear-bar", "linear-spring", "stored-energy"}) {
+    bool documented = false;
+    for (size_t k = 0; k + 1 < lines.size(); ++k)
+      if (lines[k].rfind("  " + n + "  (", 0) == 0) documented = lines[k + 1].size() > 8 && lines[k + 1].rfind("    ", 0) == 0 && lines[k + 1][4] != '-';
+    CHECK(documented);
+  }
+}
+
+TEST_CASE("cli: usage errors exit with 2", "[cli][errors]") {
+  const fs::path dir = scratch("usage");
+  SECTION("run without a file") {
+    const CliResult r = cli("run", dir);
+    CHECK(r.rc == 2);
+    CHECK_THAT(r.err, Contains("FILE"));
+  }
+  SECTION("no subcommand") { CHECK(cli("", dir).rc == 2); }
+  SECTION("a file that does not exist") {
+    const CliResult r = cli("run nothere.yaml -o " + quote((dir / "o").string()), dir);
+    CHECK(r.rc == 2);
+    CHECK_THAT(r.err, Contains("nothere.yaml") && Contains("cannot open"));
+    CHECK_FALSE(fs::exists(dir / "o"));
+  }
+  SECTION("an unknown option") { CHECK(cli("run x.yaml --frobnicate", dir).rc == 2); }
+}
