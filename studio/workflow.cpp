@@ -25,7 +25,9 @@ class Checker {
     std::ostringstream s;
     s << file_;
     const YAML::Mark m = n.Mark();
-    if (m.line >= 0) s << ":" << m.line + 1 << ":" << m.column + 1;
+    bool from_set = m.line < 0;
+    for (const auto& o : overridden_) from_set = from_set || n.is(o);
+    if (!from_set) s << ":" << m.line + 1 << ":" << m.column + 1;
     else s << ":(--set)";
     s << ": " << (path.empty() ? "<top>" : path);
     return s.str();
@@ -35,6 +37,12 @@ class Checker {
   }
   bool ok() const { return errors_.empty(); }
   void raw(const std::string& msg) { errors_.push_back(msg); }
+  /// Nodes that came from --set: their marks refer to the command line, not the file.
+  void mark_overridden(const YAML::Node& n) {
+    overridden_.push_back(n);
+    if (n.IsMap()) for (const auto& kv : n) { overridden_.push_back(kv.first); mark_overridden(kv.second); }
+    if (n.IsSequence()) for (const auto& c : n) mark_overridden(c);
+  }
   const std::vector<std::string>& errors() const { return errors_; }
 
   // Every key of `map` must be one of `allowed`; every key of `required` must be present.
@@ -108,19 +116,22 @@ class Checker {
   }
 
   // A plugin parameter block: keys are validated against the plugin's declaration.
+  // `at`: where to point when `map` is absent (the enclosing block).
   std::optional<ParamSet> params(const YAML::Node& map, const std::string& path, const LoadedPlugin& lp,
-                                 const std::vector<std::string>& extra_keys = {}) {
+                                 const std::vector<std::string>& extra_keys = {}, const YAML::Node& at = YAML::Node()) {
     ParamSet ps;
     if (map && !map.IsNull() && !map.IsMap()) { error(map, path, "expected a mapping of parameters"); return std::nullopt; }
     std::vector<std::string> names;
     for (const auto& s : lp.params.specs()) names.push_back(s.name);
     bool good = true;
+    std::vector<std::string> present;
     if (map && map.IsMap())
       for (const auto& kv : map) {
         const std::string k = kv.first.as<std::string>();
         if (std::find(extra_keys.begin(), extra_keys.end(), k) != extra_keys.end()) continue;
         const ParamSpec* spec = lp.params.find(k);
         const std::string p = join(path, k);
+        present.push_back(k);
         if (!spec) {
           std::vector<std::string> all = names;
           all.insert(all.end(), extra_keys.begin(), extra_keys.end());
@@ -136,8 +147,8 @@ class Checker {
         ps.set(k, *v);
       }
     for (const auto& s : lp.params.specs())
-      if (s.required() && !ps.has(s.name)) {
-        error(map ? map : YAML::Node(), join(path, s.name),
+      if (s.required() && !ps.has(s.name) && std::find(present.begin(), present.end(), s.name) == present.end()) {
+        error(map && map.IsDefined() && map.Mark().line >= 0 ? map : at, join(path, s.name),
               "missing required parameter '" + s.name + "' of " + to_string(lp.entry.kind) + " '" + lp.entry.name + "' (" +
                   s.doc + ")");
         good = false;
@@ -198,10 +209,11 @@ class Checker {
  private:
   std::string file_;
   std::vector<std::string> errors_;
+  std::vector<YAML::Node> overridden_;
 };
 
 // --set key.path=value: walks (and creates) the path; numeric segments index sequences.
-void apply_override(YAML::Node root, const std::string& spec, const std::string& file) {
+YAML::Node apply_override(YAML::Node root, const std::string& spec, const std::string& file) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos || eq == 0)
     throw WorkflowError({file + ":(--set): " + spec + ": expected key.path=value"});
@@ -231,9 +243,10 @@ void apply_override(YAML::Node root, const std::string& spec, const std::string&
     const size_t i = std::stoul(last);
     if (i >= leaf.size()) throw WorkflowError({file + ":(--set): " + path + ": index " + last + " is out of range"});
     leaf[i] = v;
-  } else {
-    leaf[last] = v;
+    return leaf[i];
   }
+  leaf[last] = v;
+  return leaf[last];
 }
 
 int component_index(const std::string& c) {
@@ -318,11 +331,11 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
     }
   }
   if (!root || !root.IsMap()) throw WorkflowError({file + ":1:1: <top>: a workflow is a YAML mapping with keys pattern, materials, ..."});
-  for (const auto& o : overrides) apply_override(root, o, file);
-
   Checker ck(file);
+  for (const auto& o : overrides) ck.mark_overridden(apply_override(root, o, file));
+
   const std::vector<std::string> top = {"name", "plugin_paths", "pattern", "model", "materials", "supports",
-                                        "displacements", "analysis", "objective", "design", "optimizer", "output"};
+                                        "displacements", "loads", "analysis", "objective", "design", "optimizer", "output"};
   ck.keys(root, "", top, {"pattern", "materials"});
   if (root["name"]) if (auto v = ck.string(root["name"], "name")) w.name = *v;
   if (root["plugin_paths"]) {
@@ -364,7 +377,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
         w.scene.pattern = *name;
         w.scene.pattern_where = ck.where(p, "pattern");
         if (const LoadedPlugin* lp = plugin(PluginKind::Pattern, p["name"], "pattern.name", *name)) {
-          if (auto ps = ck.params(p["params"], "pattern.params", *lp)) w.scene.pattern_params = *ps;
+          if (auto ps = ck.params(p["params"], "pattern.params", *lp, {}, p)) w.scene.pattern_params = *ps;
           for (const auto& s : lp->params.specs()) if (s.type == ParamType::Real) pattern_real_params.push_back(s.name);
         }
       }
@@ -461,12 +474,57 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
         if (sel) { ds.nodes = *sel; w.scene.displacements.push_back(ds); }
       }
   }
-  if (!root["displacements"] || (root["displacements"].IsSequence() && root["displacements"].size() == 0))
-    ck.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");
+  // loads (load control)
+  if (const YAML::Node l = root["loads"]) {
+    if (!l.IsSequence()) ck.error(l, "loads", "expected a list of {nodes: ..., force: {z: -1}}");
+    else
+      for (size_t k = 0; k < l.size(); ++k) {
+        const std::string path = "loads[" + std::to_string(k) + "]";
+        if (!ck.keys(l[k], path, {"nodes", "force"}, {"nodes", "force"})) continue;
+        auto sel = parse_nodes(ck, l[k]["nodes"], path + ".nodes");
+        LoadSpec ls;
+        const YAML::Node f = l[k]["force"];
+        if (!ck.keys(f, path + ".force", {"x", "y", "z"})) continue;
+        for (const auto& kv : f) {
+          const std::string c = kv.first.as<std::string>();
+          if (auto x = ck.real(kv.second, path + ".force." + c)) ls.force[component_index(c)] = *x;
+        }
+        if (sel) { ls.nodes = *sel; w.scene.loads.push_back(ls); }
+      }
+  }
 
   // analysis
+  int monitor_node = -1, monitor_comp = -1;
   if (const YAML::Node a = root["analysis"]) {
-    if (ck.keys(a, "analysis", {"increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "newton"})) {
+    if (ck.keys(a, "analysis", {"control", "increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "newton", "load"})) {
+      if (a["control"]) if (auto v = ck.string(a["control"], "analysis.control")) {
+        if (*v == "displacement") w.path.control = PathControl::Displacement;
+        else if (*v == "load") w.path.control = PathControl::Load;
+        else ck.error(a["control"], "analysis.control", "expected displacement or load" + did_you_mean(*v, {"displacement", "load"}));
+      }
+      if (const YAML::Node l = a["load"]) {
+        if (ck.keys(l, "analysis.load", {"initial_load_factor", "increments", "max_load_factor", "max_displacement", "monitor",
+                                         "correction_tolerance", "residual_tolerance", "max_iterations"})) {
+          auto& lo = w.path.load;
+          if (l["initial_load_factor"]) if (auto v = ck.real(l["initial_load_factor"], "analysis.load.initial_load_factor")) lo.initial_load_factor = *v;
+          if (l["increments"]) if (auto v = ck.integer(l["increments"], "analysis.load.increments", 1, 10000000)) lo.max_increments = static_cast<int>(*v);
+          if (l["max_load_factor"]) if (auto v = ck.real(l["max_load_factor"], "analysis.load.max_load_factor", 0)) lo.max_load_factor = *v;
+          if (l["max_displacement"]) if (auto v = ck.real(l["max_displacement"], "analysis.load.max_displacement", 0)) lo.max_displacement = *v;
+          if (l["correction_tolerance"]) if (auto v = ck.real(l["correction_tolerance"], "analysis.load.correction_tolerance", 0, 1, true)) lo.correction_tolerance = *v;
+          if (l["residual_tolerance"]) if (auto v = ck.real(l["residual_tolerance"], "analysis.load.residual_tolerance", 0, 1, true)) lo.residual_tolerance = *v;
+          if (l["max_iterations"]) if (auto v = ck.integer(l["max_iterations"], "analysis.load.max_iterations", 2, 100000)) lo.max_iterations = static_cast<int>(*v);
+          if (const YAML::Node m = l["monitor"]) {
+            if (ck.keys(m, "analysis.load.monitor", {"node", "component"}, {"node", "component"})) {
+              auto node = ck.integer(m["node"], "analysis.load.monitor.node", 0);
+              auto comp = ck.string(m["component"], "analysis.load.monitor.component");
+              if (node && comp) {
+                if (component_index(*comp) < 0) ck.error(m["component"], "analysis.load.monitor.component", "expected x, y or z");
+                else monitor_node = static_cast<int>(*node), monitor_comp = component_index(*comp);
+              }
+            }
+          }
+        }
+      }
       if (a["increments"]) if (auto v = ck.integer(a["increments"], "analysis.increments", 1, 1000000)) w.path.increments = static_cast<int>(*v);
       if (a["max_cuts"]) if (auto v = ck.integer(a["max_cuts"], "analysis.max_cuts", 0, 60)) w.path.max_cuts = static_cast<int>(*v);
       if (a["stability"]) if (auto v = ck.boolean(a["stability"], "analysis.stability")) w.path.stability = *v;
@@ -503,7 +561,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       if (name.empty()) continue;
       const LoadedPlugin* lp = plugin(PluginKind::Objective, n.IsMap() ? n["name"] : n, it.second + (n.IsMap() ? ".name" : ""), name);
       if (!lp) continue;
-      auto ps = ck.params(n.IsMap() ? n : YAML::Node(), it.second, *lp, {"name", "weight"});
+      auto ps = ck.params(n.IsMap() ? n : YAML::Node(), it.second, *lp, {"name", "weight"}, n);
       if (!ps) continue;
       w.objective_names.push_back({name, weight});
       w.objective_params.push_back(*ps);
@@ -593,7 +651,19 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       for (const auto& m : w.scene.materials) have |= m.family == f;
       if (!have) ck.error(root["materials"], "materials." + f, "missing material for element family '" + f + "' of pattern '" + w.scene.pattern + "'");
     }
-    if (inst.bc.prescribed.empty()) ck.error(root["displacements"], "displacements", "no degree of freedom is prescribed");
+    if (w.path.control == PathControl::Displacement) {
+      if (!root["displacements"]) ck.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");
+      else if (inst.bc.prescribed.empty()) ck.error(root["displacements"], "displacements", "no degree of freedom is prescribed");
+    } else {
+      if (!root["loads"]) ck.error(root, "loads", "missing required key 'loads': load control (analysis.control: load) needs nodal loads");
+      else if (inst.bc.loads.empty()) ck.error(root["loads"], "loads", "the loads are all zero");
+      if (w.optimize) ck.error(root["design"], "design", "optimization under load control is not supported: use displacement control");
+    }
+    if (monitor_node >= 0) {
+      if (monitor_node >= inst.model.num_nodes() || monitor_comp >= inst.model.dim)
+        ck.error(root["analysis"]["load"]["monitor"], "analysis.load.monitor", "node " + std::to_string(monitor_node) + " component does not exist in the model");
+      else w.path.load.monitored_dof = monitor_node * inst.model.dim + monitor_comp;
+    }
   } catch (const std::exception& e) {
     const std::string m = e.what();
     // Messages from node selections and materials already carry their location.

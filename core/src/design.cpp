@@ -26,7 +26,7 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
     ev.message = std::string("infeasible design: ") + e.what();
     return ev;
   }
-  ev.path = solve_displacement_path(ev.scene.model, ev.scene.bc, path_options);
+  ev.path = solve_path(ev.scene.model, ev.scene.bc, path_options);
   if (!ev.path.summary.ok()) {
     ev.ok = false;
     ev.message = "analysis failed: " + ev.path.summary.message;

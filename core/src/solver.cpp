@@ -442,3 +442,177 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
 }
 
 }  // namespace oristudio
+
+namespace oristudio {
+
+bool LoadPathOptions::IsValid(std::string* error) const {
+  auto fail = [&](const char* m) { if (error) *error = m; return false; };
+  if (max_increments < 1) return fail("max_increments must be >= 1");
+  if (!(initial_load_factor != 0) || !std::isfinite(initial_load_factor)) return fail("initial_load_factor must be non-zero");
+  if (!(correction_tolerance > 0) || !(residual_tolerance > 0)) return fail("tolerances must be > 0");
+  if (max_iterations < 2) return fail("max_iterations must be >= 2");
+  if (!(growth >= 1)) return fail("growth must be >= 1");
+  return true;
+}
+
+PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, const LoadPathOptions& opt) {
+  PathResult res;
+  std::string err;
+  if (!opt.IsValid(&err) || !bc.check(model.num_dofs(), &err)) {
+    res.summary.termination = Termination::Failed;
+    res.summary.message = err;
+    return res;
+  }
+  if (!model.check(&err)) {
+    res.summary.termination = Termination::Infeasible;
+    res.summary.message = err;
+    return res;
+  }
+  if (bc.loads.empty()) {
+    res.summary.termination = Termination::Failed;
+    res.summary.message = "load control needs at least one nodal load (loads:)";
+    return res;
+  }
+  const int n = model.num_dofs();
+  const auto free = bc.free_dofs(n);
+  res.free_dofs = free;
+  Eigen::VectorXd F = Eigen::VectorXd::Zero(n);
+  for (const auto& l : bc.loads) F[l.dof] += l.value;
+  int monitored = opt.monitored_dof;
+  if (monitored < 0) F.cwiseAbs().maxCoeff(&monitored);
+  const Eigen::VectorXd Ff = gather(F, free);
+  const double Fnorm = F.norm();
+  const double size = structure_size(model);
+
+  PathOptions lab;
+  lab.num_eigenvalues = opt.num_eigenvalues;
+  lab.stability_tolerance = opt.stability_tolerance;
+  auto record = [&](const Eigen::VectorXd& u, double lambda, int step, int iters) {
+    PathState st;
+    st.step = step;
+    st.load_factor = lambda;
+    st.u = u;
+    st.energy = model.energy(u);
+    st.displacement = u[monitored];
+    st.reaction = lambda * Fnorm;
+    st.newton_iterations = iters;
+    if (opt.stability) label(model, free, lab, st, nullptr);
+    return st;
+  };
+  Eigen::VectorXd U = Eigen::VectorXd::Zero(n);
+  double lambda = 0;
+  res.states.push_back(record(U, 0, 0, 0));
+
+  double b = opt.initial_load_factor;
+  double gsp0 = 0;
+  double sign = 1;
+  Eigen::VectorXd prev_first;  // previous increment's first load-response vector
+  int cuts = 0, total = 0;
+  for (int inc = 1; inc <= opt.max_increments;) {
+    Eigen::VectorXd u = U;
+    double lam = lambda;
+    Eigen::VectorXd first;
+    int it = 0;
+    bool converged = false, failed = false;
+    double dl_first = 0;
+    for (it = 1; it <= opt.max_iterations; ++it) {
+      Eigen::VectorXd g;
+      Eigen::SparseMatrix<double> K;
+      model.energy_gradient_hessian(u, &g, &K);
+      if (!g.allFinite()) { failed = true; break; }
+      const Eigen::SparseMatrix<double> Kff = restrict_to(K, free);
+      const Eigen::VectorXd R = lam * Ff - gather(g, free);
+      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kff);
+      if (ldlt.info() != Eigen::Success) { failed = true; break; }
+      const Eigen::VectorXd dp = ldlt.solve(Ff), dr = ldlt.solve(R);
+      if (!dp.allFinite() || !dr.allFinite()) { failed = true; break; }
+      double dl;
+      if (it == 1) {
+        if (res.states.size() == 1 && gsp0 == 0) {
+          gsp0 = dp.dot(dp);
+          dl = b;
+        } else {
+          // Generalized stiffness parameter: the sign flips past a limit point.
+          if (prev_first.size() && prev_first.dot(dp) < 0) sign = -sign;
+          dl = sign * b * std::sqrt(gsp0 / dp.dot(dp));
+        }
+        first = dp;
+        dl_first = dl;
+      } else {
+        dl = -first.dot(dr) / first.dot(dp);
+      }
+      const Eigen::VectorXd du = dl * dp + dr;
+      for (size_t k = 0; k < free.size(); ++k) u[free[k]] += du[k];
+      lam += dl;
+      if (it >= 2 && du.norm() <= opt.correction_tolerance * size) {
+        Eigen::VectorXd g2;
+        model.energy_gradient_hessian(u, &g2, nullptr);
+        const double rn = (lam * Ff - gather(g2, free)).norm();
+        if (rn <= opt.residual_tolerance * std::max(std::abs(lam) * Ff.norm(), 1e-300) || rn <= 1e-12 * Ff.norm()) {
+          converged = true;
+          break;
+        }
+      }
+    }
+    (void)dl_first;
+    total += it;
+    if (failed || !converged || it > opt.slow_iterations) {
+      if (++cuts > opt.max_cuts) {
+        res.summary.termination = Termination::Diverged;
+        res.summary.message = "MGDCM increment " + std::to_string(inc) + " failed to converge after " +
+                              std::to_string(opt.max_cuts) + " reductions of the load step (lambda = " +
+                              std::to_string(lambda) + "); the path stops there";
+        res.summary.iterations = total;
+        return res;
+      }
+      b *= 0.5;  // MERLIN: halve b_lambda and redo the increment
+      continue;
+    }
+    cuts = 0;
+    U = u;
+    lambda = lam;
+    prev_first = first;
+    res.states.push_back(record(U, lambda, inc, it));
+    if (opt.stability && res.states.size() >= 2) {
+      const auto& a = res.states[res.states.size() - 2];
+      const auto& c = res.states.back();
+      if (!a.lowest_eigenvalues.empty() && !c.lowest_eigenvalues.empty() &&
+          (a.lowest_eigenvalues[0] > 0) != (c.lowest_eigenvalues[0] > 0)) {
+        PathEvent ev;
+        ev.step = inc;
+        ev.kind = "critical-point";
+        const double x = a.lowest_eigenvalues[0] / (a.lowest_eigenvalues[0] - c.lowest_eigenvalues[0]);
+        ev.displacement = a.displacement + x * (c.displacement - a.displacement);
+        ev.energy_before = a.energy.total();
+        ev.energy_after = c.energy.total();
+        ev.message = "lowest eigenvalue crosses zero between increments " + std::to_string(inc - 1) + " and " +
+                     std::to_string(inc) + " (load factor " + std::to_string(a.load_factor) + " -> " +
+                     std::to_string(c.load_factor) + ")";
+        res.events.push_back(ev);
+      }
+    }
+    if (it < opt.fast_iterations) b *= opt.growth;
+    ++inc;
+    if (opt.max_load_factor > 0 && std::abs(lambda) >= opt.max_load_factor) break;
+    if (opt.max_displacement > 0 && std::abs(U[monitored]) >= opt.max_displacement) break;
+  }
+  res.summary.termination = Termination::Converged;
+  res.summary.iterations = total;
+  res.summary.message = "load path completed: " + std::to_string(res.states.size() - 1) + " increments";
+  return res;
+}
+
+}  // namespace oristudio
+
+namespace oristudio {
+
+PathResult solve_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options) {
+  if (options.control == PathControl::Displacement) return solve_displacement_path(model, bc, options);
+  LoadPathOptions lo = options.load;
+  lo.stability = options.stability;
+  lo.num_eigenvalues = options.num_eigenvalues;
+  lo.stability_tolerance = options.stability_tolerance;
+  return solve_load_path(model, bc, lo);
+}
+
+}  // namespace oristudio

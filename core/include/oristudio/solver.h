@@ -46,7 +46,40 @@ struct PathEvent {
   std::string message;
 };
 
+/// Load control with MGDCM path following (modified generalized displacement control, MERLIN's
+/// algorithm): passes limit points and snap-backs of the load-displacement curve.
+struct LoadPathOptions {
+  int max_increments = 100;
+  double initial_load_factor = 0.05;   ///< b_lambda: load factor of the first increment
+  /// Converged when |du| <= correction_tolerance * size and |R| <= residual_tolerance * load scale.
+  double correction_tolerance = 1e-9;
+  double residual_tolerance = 1e-8;
+  int max_iterations = 50;
+  /// MERLIN's adaptive step: more than `slow_iterations` halves b_lambda and redoes the
+  /// increment, fewer than `fast_iterations` grows it by `growth`.
+  int slow_iterations = 15;
+  int fast_iterations = 3;
+  double growth = 1.5;
+  int max_cuts = 20;
+  /// Stop once the load factor or |monitored displacement| reaches these (<= 0: no limit).
+  double max_load_factor = 0;
+  double max_displacement = 0;
+  int monitored_dof = -1;              ///< dof reported as `displacement`; -1: largest |F| entry
+  bool stability = true;
+  int num_eigenvalues = 3;
+  double stability_tolerance = 1e-9;
+  bool IsValid(std::string* error) const;
+};
+
+/// How a path is driven.
+enum class PathControl {
+  Displacement,  ///< prescribed displacements stepped from 0 to their values (default)
+  Load           ///< nodal loads scaled by a load factor found by MGDCM (snap-through, snap-back)
+};
+
 struct PathOptions {
+  PathControl control = PathControl::Displacement;
+  LoadPathOptions load;  ///< used when control == Load
   int increments = 20;
   NewtonOptions newton;
   /// Adaptive step cutting: on a failed increment, halve the step, at most this many times.
@@ -81,6 +114,14 @@ Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc,
 /// (cut adaptively on failure). Every accepted state is recorded.
 PathResult solve_displacement_path(const Model& model, const BoundaryConditions& bc,
                                    const PathOptions& options);
+
+/// Follows the equilibrium path under the load lambda * F (bc.loads) with MGDCM.
+/// States record load_factor = lambda, displacement = u[monitored dof], reaction = lambda |F|.
+PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, const LoadPathOptions& options);
+
+/// Dispatches on options.control: solve_displacement_path or solve_load_path (with
+/// options.load, whose stability settings follow options.stability / num_eigenvalues).
+PathResult solve_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options);
 
 /// Lowest `count` eigenvalues (ascending) and their eigenvectors (columns, free dofs) of the
 /// free-dof tangent at u. Dense for small systems, shift-invert Lanczos for large ones.
