@@ -412,8 +412,30 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
         st = best;
       }
     }
-    // Critical point between the previous and this state: the lowest eigenvalue changed sign.
     const PathState& prev = res.states.back();
+    // A jump to another branch without an unstable state in between (Newton converged beyond
+    // a fold of the displacement-controlled path): the energy change disagrees with the work
+    // of the reaction over the step.
+    {
+      const double dE = st.energy.total() - prev.energy.total();
+      const double work = 0.5 * (st.reaction + prev.reaction) * (st.displacement - prev.displacement);
+      const double scale = std::max({std::abs(st.energy.total()), std::abs(prev.energy.total()), 1e-300});
+      const bool switched = !res.events.empty() && res.events.back().step == step && res.events.back().kind == "branch-switch";
+      if (!switched && std::abs(dE - work) > 0.02 * scale && dE < 0) {
+        PathEvent ev;
+        ev.step = step;
+        ev.kind = "branch-switch";
+        ev.displacement = st.displacement;
+        ev.energy_before = prev.energy.total();
+        ev.energy_after = st.energy.total();
+        std::ostringstream m;
+        m << "the path jumped to another branch between t = " << prev.load_factor << " and t = " << t
+          << " (the previous branch ends in a fold): energy " << ev.energy_before << " -> " << ev.energy_after;
+        ev.message = m.str();
+        res.events.push_back(ev);
+      }
+    }
+    // Critical point between the previous and this state: the lowest eigenvalue changed sign.
     if (opt.stability && !prev.lowest_eigenvalues.empty() && !st.lowest_eigenvalues.empty() &&
         (prev.lowest_eigenvalues[0] > 0) != (st.lowest_eigenvalues[0] > 0)) {
       PathEvent ev;
