@@ -13,14 +13,84 @@
 
 namespace oristudio {
 
+void design_to_scene(const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p,
+                     std::map<std::string, double>* params, std::vector<CoordinateAssignment>* coords) {
+  for (size_t k = 0; k < vars.size(); ++k) {
+    if (vars[k].is_coordinate()) {
+      for (const auto& l : vars[k].coordinates) coords->push_back({l.node, l.component, l.factor * p[k]});
+    } else {
+      (*params)[vars[k].name] = p[k];
+    }
+  }
+}
+
+Eigen::MatrixXd geometry_jacobian(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
+                                  const Eigen::VectorXd& p, bool* numerical) {
+  std::map<std::string, double> over;
+  std::vector<CoordinateAssignment> coords;
+  design_to_scene(vars, p, &over, &coords);
+  const SceneInstance base = scene.build(over, coords);
+  const int n = base.model.num_dofs(), dim = base.model.dim;
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, vars.size());
+  if (numerical) *numerical = false;
+  std::vector<std::string> names;
+  std::vector<int> cols;
+  const bool same_nodes = base.model.num_nodes() == base.pattern.num_nodes();
+  for (size_t k = 0; k < vars.size(); ++k) {
+    if (!vars[k].is_coordinate()) {
+      names.push_back(vars[k].name);
+      cols.push_back(static_cast<int>(k));
+    } else if (same_nodes) {
+      for (const auto& l : vars[k].coordinates) J(l.node * dim + l.component, k) += l.factor;
+    } else {
+      // Appended nodes (N5B8 panel centres) follow the pattern nodes: differentiate the model.
+      const double h = 1e-6 * std::max(1.0, std::abs(p[k]));
+      auto at = [&](double x) {
+        Eigen::VectorXd q = p;
+        q[k] = x;
+        std::map<std::string, double> o;
+        std::vector<CoordinateAssignment> c;
+        design_to_scene(vars, q, &o, &c);
+        return scene.build(o, c).model.X0;
+      };
+      J.col(k) = (at(p[k] + h) - at(p[k] - h)) / (2 * h);
+      if (numerical) *numerical = true;
+    }
+  }
+  if (!names.empty()) {
+    bool num = false;
+    Eigen::MatrixXd Jp;
+    if (coords.empty()) {
+      Jp = scene.node_jacobian(over, names, &num);
+    } else {
+      // Coordinates overridden by the design do not move with the parameters.
+      Jp = Eigen::MatrixXd(n, names.size());
+      for (size_t j = 0; j < names.size(); ++j) {
+        const double v = over[names[j]], h = 1e-6 * std::max(1.0, std::abs(v));
+        auto at = [&](double x) {
+          auto o = over;
+          o[names[j]] = x;
+          return scene.build(o, coords).model.X0;
+        };
+        Jp.col(j) = (at(v + h) - at(v - h)) / (2 * h);
+      }
+      num = true;
+    }
+    if (numerical && num) *numerical = true;
+    for (size_t j = 0; j < names.size(); ++j) J.col(cols[j]) = Jp.col(j);
+  }
+  return J;
+}
+
 DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
                                  const std::vector<WeightedObjective>& objectives, const PathOptions& path_options,
                                  const Eigen::VectorXd& p, bool with_gradient) {
   DesignEvaluation ev;
   std::map<std::string, double> over;
-  for (size_t k = 0; k < vars.size(); ++k) over[vars[k].name] = p[k];
+  std::vector<CoordinateAssignment> coords;
+  design_to_scene(vars, p, &over, &coords);
   try {
-    ev.scene = scene.build(over);
+    ev.scene = scene.build(over, coords);
   } catch (const std::exception& e) {
     ev.ok = false;
     ev.message = std::string("infeasible design: ") + e.what();
@@ -54,16 +124,37 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
     }
   }
   if (with_gradient) {
-    std::vector<std::string> names;
-    for (const auto& v : vars) names.push_back(v.name);
     bool numerical = false;
-    const Eigen::MatrixXd J = scene.node_jacobian(over, names, &numerical);
+    const Eigen::MatrixXd J = geometry_jacobian(scene, vars, p, &numerical);
     ev.numerical_geometry_jacobian = numerical;
     ev.gradient = J.transpose() * dJdX;
+    ev.dJ_dX0 = dJdX;
   }
   ev.ok = std::isfinite(ev.objective);
   if (!ev.ok) ev.message = "objective is not finite";
   return ev;
+}
+
+Eigen::VectorXd evaluate_constraints(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
+                                     const std::vector<ConstraintSpec>& constraints, const Eigen::VectorXd& p,
+                                     Eigen::MatrixXd* jac) {
+  Eigen::VectorXd c(constraints.size());
+  if (constraints.empty()) {
+    if (jac) jac->resize(0, vars.size());
+    return c;
+  }
+  std::map<std::string, double> over;
+  std::vector<CoordinateAssignment> coords;
+  design_to_scene(vars, p, &over, &coords);
+  const SceneInstance s = scene.build(over, coords);
+  Eigen::MatrixXd dX(s.model.num_dofs(), constraints.size());
+  for (size_t k = 0; k < constraints.size(); ++k) {
+    const ConstraintValue v = evaluate_constraint(constraints[k], s);
+    c[k] = v.value;
+    dX.col(k) = v.dX0;
+  }
+  if (jac) *jac = dX.transpose() * geometry_jacobian(scene, vars, p, nullptr);
+  return c;
 }
 
 bool OptimizerOptions::IsValid(std::string* error) const {
@@ -75,6 +166,7 @@ bool OptimizerOptions::IsValid(std::string* error) const {
   if (max_evaluations < 1) return fail("max_evaluations must be >= 1");
   if (!(xtol_rel >= 0) || !(ftol_rel >= 0) || !(ftol_abs >= 0) || !(optimality_tolerance >= 0))
     return fail("tolerances must be >= 0");
+  if (move_limit_iterations < 0 || !(move_limit_min >= 0)) return fail("move limit settings must be >= 0");
   return true;
 }
 
@@ -88,8 +180,8 @@ const char* nlopt_words(nlopt_result r) {
     case NLOPT_XTOL_REACHED: return "relative change of the design below xtol (step tolerance)";
     case NLOPT_MAXEVAL_REACHED: return "evaluation budget (max_evaluations) exhausted";
     case NLOPT_MAXTIME_REACHED: return "time budget exhausted";
-    case NLOPT_FAILURE: return "NLopt failure";
-    case NLOPT_INVALID_ARGS: return "invalid arguments (bounds or start point)";
+    case NLOPT_FAILURE: return "NLopt failure (often: the algorithm does not support this kind of constraint)";
+    case NLOPT_INVALID_ARGS: return "invalid arguments (bounds, start point, or a constraint the algorithm does not support)";
     case NLOPT_OUT_OF_MEMORY: return "out of memory";
     case NLOPT_ROUNDOFF_LIMITED: return "roundoff errors limited progress";
     case NLOPT_FORCED_STOP: return "stopped by OriStudio";
@@ -97,98 +189,211 @@ const char* nlopt_words(nlopt_result r) {
   }
 }
 
+bool supports_equality(const std::string& alg) {
+  return alg == "LD_SLSQP" || alg == "LN_COBYLA" || alg.rfind("AUGLAG", 0) == 0 || alg == "GN_ISRES";
+}
+bool supports_inequality(const std::string& alg) {
+  return supports_equality(alg) || alg == "LD_MMA" || alg == "LD_CCSAQ" || alg == "GN_ORIG_DIRECT" ||
+         alg == "GN_ORIG_DIRECT_L" || alg == "GN_AGS";
+}
+
 struct Ctx {
   const SceneBuilder* scene;
-  const std::vector<DesignVariable>* vars;
-  const std::vector<WeightedObjective>* objectives;
-  const PathOptions* path;
-  const OptimizerOptions* opt;
+  const DesignProblem* prob;
   IterationCallback cb;
   OptimizationSummary* sum;
-  Eigen::VectorXd best_x, last_x;
+  Eigen::VectorXd best_x;
   double best_f = std::numeric_limits<double>::infinity();
+  double best_viol = std::numeric_limits<double>::infinity();
   bool have_best = false;
   bool optimality_reached = false;
   int failures = 0;
   std::string last_failure;
-  double fscale = 1;
+  nlopt_opt opt = nullptr;
 };
 
-double projected_gradient_norm(const Eigen::VectorXd& x, const Eigen::VectorXd& g, const std::vector<DesignVariable>& v) {
-  double n = 0;
-  for (int i = 0; i < x.size(); ++i) {
-    const double span = std::max(1.0, std::abs(x[i]));
-    const bool at_lo = x[i] <= v[i].lower + 1e-12 * span, at_hi = x[i] >= v[i].upper - 1e-12 * span;
-    double gi = g[i];
-    if ((at_lo && gi > 0) || (at_hi && gi < 0)) gi = 0;
-    n = std::max(n, std::abs(gi));
-  }
-  return n;
+double violation(const Eigen::VectorXd& c, const std::vector<ConstraintSpec>& cs) {
+  double v = 0;
+  for (int k = 0; k < c.size(); ++k) v = std::max(v, cs[k].equality() ? std::abs(c[k]) : std::max(0.0, c[k]));
+  return v;
 }
 
-double nlopt_objective(unsigned n, const double* x, double* grad, void* data) {
+// Inf-norm of the projected gradient of the Lagrangian, with least-squares multipliers for the
+// active constraints (bound-active variables excluded).
+double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g, const std::vector<DesignVariable>& v,
+                              const Eigen::VectorXd& c, const Eigen::MatrixXd& A, const std::vector<ConstraintSpec>& cs) {
+  const int n = static_cast<int>(x.size());
+  std::vector<int> freev;
+  for (int i = 0; i < n; ++i) {
+    const double span = std::max(1.0, std::abs(x[i]));
+    const bool at_lo = x[i] <= v[i].lower + 1e-10 * span, at_hi = x[i] >= v[i].upper - 1e-10 * span;
+    if (!((at_lo && g[i] > 0) || (at_hi && g[i] < 0))) freev.push_back(i);
+  }
+  std::vector<int> act;
+  for (int k = 0; k < c.size(); ++k)
+    if (cs[k].equality() || c[k] > -1e-8) act.push_back(k);
+  Eigen::VectorXd gf(freev.size());
+  for (size_t i = 0; i < freev.size(); ++i) gf[i] = g[freev[i]];
+  if (!act.empty() && !freev.empty()) {
+    Eigen::MatrixXd Af(freev.size(), act.size());
+    for (size_t i = 0; i < freev.size(); ++i)
+      for (size_t k = 0; k < act.size(); ++k) Af(i, k) = A(act[k], freev[i]);
+    const Eigen::VectorXd mu = Af.completeOrthogonalDecomposition().solve(-gf);
+    gf += Af * mu;
+  }
+  return gf.size() ? gf.lpNorm<Eigen::Infinity>() : 0.0;
+}
+
+double objective_cb(unsigned n, const double* x, double* grad, void* data) {
   Ctx& c = *static_cast<Ctx*>(data);
+  const DesignProblem& P = *c.prob;
   Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(x, n);
-  DesignEvaluation ev = evaluate_design(*c.scene, *c.vars, *c.objectives, *c.path, p, grad != nullptr);
+  DesignEvaluation ev = evaluate_design(*c.scene, P.variables, P.objectives, P.path, p, grad != nullptr);
   c.sum->evaluations++;
+  Eigen::VectorXd cv;
+  Eigen::MatrixXd A;
+  if (ev.ok && !P.constraints.empty()) {
+    try {
+      cv = evaluate_constraints(*c.scene, P.variables, P.constraints, p, grad ? &A : nullptr);
+    } catch (const std::exception& e) {
+      ev.ok = false;
+      ev.message = e.what();
+    }
+  }
   if (!ev.ok) {
     // An infeasible or non-converging design is rejected: a penalty that grows away from the
     // best design makes the optimizer shorten its step and return.
     c.failures++;
+    c.sum->rejected++;
     c.last_failure = ev.message;
     const Eigen::VectorXd ref = c.have_best ? c.best_x : c.sum->initial_design;
-    const double base = c.have_best ? c.best_f : 0.0;
+    const double base = c.have_best ? c.best_f : c.sum->initial_objective;
     const double w = 1e3 * std::max(1.0, std::abs(base));
     const Eigen::VectorXd d = p - ref;
     if (grad) for (unsigned i = 0; i < n; ++i) grad[i] = 2 * w * d[i];
-    return base + w * (1 + d.squaredNorm());
+    return base + w * (1e-3 + d.squaredNorm());
   }
   if (ev.numerical_geometry_jacobian) c.sum->numerical_geometry_jacobian = true;
   if (grad) for (unsigned i = 0; i < n; ++i) grad[i] = ev.gradient[i];
-  if (!c.have_best || ev.objective < c.best_f) {
+  const double viol = P.constraints.empty() ? 0.0 : violation(cv, P.constraints);
+  double feas_tol = 0;
+  for (const auto& cs : P.constraints) feas_tol = std::max(feas_tol, cs.equality() ? 10 * cs.tolerance : 1e-9);
+  const bool feasible = viol <= feas_tol;
+  const bool better = !c.have_best || (feasible && (c.best_viol > feas_tol || ev.objective < c.best_f)) ||
+                      (!feasible && c.best_viol > feas_tol && viol < c.best_viol);
+  if (better) {
     IterationRecord r;
     r.iteration = static_cast<int>(c.sum->history.size());
     r.evaluation = c.sum->evaluations;
     r.objective = ev.objective;
     r.design = p;
-    r.first_order_optimality = grad ? projected_gradient_norm(p, ev.gradient, *c.vars) : std::nan("");
+    r.max_constraint_violation = viol;
+    r.first_order_optimality = grad ? first_order_optimality(p, ev.gradient, P.variables, cv, A, P.constraints) : std::nan("");
     r.step = c.have_best ? (p - c.best_x).norm() : 0.0;
     c.sum->history.push_back(r);
     if (c.cb) c.cb(r);
     c.best_f = ev.objective;
     c.best_x = p;
+    c.best_viol = viol;
     c.have_best = true;
-    if (grad && c.opt->optimality_tolerance > 0 && r.first_order_optimality <= c.opt->optimality_tolerance) {
+    if (grad && feasible && P.optimizer.optimality_tolerance > 0 && r.first_order_optimality <= P.optimizer.optimality_tolerance) {
       c.optimality_reached = true;
+      if (c.opt) nlopt_force_stop(c.opt);
     }
   }
   return ev.objective;
 }
 
+struct ConCtx {
+  Ctx* c;
+  size_t index;
+};
+
+double constraint_cb(unsigned n, const double* x, double* grad, void* data) {
+  ConCtx& cc = *static_cast<ConCtx*>(data);
+  const DesignProblem& P = *cc.c->prob;
+  Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(x, n);
+  try {
+    Eigen::MatrixXd A;
+    std::vector<ConstraintSpec> one{P.constraints[cc.index]};
+    const Eigen::VectorXd v = evaluate_constraints(*cc.c->scene, P.variables, one, p, grad ? &A : nullptr);
+    if (grad) for (unsigned i = 0; i < n; ++i) grad[i] = A(0, i);
+    return v[0];
+  } catch (const std::exception&) {
+    if (grad) for (unsigned i = 0; i < n; ++i) grad[i] = 0;
+    return 1e3;  // an infeasible geometry violates the constraint
+  }
+}
+
+nlopt_result run_nlopt(Ctx& c, const std::vector<double>& lb, const std::vector<double>& ub, std::vector<double>& x,
+                       int maxeval) {
+  const DesignProblem& P = *c.prob;
+  const OptimizerOptions& O = P.optimizer;
+  const unsigned n = static_cast<unsigned>(x.size());
+  nlopt_opt o = nlopt_create(static_cast<nlopt_algorithm>(nlopt_algorithm_from_string(O.algorithm.c_str())), n);
+  nlopt_opt inner = nullptr;
+  if (!O.inner_algorithm.empty() || O.algorithm.rfind("AUGLAG", 0) == 0) {
+    const std::string in = O.inner_algorithm.empty() ? "LD_MMA" : O.inner_algorithm;
+    inner = nlopt_create(static_cast<nlopt_algorithm>(nlopt_algorithm_from_string(in.c_str())), n);
+    nlopt_set_xtol_rel(inner, O.xtol_rel);
+    nlopt_set_ftol_rel(inner, O.ftol_rel);
+    nlopt_set_maxeval(inner, maxeval);
+    nlopt_set_local_optimizer(o, inner);
+  }
+  c.opt = o;
+  nlopt_set_lower_bounds(o, lb.data());
+  nlopt_set_upper_bounds(o, ub.data());
+  nlopt_set_min_objective(o, objective_cb, &c);
+  std::vector<ConCtx> cons(P.constraints.size());
+  for (size_t k = 0; k < P.constraints.size(); ++k) {
+    cons[k] = {&c, k};
+    if (P.constraints[k].equality()) nlopt_add_equality_constraint(o, constraint_cb, &cons[k], P.constraints[k].tolerance);
+    else nlopt_add_inequality_constraint(o, constraint_cb, &cons[k], 1e-12);
+  }
+  nlopt_set_xtol_rel(o, O.xtol_rel);
+  nlopt_set_ftol_rel(o, O.ftol_rel);
+  if (O.ftol_abs > 0) nlopt_set_ftol_abs(o, O.ftol_abs);
+  nlopt_set_maxeval(o, maxeval);
+  if (O.max_time_seconds > 0) nlopt_set_maxtime(o, O.max_time_seconds);
+  double fmin = 0;
+  const nlopt_result r = nlopt_optimize(o, x.data(), &fmin);
+  if (inner) nlopt_destroy(inner);
+  nlopt_destroy(o);
+  c.opt = nullptr;
+  return r;
+}
+
 }  // namespace
 
-OptimizationSummary optimize_design(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
-                                    const std::vector<WeightedObjective>& objectives, const PathOptions& path_options,
-                                    const OptimizerOptions& options, IterationCallback on_iteration) {
+OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProblem& P, IterationCallback on_iteration) {
   OptimizationSummary sum;
   const auto t0 = std::chrono::steady_clock::now();
   std::string err;
-  if (!options.IsValid(&err) || !path_options.IsValid(&err)) {
+  const OptimizerOptions& O = P.optimizer;
+  if (!O.IsValid(&err) || !P.path.IsValid(&err)) {
     sum.termination = Termination::Failed;
     sum.message = err;
     return sum;
   }
-  const unsigned n = static_cast<unsigned>(vars.size());
+  bool has_eq = false, has_ineq = false;
+  for (const auto& c : P.constraints) (c.equality() ? has_eq : has_ineq) = true;
+  if ((has_eq && !supports_equality(O.algorithm)) || (has_ineq && !supports_inequality(O.algorithm))) {
+    sum.termination = Termination::Failed;
+    sum.message = "NLopt algorithm " + O.algorithm + " does not support " + (has_eq ? "equality" : "inequality") +
+                  " constraints: use LD_SLSQP, AUGLAG (inner_algorithm: LD_MMA) or LN_COBYLA";
+    return sum;
+  }
+  const unsigned n = static_cast<unsigned>(P.variables.size());
   sum.initial_design.resize(n);
   std::vector<double> lb(n), ub(n), x(n);
   for (unsigned i = 0; i < n; ++i) {
-    lb[i] = vars[i].lower;
-    ub[i] = vars[i].upper;
-    x[i] = std::min(std::max(vars[i].initial, lb[i]), ub[i]);
+    lb[i] = P.variables[i].lower;
+    ub[i] = P.variables[i].upper;
+    x[i] = std::min(std::max(P.variables[i].initial, lb[i]), ub[i]);
     sum.initial_design[i] = x[i];
   }
   {
-    DesignEvaluation e0 = evaluate_design(scene, vars, objectives, path_options, sum.initial_design, false);
+    DesignEvaluation e0 = evaluate_design(scene, P.variables, P.objectives, P.path, sum.initial_design, false);
     if (!e0.ok) {
       sum.termination = Termination::Infeasible;
       sum.message = "the initial design cannot be analysed: " + e0.message;
@@ -197,57 +402,57 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const std::vector
     }
     sum.initial_objective = e0.objective;
   }
-  const nlopt_algorithm alg = static_cast<nlopt_algorithm>(nlopt_algorithm_from_string(options.algorithm.c_str()));
-  nlopt_opt o = nlopt_create(alg, n);
-  nlopt_opt inner = nullptr;
-  if (!options.inner_algorithm.empty() || options.algorithm.rfind("AUGLAG", 0) == 0 || options.algorithm == "G_MLSL_LDS") {
-    const std::string in = options.inner_algorithm.empty() ? "LD_MMA" : options.inner_algorithm;
-    inner = nlopt_create(static_cast<nlopt_algorithm>(nlopt_algorithm_from_string(in.c_str())), n);
-    nlopt_set_xtol_rel(inner, options.xtol_rel);
-    nlopt_set_ftol_rel(inner, options.ftol_rel);
-    nlopt_set_local_optimizer(o, inner);
-  }
   Ctx c;
   c.scene = &scene;
-  c.vars = &vars;
-  c.objectives = &objectives;
-  c.path = &path_options;
-  c.opt = &options;
+  c.prob = &P;
   c.cb = on_iteration;
   c.sum = &sum;
-  nlopt_set_lower_bounds(o, lb.data());
-  nlopt_set_upper_bounds(o, ub.data());
-  nlopt_set_min_objective(o, nlopt_objective, &c);
-  nlopt_set_xtol_rel(o, options.xtol_rel);
-  nlopt_set_ftol_rel(o, options.ftol_rel);
-  if (options.ftol_abs > 0) nlopt_set_ftol_abs(o, options.ftol_abs);
-  nlopt_set_maxeval(o, options.max_evaluations);
-  if (options.max_time_seconds > 0) nlopt_set_maxtime(o, options.max_time_seconds);
-  // Stop on first-order optimality: NLopt has no such criterion, so a stop value is not
-  // enough; force the stop from the objective callback instead.
-  struct Guard { nlopt_opt o; Ctx* c; };
-  double fmin = 0;
   nlopt_result r;
-  {
-    auto wrapped = [](unsigned nn, const double* xx, double* g, void* d) -> double {
-      auto* gd = static_cast<Guard*>(d);
-      const double f = nlopt_objective(nn, xx, g, gd->c);
-      if (gd->c->optimality_reached) nlopt_force_stop(gd->o);
-      return f;
-    };
-    Guard gd{o, &c};
-    nlopt_set_min_objective(o, wrapped, &gd);
-    r = nlopt_optimize(o, x.data(), &fmin);
+  if (!O.move_limit) {
+    r = run_nlopt(c, lb, ub, x, O.max_evaluations);
+  } else {
+    // Eq. (28): a sequence of sub-problems in a shrinking box around the current iterate.
+    const Eigen::VectorXd p0 = sum.initial_design;
+    r = NLOPT_MAXEVAL_REACHED;
+    for (int k = 0; sum.evaluations < O.max_evaluations && !c.optimality_reached; ++k) {
+      const Eigen::VectorXd pk = c.have_best ? c.best_x : p0;
+      std::vector<double> l2(n), u2(n), xk(pk.data(), pk.data() + n);
+      for (unsigned i = 0; i < n; ++i) {
+        const double range = std::isfinite(ub[i] - lb[i]) ? ub[i] - lb[i] : std::max(1.0, std::abs(pk[i]));
+        const double d = std::max(std::abs(pk[i] - p0[i]), O.move_limit_min * range) / (O.move_limit_iterations + k + 1);
+        l2[i] = std::max(lb[i], pk[i] - d);
+        u2[i] = std::min(ub[i], pk[i] + d);
+      }
+      const int before = sum.evaluations;
+      r = run_nlopt(c, l2, u2, xk, std::min(10, O.max_evaluations - sum.evaluations));
+      const Eigen::VectorXd pn = c.have_best ? c.best_x : p0;
+      if (sum.evaluations == before) break;
+      if ((pn - pk).norm() <= O.xtol_rel * std::max(1.0, pk.norm()) && k > 0) {
+        r = NLOPT_XTOL_REACHED;
+        break;
+      }
+      if (sum.evaluations >= O.max_evaluations) r = NLOPT_MAXEVAL_REACHED;
+    }
   }
   sum.nlopt_result = nlopt_result_to_string(r) ? nlopt_result_to_string(r) : std::to_string(static_cast<int>(r));
   sum.design = c.have_best ? c.best_x : sum.initial_design;
   sum.objective = c.have_best ? c.best_f : sum.initial_objective;
   sum.iterations = static_cast<int>(sum.history.size());
+  try {
+    sum.constraint_residuals = evaluate_constraints(scene, P.variables, P.constraints, sum.design, nullptr);
+  } catch (const std::exception&) {
+  }
+  const double viol = P.constraints.empty() ? 0.0 : violation(sum.constraint_residuals, P.constraints);
+  double feas_tol = 0;
+  for (const auto& cs : P.constraints) feas_tol = std::max(feas_tol, cs.equality() ? 10 * cs.tolerance : 1e-9);
   std::ostringstream m;
   if (c.optimality_reached) {
     sum.termination = Termination::Converged;
     sum.nlopt_result = "OPTIMALITY_REACHED";
-    m << "first-order optimality below " << options.optimality_tolerance;
+    m << "first-order optimality below " << O.optimality_tolerance;
+  } else if (viol > feas_tol) {
+    sum.termination = Termination::Infeasible;
+    m << "no feasible design found: largest constraint violation " << viol << " (NLopt: " << nlopt_words(r) << ")";
   } else if (r == NLOPT_MAXEVAL_REACHED || r == NLOPT_MAXTIME_REACHED) {
     sum.termination = Termination::StepLimit;
     m << nlopt_words(r) << "; raise optimizer.max_evaluations or loosen the tolerances";
@@ -260,10 +465,19 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const std::vector
   }
   if (c.failures > 0) m << " (" << c.failures << " trial designs rejected; last: " << c.last_failure << ")";
   sum.message = m.str();
-  if (inner) nlopt_destroy(inner);
-  nlopt_destroy(o);
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;
+}
+
+OptimizationSummary optimize_design(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
+                                    const std::vector<WeightedObjective>& objectives, const PathOptions& path_options,
+                                    const OptimizerOptions& options, IterationCallback on_iteration) {
+  DesignProblem P;
+  P.variables = vars;
+  P.objectives = objectives;
+  P.path = path_options;
+  P.optimizer = options;
+  return optimize_design(scene, P, std::move(on_iteration));
 }
 
 }  // namespace oristudio

@@ -148,9 +148,40 @@ Pattern SceneBuilder::generate(const std::map<std::string, double>& overrides) c
   }
 }
 
-SceneInstance SceneBuilder::build(const std::map<std::string, double>& overrides) const {
+Pattern SceneBuilder::pattern(const std::map<std::string, double>& overrides,
+                              const std::vector<CoordinateAssignment>& coordinates) const {
+  Pattern p = generate(overrides);
+  for (const auto& c : coordinates) {
+    if (c.node < 0 || c.node >= p.num_nodes() || c.component < 0 || c.component >= p.dim)
+      throw std::invalid_argument("design coordinate: node " + std::to_string(c.node) + " component " +
+                                  std::to_string(c.component) + " does not exist in pattern '" + desc_.pattern + "'");
+    p.nodes(c.node, c.component) = c.value;
+  }
+  return p;
+}
+
+double SceneBuilder::material_param(const std::string& family, const std::string& name) const {
+  for (const auto& m : desc_.materials)
+    if (m.family == family) {
+      const LoadedPlugin& lp = [&]() -> const LoadedPlugin& {
+        try {
+          return loader_.get(PluginKind::BarLaw, m.law);
+        } catch (const PluginError&) {
+          return loader_.get(PluginKind::SpringLaw, m.law);
+        }
+      }();
+      ParamSet q = m.params;
+      std::string err;
+      q.complete(lp.params, &err);
+      return q.real(name);
+    }
+  throw std::invalid_argument("no material family '" + family + "' in the scene");
+}
+
+SceneInstance SceneBuilder::build(const std::map<std::string, double>& overrides,
+                                  const std::vector<CoordinateAssignment>& coordinates) const {
   SceneInstance s;
-  s.pattern = generate(overrides);
+  s.pattern = pattern(overrides, coordinates);
   const auto fams = pattern_families(s.pattern);
   for (const auto& m : desc_.materials)
     if (std::find(fams.begin(), fams.end(), m.family) == fams.end())

@@ -71,6 +71,13 @@ struct SceneDescription {
   std::vector<LoadSpec> loads;
 };
 
+/// An undeformed node coordinate set by a design: pattern node `node`, component 0/1/2.
+struct CoordinateAssignment {
+  int node = 0;
+  int component = 0;
+  double value = 0;
+};
+
 /// One built instance of a scene.
 struct SceneInstance {
   Pattern pattern;
@@ -84,7 +91,11 @@ class SceneBuilder {
   SceneBuilder(PluginLoader& loader, SceneDescription description);
   /// Builds with the description's pattern parameters, overridden by `overrides`
   /// (name -> value, real parameters). Throws std::invalid_argument / PluginError.
-  SceneInstance build(const std::map<std::string, double>& overrides = {}) const;
+  SceneInstance build(const std::map<std::string, double>& overrides = {},
+                      const std::vector<CoordinateAssignment>& coordinates = {}) const;
+  /// The pattern alone (parameters and coordinates applied), without building the model.
+  Pattern pattern(const std::map<std::string, double>& overrides = {},
+                  const std::vector<CoordinateAssignment>& coordinates = {}) const;
   /// d(X0)/d(p) for the named real pattern parameters at `overrides`: #dofs x #params.
   /// Uses the plugin's exact jacobian() when provided, else central differences of generate()
   /// (and sets *numerical = true).
@@ -93,6 +104,8 @@ class SceneBuilder {
   const SceneDescription& description() const { return desc_; }
   /// Replaces a material family's law parameters (staged continuation).
   void set_material_param(const std::string& family, const std::string& name, double value);
+  /// Current value of a material family's real law parameter (after defaults).
+  double material_param(const std::string& family, const std::string& name) const;
 
  private:
   Pattern generate(const std::map<std::string, double>& overrides) const;
