@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include <oristudio/constraints.h>
 #include <oristudio/text.h>
 
 namespace oristudio::studio {
@@ -335,7 +336,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   for (const auto& o : overrides) ck.mark_overridden(apply_override(root, o, file));
 
   const std::vector<std::string> top = {"name", "plugin_paths", "pattern", "model", "materials", "supports",
-                                        "displacements", "loads", "analysis", "objective", "design", "optimizer", "output"};
+                                        "displacements", "loads", "analysis", "objective", "design", "constraints", "optimizer", "stages",
+                                        "output"};
   ck.keys(root, "", top, {"pattern", "materials"});
   if (root["name"]) if (auto v = ck.string(root["name"], "name")) w.name = *v;
   if (root["plugin_paths"]) {
@@ -493,6 +495,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       }
   }
 
+  std::vector<YAML::Node> design_nodes;
   // analysis
   int monitor_node = -1, monitor_comp = -1;
   if (const YAML::Node a = root["analysis"]) {
@@ -568,44 +571,172 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
     }
   }
 
-  // design variables
+  // design variables: pattern parameters or node coordinates (with links)
   if (const YAML::Node d = root["design"]) {
-    if (!d.IsSequence()) ck.error(d, "design", "expected a list of {param: NAME, lower: L, upper: U}");
+    if (!d.IsSequence()) ck.error(d, "design", "expected a list of {param: NAME, lower: L, upper: U} or {node: N, component: z, lower, upper}");
     else
       for (size_t k = 0; k < d.size(); ++k) {
         const std::string path = "design[" + std::to_string(k) + "]";
-        if (!ck.keys(d[k], path, {"param", "lower", "upper", "initial"}, {"param", "lower", "upper"})) continue;
+        if (!ck.keys(d[k], path, {"param", "node", "component", "name", "coordinates", "lower", "upper", "initial"}, {"lower", "upper"})) continue;
         DesignVariable v;
-        auto name = ck.string(d[k]["param"], path + ".param");
-        if (!name) continue;
-        if (std::find(pattern_real_params.begin(), pattern_real_params.end(), *name) == pattern_real_params.end()) {
-          if (!w.scene.pattern.empty() && !pattern_real_params.empty())
-            ck.error(d[k]["param"], path + ".param", "'" + *name + "' is not a real parameter of pattern '" + w.scene.pattern + "'" +
-                                                         did_you_mean(*name, pattern_real_params) + "; design parameters: " +
-                                                         Checker::list(pattern_real_params));
+        const int forms = (d[k]["param"] ? 1 : 0) + (d[k]["node"] ? 1 : 0) + (d[k]["coordinates"] ? 1 : 0);
+        if (forms != 1) {
+          ck.error(d[k], path, "give exactly one of: param (a pattern parameter), node + component (one coordinate), coordinates (linked coordinates)");
           continue;
         }
-        v.name = *name;
+        if (d[k]["param"]) {
+          auto name = ck.string(d[k]["param"], path + ".param");
+          if (!name) continue;
+          if (std::find(pattern_real_params.begin(), pattern_real_params.end(), *name) == pattern_real_params.end()) {
+            if (!w.scene.pattern.empty() && !pattern_real_params.empty())
+              ck.error(d[k]["param"], path + ".param", "'" + *name + "' is not a real parameter of pattern '" + w.scene.pattern + "'" +
+                                                           did_you_mean(*name, pattern_real_params) + "; design parameters: " +
+                                                           Checker::list(pattern_real_params));
+            continue;
+          }
+          v.name = *name;
+        } else {
+          std::vector<std::pair<YAML::Node, std::string>> links;
+          if (d[k]["node"]) {
+            if (!d[k]["component"]) { ck.error(d[k], path + ".component", "missing required key 'component' (x, y or z)"); continue; }
+            links.push_back({d[k], path});
+          } else {
+            const YAML::Node c = d[k]["coordinates"];
+            if (!c.IsSequence() || c.size() == 0) { ck.error(c, path + ".coordinates", "expected a list of {node: N, component: x|y|z, factor: F}"); continue; }
+            for (size_t j = 0; j < c.size(); ++j) links.push_back({c[j], path + ".coordinates[" + std::to_string(j) + "]"});
+          }
+          bool good = true;
+          for (auto& l : links) {
+            const YAML::Node n = l.first;
+            if (&l != &links.front() || !d[k]["node"])
+              if (!ck.keys(n, l.second, {"node", "component", "factor"}, {"node", "component"})) { good = false; continue; }
+            auto node = ck.integer(n["node"], l.second + ".node", 0);
+            auto comp = ck.string(n["component"], l.second + ".component");
+            double factor = 1;
+            if (n["factor"] && d[k]["coordinates"]) if (auto f = ck.real(n["factor"], l.second + ".factor")) factor = *f;
+            if (!node || !comp) { good = false; continue; }
+            if (component_index(*comp) < 0) { ck.error(n["component"], l.second + ".component", "expected x, y or z"); good = false; continue; }
+            if (factor == 0) { ck.error(n["factor"], l.second + ".factor", "factor must be non-zero"); good = false; continue; }
+            v.coordinates.push_back({static_cast<int>(*node), component_index(*comp), factor});
+          }
+          if (!good) continue;
+          v.name = d[k]["name"] ? d[k]["name"].as<std::string>()
+                                : "node" + std::to_string(v.coordinates[0].node) + "." + std::string(1, "xyz"[v.coordinates[0].component]);
+        }
         auto lo = ck.real(d[k]["lower"], path + ".lower");
         auto hi = ck.real(d[k]["upper"], path + ".upper");
         if (!lo || !hi) continue;
         if (!(*lo < *hi)) { ck.error(d[k], path, "lower must be smaller than upper"); continue; }
         v.lower = *lo;
         v.upper = *hi;
-        v.initial = w.scene.pattern_params.has(v.name) ? w.scene.pattern_params.real(v.name) : 0.5 * (*lo + *hi);
+        v.initial = std::nan("");
+        if (!v.is_coordinate() && w.scene.pattern_params.has(v.name)) v.initial = w.scene.pattern_params.real(v.name);
         if (d[k]["initial"]) if (auto x = ck.real(d[k]["initial"], path + ".initial", *lo, *hi)) v.initial = *x;
-        if (v.initial < v.lower || v.initial > v.upper)
+        if (!std::isnan(v.initial) && (v.initial < v.lower || v.initial > v.upper))
           ck.error(d[k], path, "the initial value " + std::to_string(v.initial) + " (from pattern.params) is outside [lower, upper]");
         w.design.push_back(v);
+        design_nodes.push_back(d[k]);
       }
   }
+
+  // constraints
+  if (const YAML::Node c = root["constraints"]) {
+    if (!c.IsSequence()) ck.error(c, "constraints", "expected a list of {kind: developability|kawasaki|reach, ...}");
+    else
+      for (size_t k = 0; k < c.size(); ++k) {
+        const std::string path = "constraints[" + std::to_string(k) + "]";
+        if (!ck.keys(c[k], path, {"kind", "vertex", "chain", "margin", "tolerance"}, {"kind"})) continue;
+        auto kind = ck.string(c[k]["kind"], path + ".kind");
+        if (!kind) continue;
+        ConstraintSpec cs;
+        cs.where = ck.where(c[k], path);
+        if (*kind == "developability") cs.kind = ConstraintKind::Developability;
+        else if (*kind == "kawasaki") cs.kind = ConstraintKind::Kawasaki;
+        else if (*kind == "reach") cs.kind = ConstraintKind::Reach;
+        else { ck.error(c[k]["kind"], path + ".kind", "unknown constraint '" + *kind + "'" + did_you_mean(*kind, {"developability", "kawasaki", "reach"}) + "; use developability, kawasaki or reach"); continue; }
+        if (cs.kind == ConstraintKind::Reach) {
+          const YAML::Node ch = c[k]["chain"];
+          if (!ch || !ch.IsSequence() || ch.size() < 2) { ck.error(ch ? ch : c[k], path + ".chain", "reach needs chain: [support node, ..., moved node]"); continue; }
+          for (size_t j = 0; j < ch.size(); ++j) if (auto v = ck.integer(ch[j], path + ".chain", 0)) cs.chain.push_back(static_cast<int>(*v));
+          if (c[k]["margin"]) if (auto v = ck.real(c[k]["margin"], path + ".margin")) cs.margin = *v;
+        } else {
+          if (!c[k]["vertex"]) { ck.error(c[k], path + ".vertex", "missing required key 'vertex'"); continue; }
+          if (auto v = ck.integer(c[k]["vertex"], path + ".vertex", 0)) cs.vertex = static_cast<int>(*v);
+        }
+        if (c[k]["tolerance"]) if (auto v = ck.real(c[k]["tolerance"], path + ".tolerance", 0, 1, true)) cs.tolerance = *v;
+        w.constraints.push_back(cs);
+      }
+  }
+
+  // stages (continuation)
+  if (const YAML::Node st = root["stages"]) {
+    if (ck.keys(st, "stages", {"count", "law", "schedule"}, {"count", "schedule"})) {
+      w.staged = true;
+      if (auto v = ck.integer(st["count"], "stages.count", 0, 1000)) w.stages.M = static_cast<int>(*v);
+      ScheduleLaw law = ScheduleLaw::Cubic;
+      auto parse_law = [&](const YAML::Node& n, const std::string& path, ScheduleLaw* out) {
+        auto v = ck.string(n, path);
+        if (!v) return;
+        if (*v == "cubic") *out = ScheduleLaw::Cubic;
+        else if (*v == "linear") *out = ScheduleLaw::Linear;
+        else if (*v == "geometric") *out = ScheduleLaw::Geometric;
+        else ck.error(n, path, "expected cubic, linear or geometric" + did_you_mean(*v, {"cubic", "linear", "geometric"}));
+      };
+      if (st["law"]) parse_law(st["law"], "stages.law", &law);
+      const YAML::Node sc = st["schedule"];
+      if (!sc.IsSequence()) ck.error(sc, "stages.schedule", "expected a list of {key: materials.FAMILY.PARAM, initial: A, final: B}");
+      else
+        for (size_t k = 0; k < sc.size(); ++k) {
+          const std::string path = "stages.schedule[" + std::to_string(k) + "]";
+          if (!ck.keys(sc[k], path, {"key", "initial", "final", "law"}, {"key", "initial", "final"})) continue;
+          ScheduleEntry e;
+          e.law = law;
+          e.where = ck.where(sc[k], path);
+          auto key = ck.string(sc[k]["key"], path + ".key");
+          auto a = ck.real(sc[k]["initial"], path + ".initial");
+          auto b = ck.real(sc[k]["final"], path + ".final");
+          if (sc[k]["law"]) parse_law(sc[k]["law"], path + ".law", &e.law);
+          if (!key || !a || !b) continue;
+          e.key = *key;
+          e.initial = *a;
+          e.final = *b;
+          // The key must name a declared real parameter of a family's law, or a tolerance.
+          if (e.key.rfind("materials.", 0) == 0) {
+            const std::string rest = e.key.substr(10);
+            const auto dot = rest.find('.');
+            const std::string fam = rest.substr(0, dot), par = dot == std::string::npos ? "" : rest.substr(dot + 1);
+            const MaterialSpec* ms = nullptr;
+            std::vector<std::string> fams;
+            for (const auto& m : w.scene.materials) { fams.push_back(m.family); if (m.family == fam) ms = &m; }
+            if (!ms) { ck.error(sc[k]["key"], path + ".key", "no material family '" + fam + "'" + did_you_mean(fam, fams)); continue; }
+            const LoadedPlugin* lp = nullptr;
+            try { lp = &loader.get(PluginKind::BarLaw, ms->law); } catch (const PluginError&) { lp = &loader.get(PluginKind::SpringLaw, ms->law); }
+            const ParamSpec* spec = lp->params.find(par);
+            if (!spec || spec->type != ParamType::Real) {
+              std::vector<std::string> reals;
+              for (const auto& s2 : lp->params.specs()) if (s2.type == ParamType::Real) reals.push_back(s2.name);
+              ck.error(sc[k]["key"], path + ".key", "'" + par + "' is not a real parameter of law '" + ms->law + "'" + did_you_mean(par, reals));
+              continue;
+            }
+            std::string why;
+            if (!spec->admits(e.initial, &why)) { ck.error(sc[k]["initial"], path + ".initial", why); continue; }
+            if (!spec->admits(e.final, &why)) { ck.error(sc[k]["final"], path + ".final", why); continue; }
+          }
+          w.stages.entries.push_back(e);
+        }
+      std::string err;
+      if (ck.ok() && !w.stages.IsValid(&err)) ck.error(st, "stages", err);
+    }
+  }
   w.optimize = !w.design.empty();
-  if (w.optimize && w.objective_names.empty()) ck.error(root, "objective", "design variables are given but no objective");
+  if (w.optimize && w.objective_names.empty() && !root["objective"]) ck.error(root, "objective", "design variables are given but no objective");
+  if (w.staged && !w.optimize) ck.error(root["stages"], "stages", "stages need design variables (a design block)");
+  if (!w.constraints.empty() && !w.optimize) ck.error(root["constraints"], "constraints", "constraints need design variables (a design block)");
 
   // optimizer
   if (const YAML::Node o = root["optimizer"]) {
     if (ck.keys(o, "optimizer", {"algorithm", "inner_algorithm", "xtol_rel", "ftol_rel", "ftol_abs", "optimality_tolerance",
-                                 "max_evaluations", "max_time"})) {
+                                 "max_evaluations", "max_time", "move_limit"})) {
       if (o["algorithm"]) if (auto v = ck.string(o["algorithm"], "optimizer.algorithm")) w.optimizer.algorithm = *v;
       if (o["inner_algorithm"]) if (auto v = ck.string(o["inner_algorithm"], "optimizer.inner_algorithm")) w.optimizer.inner_algorithm = *v;
       if (o["xtol_rel"]) if (auto v = ck.real(o["xtol_rel"], "optimizer.xtol_rel", 0)) w.optimizer.xtol_rel = *v;
@@ -614,6 +745,15 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       if (o["optimality_tolerance"]) if (auto v = ck.real(o["optimality_tolerance"], "optimizer.optimality_tolerance", 0)) w.optimizer.optimality_tolerance = *v;
       if (o["max_evaluations"]) if (auto v = ck.integer(o["max_evaluations"], "optimizer.max_evaluations", 1)) w.optimizer.max_evaluations = static_cast<int>(*v);
       if (o["max_time"]) if (auto v = ck.real(o["max_time"], "optimizer.max_time", 0)) w.optimizer.max_time_seconds = *v;
+      if (const YAML::Node ml = o["move_limit"]) {
+        if (ml.IsScalar()) {
+          if (auto v = ck.boolean(ml, "optimizer.move_limit")) w.optimizer.move_limit = *v;
+        } else if (ck.keys(ml, "optimizer.move_limit", {"iterations", "min"})) {
+          w.optimizer.move_limit = true;
+          if (ml["iterations"]) if (auto v = ck.integer(ml["iterations"], "optimizer.move_limit.iterations", 0)) w.optimizer.move_limit_iterations = static_cast<int>(*v);
+          if (ml["min"]) if (auto v = ck.real(ml["min"], "optimizer.move_limit.min", 0, 1)) w.optimizer.move_limit_min = *v;
+        }
+      }
       std::string err;
       if (!w.optimizer.IsValid(&err)) ck.error(o["algorithm"] ? o["algorithm"] : o, "optimizer.algorithm", err);
     }
@@ -650,6 +790,26 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       bool have = false;
       for (const auto& m : w.scene.materials) have |= m.family == f;
       if (!have) ck.error(root["materials"], "materials." + f, "missing material for element family '" + f + "' of pattern '" + w.scene.pattern + "'");
+    }
+    for (size_t k = 0; k < w.design.size(); ++k) {
+      auto& v = w.design[k];
+      const std::string path = "design[" + std::to_string(k) + "]";
+      for (const auto& l : v.coordinates)
+        if (l.node >= inst.pattern.num_nodes() || l.component >= inst.pattern.dim)
+          ck.error(design_nodes[k], path, "node " + std::to_string(l.node) + " component " + std::string(1, "xyz"[l.component]) +
+                                              " does not exist (the pattern has " + std::to_string(inst.pattern.num_nodes()) + " " +
+                                              std::to_string(inst.pattern.dim) + "D nodes)");
+      if (ck.ok() && std::isnan(v.initial) && v.is_coordinate())
+        v.initial = inst.pattern.nodes(v.coordinates[0].node, v.coordinates[0].component) / v.coordinates[0].factor;
+      if (ck.ok() && v.is_coordinate() && (v.initial < v.lower || v.initial > v.upper))
+        ck.error(design_nodes[k], path, "the initial value " + std::to_string(v.initial) + " (the pattern's coordinate) is outside [lower, upper]");
+    }
+    for (const auto& c : w.constraints) {
+      try {
+        evaluate_constraint(c, inst);
+      } catch (const std::exception& e) {
+        ck.raw(e.what());
+      }
     }
     if (w.path.control == PathControl::Displacement) {
       if (!root["displacements"]) ck.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");

@@ -12,6 +12,7 @@
 #include <oristudio/plugin_loader.h>
 #include <oristudio/scene.h>
 #include <oristudio/solver.h>
+#include <oristudio/stages.h>
 
 namespace oristudio::studio {
 
@@ -44,8 +45,11 @@ struct Workflow {
   std::vector<std::pair<std::string, double>> objective_names;  ///< (plugin, weight)
   std::vector<ParamSet> objective_params;
   std::vector<DesignVariable> design;
+  std::vector<ConstraintSpec> constraints;
   bool optimize = false;
   OptimizerOptions optimizer;
+  bool staged = false;
+  StageSchedule stages;
   OutputOptions output;
 };
 

@@ -1,0 +1,64 @@
+// reaction-at-end: the reaction along the imposed displacement at a state of the path (the end
+// by default), R = w . dE/du with w the unit prescribed-displacement direction.
+#include <oristudio/plugin.h>
+
+#include <cmath>
+
+namespace {
+
+class ReactionAtEnd : public oristudio::Objective {
+ public:
+  static oristudio::ParamSpecList Params() {
+    oristudio::ParamSpecList p;
+    p.integer("state", -1L, "path state: -1 = the end of the path, k = increment k");
+    p.boolean("squared", false, "minimise R^2 instead of R (drive the end reaction to zero)");
+    return p;
+  }
+  explicit ReactionAtEnd(const oristudio::ParamSet& p) : state_(p.integer("state")), squared_(p.boolean("squared")) {}
+
+  oristudio::ObjectiveValue evaluate(const oristudio::ObjectiveContext& ctx, bool with_gradient) const override {
+    oristudio::ObjectiveValue v;
+    const int n = static_cast<int>(ctx.path.states.size());
+    const int k = state_ < 0 ? n + static_cast<int>(state_) : static_cast<int>(state_);
+    if (k < 0 || k >= n) {
+      v.ok = false;
+      v.message = "state " + std::to_string(state_) + " does not exist on a path of " + std::to_string(n) + " states";
+      return v;
+    }
+    if (ctx.bc.prescribed.empty()) {
+      v.ok = false;
+      v.message = "reaction-at-end needs prescribed displacements (displacement control)";
+      return v;
+    }
+    const int nd = ctx.model.num_dofs();
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(nd);
+    const double nv = ctx.bc.prescribed_norm();
+    for (const auto& p : ctx.bc.prescribed) w[p.dof] = p.value / nv;
+    const Eigen::VectorXd& u = ctx.path.states[k].u;
+    Eigen::VectorXd g;
+    Eigen::SparseMatrix<double> K;
+    ctx.model.energy_gradient_hessian(u, &g, with_gradient ? &K : nullptr);
+    const double R = w.dot(g);
+    v.value = squared_ ? R * R : R;
+    oristudio::StateSensitivity s;
+    s.state = k;
+    if (with_gradient) {
+      Eigen::SparseMatrix<double> KuX;
+      ctx.model.reference_sensitivities(u, nullptr, &KuX);
+      const double f = squared_ ? 2 * R : 1.0;
+      s.dJ_du = f * (K * w);                      // d(w.g)/du = K w (K symmetric)
+      s.dJ_dX0 = f * (KuX.transpose() * w);       // d(w.g)/dX0 at fixed u
+    }
+    v.terms.push_back(std::move(s));
+    return v;
+  }
+
+ private:
+  long state_;
+  bool squared_;
+};
+
+}  // namespace
+
+ORISTUDIO_REGISTER_OBJECTIVE(ReactionAtEnd, "reaction-at-end",
+                             "Reaction force along the imposed displacement at the end of the path (or R^2).");
