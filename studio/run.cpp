@@ -9,7 +9,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include <oristudio/stages.h>
 #include <oristudio/version.h>
+#include <functional>
 
 #include "io.h"
 #ifdef ORISTUDIO_HAVE_RENDER
@@ -22,6 +24,10 @@ namespace {
 
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
+
+struct render_series_data {
+  std::vector<double> x, y, z;
+};
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -238,6 +244,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
     summary["timings"]["analysis_" + tag + "_s"] = seconds_since(ta);
   };
 
+  std::function<void(bool)> staged_plots;
   Eigen::VectorXd p0(w.design.size());
   for (size_t k = 0; k < w.design.size(); ++k) p0[k] = w.design[k].initial;
   DesignEvaluation initial;
@@ -251,22 +258,41 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
 
   DesignEvaluation optimal;
   bool have_optimal = false;
-  if (w.optimize && initial.ok) {
+  DesignProblem problem;
+  problem.variables = w.design;
+  problem.objectives = objectives;
+  problem.constraints = w.constraints;
+  problem.path = w.path;
+  problem.optimizer = w.optimizer;
+  std::vector<std::string> hist_header = {"stage", "iteration", "evaluation", "objective"};
+  for (const auto& v : w.design) hist_header.push_back(v.name);
+  hist_header.push_back("first_order_optimality");
+  hist_header.push_back("step");
+  hist_header.push_back("max_constraint_violation");
+  CsvTable hist(hist_header);
+  std::vector<render_series_data> conv;  // per stage: (iteration, objective)
+  auto hist_row = [&](int stage, const IterationRecord& r) {
+    std::vector<double> row = {double(stage), double(r.iteration), double(r.evaluation), r.objective};
+    for (int k = 0; k < r.design.size(); ++k) row.push_back(r.design[k]);
+    row.push_back(r.first_order_optimality);
+    row.push_back(r.step);
+    row.push_back(r.max_constraint_violation);
+    hist.add(row);
+    if (static_cast<int>(conv.size()) <= stage) conv.resize(stage + 1);
+    conv[stage].x.push_back(r.iteration);
+    conv[stage].y.push_back(r.objective);
+    conv[stage].z.push_back(r.first_order_optimality);
+  };
+  auto residuals_json = [&](const Eigen::VectorXd& c) {
+    json j = json::object();
+    for (size_t k = 0; k < w.constraints.size() && k < static_cast<size_t>(c.size()); ++k) j[w.constraints[k].label()] = c[k];
+    return j;
+  };
+  if (w.optimize && initial.ok && !w.staged) {
     const auto to = Clock::now();
     log.info("optimizing " + std::to_string(w.design.size()) + " design variable(s) with " + w.optimizer.algorithm);
-    CsvTable hist([&] {
-      std::vector<std::string> h = {"iteration", "evaluation", "objective"};
-      for (const auto& v : w.design) h.push_back(v.name);
-      h.push_back("first_order_optimality");
-      h.push_back("step");
-      return h;
-    }());
-    OptimizationSummary os = optimize_design(scene, w.design, objectives, w.path, w.optimizer, [&](const IterationRecord& r) {
-      std::vector<double> row = {double(r.iteration), double(r.evaluation), r.objective};
-      for (int k = 0; k < r.design.size(); ++k) row.push_back(r.design[k]);
-      row.push_back(r.first_order_optimality);
-      row.push_back(r.step);
-      hist.add(row);
+    OptimizationSummary os = optimize_design(scene, problem, [&](const IterationRecord& r) {
+      hist_row(0, r);
       std::ostringstream m;
       m << "iteration " << r.iteration << "  objective " << r.objective << "  optimality " << r.first_order_optimality
         << "  elapsed " << static_cast<int>(seconds_since(to)) << " s";
@@ -280,7 +306,9 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
                             {"message", os.message},
                             {"iterations", os.iterations},
                             {"evaluations", os.evaluations},
+                            {"rejected_designs", os.rejected},
                             {"numerical_geometry_jacobian", os.numerical_geometry_jacobian}};
+    if (!w.constraints.empty()) summary["constraint_residuals"] = residuals_json(os.constraint_residuals);
     if (os.numerical_geometry_jacobian)
       out.warnings.push_back("the pattern provides no exact node Jacobian: d(X0)/d(parameters) by central differences");
     status = to_string(os.termination);
@@ -292,24 +320,183 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
     analyse("optimal", os.design, optimal);
     have_optimal = optimal.ok;
     summary["analysis"]["optimal"] = path_json(optimal.path);
-    if (w.output.csv) {
-      try {
-        make_dirs(out.dir);
-        hist.write(out.dir + "/history.csv");
-        out.add(out.dir + "/history.csv");
-      } catch (const std::exception& e) {
-        log.warn(e.what());
-        code = kExitOutput;
-      }
+    if (optimal.ok) {
+      const BistabilityVerdict b = assess_bistability(optimal.scene, optimal.path);
+      summary["bistable"] = b.bistable;
+      summary["bistability"] = b.message;
+      summary["energy_barrier"] = energy_barrier(optimal.path);
     }
-    // Convergence plots (the paper's Fig. 2c,d).
+  } else if (w.optimize && initial.ok && w.staged) {
+    const auto to = Clock::now();
+    log.info("staged optimization: " + std::to_string(w.stages.M + 1) + " stages, " + std::to_string(w.design.size()) +
+             " design variable(s), " + w.optimizer.algorithm);
+    json stages = json::array();
+    std::vector<std::pair<std::string, PathResult>> stage_profiles, unopt_profiles;
+    CsvTable stab([&] {
+      std::vector<std::string> h = {"stage"};
+      for (const auto& e : w.stages.entries) h.push_back(e.key);
+      for (const auto& v : w.design) h.push_back(v.name);
+      h.push_back("objective");
+      h.push_back("objective_unoptimized");
+      h.push_back("bistable");
+      h.push_back("energy_barrier");
+      h.push_back("branch_switches");
+      h.push_back("branch_switches_unoptimized");
+      for (const auto& c : w.constraints) h.push_back("residual_" + c.label());
+      h.push_back("termination");
+      return h;
+    }());
+    auto count_switches = [](const PathResult& p) {
+      int n = 0;
+      for (const auto& e : p.events) n += e.kind == "branch-switch";
+      return n;
+    };
+    StagedSummary ss = run_stages(
+        scene, problem, w.stages,
+        [&](const StageResult& r) {
+          // Outputs of a finished stage are written at once, so a later failure keeps them.
+          char tag[32];
+          std::snprintf(tag, sizeof(tag), "stage_%02d", r.stage);
+          const std::string d = out.dir + "/" + tag;
+          DesignEvaluation un = evaluate_design(scene, w.design, objectives, w.path, p0, false);
+          json js;
+          js["stage"] = r.stage;
+          js["parameters"] = r.parameters;
+          js["design"] = design_json(w.design, r.optimization.design);
+          js["objective"] = r.optimization.objective;
+          js["objective_unoptimized"] = un.ok ? json(un.objective) : json(nullptr);
+          js["bistable"] = r.bistability.bistable;
+          js["bistability"] = r.bistability.message;
+          js["energy_barrier"] = r.energy_barrier;
+          js["constraint_residuals"] = residuals_json(r.optimization.constraint_residuals);
+          js["termination"] = to_string(r.optimization.termination);
+          js["nlopt_result"] = r.optimization.nlopt_result;
+          js["message"] = r.optimization.message;
+          js["iterations"] = r.optimization.iterations;
+          js["evaluations"] = r.optimization.evaluations;
+          js["branch_switches"] = count_switches(r.evaluation.path);
+          js["branch_switches_unoptimized"] = un.ok ? count_switches(un.path) : -1;
+          js["analysis"] = path_json(r.evaluation.path);
+          stages.push_back(js);
+          std::vector<std::string> row = {std::to_string(r.stage)};
+          for (const auto& e : w.stages.entries) row.push_back(fmt_double(r.parameters.at(e.key)));
+          for (int k = 0; k < r.optimization.design.size(); ++k) row.push_back(fmt_double(r.optimization.design[k]));
+          row.push_back(fmt_double(r.optimization.objective));
+          row.push_back(un.ok ? fmt_double(un.objective) : "nan");
+          row.push_back(r.bistability.bistable ? "1" : "0");
+          row.push_back(fmt_double(r.energy_barrier));
+          row.push_back(std::to_string(count_switches(r.evaluation.path)));
+          row.push_back(un.ok ? std::to_string(count_switches(un.path)) : "-1");
+          for (int k = 0; k < r.optimization.constraint_residuals.size(); ++k) row.push_back(fmt_double(r.optimization.constraint_residuals[k]));
+          row.push_back(to_string(r.optimization.termination));
+          stab.add_text(row);
+          try {
+            make_dirs(d);
+            if (w.output.csv) {
+              profile_table(r.evaluation.path).write(d + "/profile_optimal.csv");
+              out.add(d + "/profile_optimal.csv");
+              if (un.ok) {
+                profile_table(un.path).write(d + "/profile_unoptimized.csv");
+                out.add(d + "/profile_unoptimized.csv");
+              }
+              stab.write(out.dir + "/stages.csv");
+            }
+          } catch (const std::exception& e) {
+            log.warn(e.what());
+          }
+          stage_profiles.push_back({tag, r.evaluation.path});
+          if (un.ok) unopt_profiles.push_back({tag, un.path});
+          std::ostringstream m;
+          m << "stage " << r.stage << "/" << w.stages.M << " done: objective " << r.optimization.objective
+            << (r.bistability.bistable ? " (bistable)" : "") << ", elapsed " << static_cast<int>(seconds_since(to)) << " s";
+          log.info(m.str());
+        },
+        [&](int stage, const IterationRecord& r) {
+          hist_row(stage, r);
+          const double el = seconds_since(to);
+          std::ostringstream m;
+          m << "stage " << stage << "/" << w.stages.M << "  iteration " << r.iteration << "  objective " << r.objective
+            << "  elapsed " << static_cast<int>(el) << " s";
+          if (stage > 0) m << "  time left ~" << static_cast<int>(el / stage * (w.stages.M + 1 - stage)) << " s";
+          log.progress(m.str());
+        });
+    log.end_progress();
+    summary["timings"]["optimization_s"] = seconds_since(to);
+    summary["stages"] = stages;
+    summary["stages_status"] = to_string(ss.termination);
+    summary["stages_message"] = ss.message;
+    if (ss.failed_stage >= 0) summary["failed_stage"] = ss.failed_stage;
+    status = to_string(ss.termination);
+    message = ss.message;
+    if (ss.termination != Termination::Converged) code = kExitSolver;
+    summary["optimizer"] = {{"algorithm", w.optimizer.algorithm}, {"status", to_string(ss.termination)}, {"message", ss.message}};
+    if (!ss.stages.empty() && ss.failed_stage != static_cast<int>(ss.stages.size()) - 1) {
+      const StageResult& last = ss.stages.back();
+      summary["design"] = design_json(w.design, last.optimization.design);
+      summary["objective"]["optimal"] = last.optimization.objective;
+      summary["bistable"] = last.bistability.bistable;
+      summary["bistability"] = last.bistability.message;
+      summary["energy_barrier"] = last.energy_barrier;
+      if (!w.constraints.empty()) summary["constraint_residuals"] = residuals_json(last.optimization.constraint_residuals);
+      optimal = last.evaluation;
+      have_optimal = optimal.ok;
+      summary["analysis"]["optimal"] = path_json(optimal.path);
+    } else if (ss.stages.size() >= 2) {
+      const StageResult& last = ss.stages[ss.stages.size() - 2];
+      summary["design"] = design_json(w.design, last.optimization.design);
+      summary["objective"]["optimal"] = last.optimization.objective;
+    }
+    staged_plots = [&, stage_profiles, unopt_profiles](bool can_render) {
 #ifdef ORISTUDIO_HAVE_RENDER
-    summary["_history"] = json::array();
-    for (const auto& r : os.history) summary["_history"].push_back({r.iteration, r.objective, r.first_order_optimality});
+      if (!can_render || !w.output.plots) return;
+      auto overlay = [&](const std::vector<std::pair<std::string, PathResult>>& prof, const std::string& title, const std::string& file) {
+        std::vector<render::Series> ser;
+        for (const auto& sp : prof) {
+          render::Series s;
+          s.name = sp.first;
+          for (const auto& st : sp.second.states) { s.x.push_back(st.displacement); s.y.push_back(st.energy.total()); }
+          ser.push_back(s);
+        }
+        render::PlotOptions po;
+        po.title = title;
+        po.xlabel = "prescribed displacement";
+        po.ylabel = "stored energy";
+        render::render_plot(ser, po, out.dir + "/" + file);
+        out.add(out.dir + "/" + file);
+      };
+      if (!stage_profiles.empty()) overlay(stage_profiles, "Energy profiles of the optimized design per stage", "energy_stages.png");
+      if (!unopt_profiles.empty()) overlay(unopt_profiles, "Energy profiles of the unoptimized design per stage", "energy_unoptimized_stages.png");
+      if (!stage_profiles.empty()) {
+        std::vector<render::Series> ser(w.design.size());
+        for (size_t k = 0; k < w.design.size(); ++k) ser[k].name = w.design[k].name;
+        for (size_t st = 0; st < summary["stages"].size(); ++st)
+          for (size_t k = 0; k < w.design.size(); ++k) {
+            ser[k].x.push_back(static_cast<double>(st));
+            ser[k].y.push_back(summary["stages"][st]["design"][w.design[k].name].get<double>());
+          }
+        render::PlotOptions po;
+        po.title = "Design variables across stages";
+        po.xlabel = "stage";
+        po.ylabel = "value";
+        render::render_plot(ser, po, out.dir + "/design_stages.png");
+        out.add(out.dir + "/design_stages.png");
+      }
+#else
+      (void)can_render;
 #endif
-  } else {
-    summary["design"] = design_json(w.design, p0);
+    };
   }
+  if (w.optimize && w.output.csv && initial.ok) {
+    try {
+      make_dirs(out.dir);
+      hist.write(out.dir + "/history.csv");
+      out.add(out.dir + "/history.csv");
+    } catch (const std::exception& e) {
+      log.warn(e.what());
+      code = kExitOutput;
+    }
+  }
+  if (!w.optimize) summary["design"] = design_json(w.design, p0);
   summary["status"] = status;
   summary["message"] = message;
 
@@ -332,32 +519,36 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
     if (initial.path.states.size() > 0) write_design_outputs("initial", initial.scene, initial.path, w, out, can_render, log);
     if (have_optimal) write_design_outputs("optimal", optimal.scene, optimal.path, w, out, can_render, log);
 #ifdef ORISTUDIO_HAVE_RENDER
-    if (can_render && w.output.plots && summary.contains("_history") && !summary["_history"].empty()) {
-      render::Series obj, opt;
-      obj.name = "objective";
-      opt.name = "first-order optimality";
-      for (const auto& r : summary["_history"]) {
-        obj.x.push_back(r[0].get<double>());
-        obj.y.push_back(r[1].get<double>());
-        const double o = r[2].is_number() ? r[2].get<double>() : std::nan("");
-        if (std::isfinite(o) && o > 0) { opt.x.push_back(r[0].get<double>()); opt.y.push_back(o); }
+    if (can_render && w.output.plots && !conv.empty()) {
+      std::vector<render::Series> obj, opt;
+      for (size_t st = 0; st < conv.size(); ++st) {
+        render::Series a, b;
+        a.name = b.name = conv.size() > 1 ? "stage " + std::to_string(st) : std::string("objective");
+        if (conv.size() == 1) b.name = "first-order optimality";
+        for (size_t k = 0; k < conv[st].x.size(); ++k) {
+          a.x.push_back(conv[st].x[k]);
+          a.y.push_back(conv[st].y[k]);
+          if (std::isfinite(conv[st].z[k]) && conv[st].z[k] > 0) { b.x.push_back(conv[st].x[k]); b.y.push_back(conv[st].z[k]); }
+        }
+        obj.push_back(a);
+        if (!b.x.empty()) opt.push_back(b);
       }
       render::PlotOptions po;
       po.xlabel = "iteration";
       po.title = "Convergence of the objective";
       po.ylabel = "objective";
-      render::render_plot({obj}, po, out.dir + "/convergence_objective.png");
+      render::render_plot(obj, po, out.dir + "/convergence_objective.png");
       out.add(out.dir + "/convergence_objective.png");
-      if (!opt.x.empty()) {
+      if (!opt.empty()) {
         po.title = "Convergence of the first-order optimality";
         po.ylabel = "first-order optimality";
         po.log_y = true;
-        render::render_plot({opt}, po, out.dir + "/convergence_optimality.png");
+        render::render_plot(opt, po, out.dir + "/convergence_optimality.png");
         out.add(out.dir + "/convergence_optimality.png");
       }
     }
-    summary.erase("_history");
 #endif
+    if (staged_plots) staged_plots(can_render);
   } catch (const std::exception& e) {
     log.warn(std::string("output failed: ") + e.what());
     out.warnings.push_back(std::string("output failed: ") + e.what());
