@@ -530,6 +530,9 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
           a.y.push_back(conv[st].y[k]);
           if (std::isfinite(conv[st].z[k]) && conv[st].z[k] > 0) { b.x.push_back(conv[st].x[k]); b.y.push_back(conv[st].z[k]); }
         }
+        // A stage that converged at once has a single point: draw it as a marker.
+        if (a.x.size() < 2) a.style = "points";
+        if (b.x.size() < 2) b.style = "points";
         obj.push_back(a);
         if (!b.x.empty()) opt.push_back(b);
       }
