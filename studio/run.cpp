@@ -221,6 +221,16 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   summary["oristudio_version"] = ORISTUDIO_VERSION_STRING;
   summary["workflow"] = w.file;
   summary["name"] = w.name;
+  // The settings actually used (after the fidelity preset and explicit overrides).
+  summary["settings"] = {{"fidelity", w.fidelity.empty() ? "none" : w.fidelity},
+                         {"control", w.path.control == PathControl::Load ? "load" : "displacement"},
+                         {"increments", w.path.increments},
+                         {"residual_tolerance", w.path.newton.residual_tolerance},
+                         {"correction_tolerance", w.path.newton.correction_tolerance},
+                         {"panels", w.scene.model_options.panels == PanelScheme::N5B8 ? "N5B8" : "N4B5"},
+                         {"bend_rest", w.scene.model_options.bend_rest_flat ? "flat" : "as-is"},
+                         {"stability", w.path.stability},
+                         {"stable_tracking", w.path.stable_tracking}};
   int code = kExitOk;
 
   // Objectives are plugins named by the workflow (already loaded by validation).

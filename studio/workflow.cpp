@@ -337,7 +337,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
 
   const std::vector<std::string> top = {"name", "plugin_paths", "pattern", "model", "materials", "supports",
                                         "displacements", "loads", "analysis", "objective", "design", "constraints", "optimizer", "stages",
-                                        "output"};
+                                        "output", "fidelity"};
   ck.keys(root, "", top, {"pattern", "materials"});
   if (root["name"]) if (auto v = ck.string(root["name"], "name")) w.name = *v;
   if (root["plugin_paths"]) {
@@ -371,6 +371,31 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
     }
   };
 
+  // fidelity preset: applied first, so every explicit setting below overrides it
+  // (values from the measured speed-accuracy table, docs/speed-accuracy.md).
+  if (const YAML::Node f = root["fidelity"]) {
+    if (auto v = ck.string(f, "fidelity")) {
+      w.fidelity = *v;
+      if (*v == "draft") {
+        w.path.increments = 20;
+        w.path.newton.residual_tolerance = 1e-6;
+        w.path.newton.correction_tolerance = 1e-6;
+        w.scene.model_options.panels = PanelScheme::N4B5;
+      } else if (*v == "standard") {
+        w.path.increments = 50;
+        w.path.newton.residual_tolerance = 1e-9;
+        w.path.newton.correction_tolerance = 1e-9;
+        w.scene.model_options.panels = PanelScheme::N4B5;
+      } else if (*v == "exact") {
+        w.path.increments = 200;
+        w.path.newton.residual_tolerance = 1e-12;
+        w.path.newton.correction_tolerance = 1e-12;
+        w.scene.model_options.panels = PanelScheme::N5B8;
+      } else {
+        ck.error(f, "fidelity", "expected draft, standard or exact" + did_you_mean(*v, {"draft", "standard", "exact"}));
+      }
+    }
+  }
   // pattern
   std::vector<std::string> pattern_real_params;
   if (const YAML::Node p = root["pattern"]) {

@@ -39,6 +39,7 @@ struct OutputOptions {
 struct Workflow {
   std::string file;
   std::string name;
+  std::string fidelity;  ///< draft | standard | exact | "" (none)
   std::vector<std::string> plugin_paths;
   SceneDescription scene;
   PathOptions path;

@@ -1,0 +1,228 @@
+// Issue 4 acceptance: exact design gradients (adjoint) against central finite differences on
+// planar and 3D scenes and for every objective plugin; the staged schedule of eq. (26); the
+// developability constraint; a failing stage.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include <oristudio/adjoint.h>
+#include <oristudio/design.h>
+#include <oristudio/stages.h>
+
+#include "workflow.h"
+
+using namespace oristudio;
+using namespace oristudio::studio;
+
+namespace {
+
+struct Setup {
+  PluginLoader loader;
+  Workflow w;
+  std::vector<WeightedObjective> objectives;
+  Setup(const std::string& file, const std::vector<std::string>& sets) {
+    w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + file, sets, loader);
+  }
+  void objective(const std::string& name, const ParamSet& p = {}) {
+    ParamSet q = p;
+    objectives = {{name, 1.0, std::shared_ptr<const Objective>(loader.make_objective(name, q))}};
+  }
+};
+
+// Central differences of the objective with step h_i = rel * max(1, |p_i|).
+Eigen::VectorXd fd_gradient(const SceneBuilder& sb, const std::vector<DesignVariable>& vars,
+                            const std::vector<WeightedObjective>& obj, const PathOptions& po, const Eigen::VectorXd& p,
+                            double rel) {
+  Eigen::VectorXd g(p.size());
+  for (int i = 0; i < p.size(); ++i) {
+    const double h = rel * std::max(1.0, std::abs(p[i]));
+    Eigen::VectorXd a = p, b = p;
+    a[i] += h;
+    b[i] -= h;
+    const auto ea = evaluate_design(sb, vars, obj, po, a, false), eb = evaluate_design(sb, vars, obj, po, b, false);
+    REQUIRE(ea.ok);
+    REQUIRE(eb.ok);
+    g[i] = (ea.objective - eb.objective) / (2 * h);
+  }
+  return g;
+}
+
+void check_gradient(Setup& s, const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p, double rel_step,
+                    double tol = 1e-6) {
+  SceneBuilder sb(s.loader, s.w.scene);
+  const auto ev = evaluate_design(sb, vars, s.objectives, s.w.path, p, true);
+  REQUIRE(ev.ok);
+  const Eigen::VectorXd fd = fd_gradient(sb, vars, s.objectives, s.w.path, p, rel_step);
+  INFO(s.objectives[0].name << ": adjoint " << ev.gradient.transpose() << "\n  fd " << fd.transpose());
+  CHECK(fd.norm() > 0);
+  CHECK((ev.gradient - fd).norm() <= tol * fd.norm());
+}
+
+const std::vector<std::string> kTight = {"analysis.stable_tracking=false", "analysis.stability=false",
+                                         "analysis.newton.residual_tolerance=1e-13",
+                                         "analysis.newton.correction_tolerance=1e-13"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("adjoint vs FD: Miura unit, node coordinates and a pattern parameter, every objective", "[adjoint][fd][miura]") {
+  for (const char* obj : {"stored-energy", "reaction-at-end"}) {
+    Setup s("merlin-unitcell.yaml", with(kTight, {"analysis.increments=15", "displacements.0.value.z=-0.4"}));
+    s.objective(obj);
+    std::vector<DesignVariable> vars(4);
+    vars[0].name = "cx"; vars[0].coordinates = {{4, 0, 1.0}}; vars[0].lower = -10; vars[0].upper = 10;
+    vars[1].name = "cy"; vars[1].coordinates = {{4, 1, 1.0}}; vars[1].lower = -10; vars[1].upper = 10;
+    vars[2].name = "cz"; vars[2].coordinates = {{4, 2, 1.0}}; vars[2].lower = -10; vars[2].upper = 10;
+    vars[3].name = "gamma"; vars[3].lower = 1; vars[3].upper = 80;
+    // Node 4 slightly off its Miura position so no derivative vanishes by symmetry.
+    Eigen::Vector4d p(1.85, 1.75, 0.95, 30.0);
+    check_gradient(s, vars, p, 1e-6);
+  }
+}
+
+TEST_CASE("adjoint vs FD: 2x2 Miura, pattern parameters with the exact pattern Jacobian", "[adjoint][fd][miura]") {
+  Setup s("merlin-unitcell.yaml", with(kTight, {"pattern.name=miura", "pattern.params.x_divs=2", "pattern.params.y_divs=2",
+                                                "supports.0.nodes=[0]", "supports.1.nodes=[20]", "supports.2.nodes=[4, 24]",
+                                                "analysis.increments=10", "displacements.0.value.z=-0.3"}));
+  s.objective("stored-energy");
+  std::vector<DesignVariable> vars(3);
+  vars[0].name = "theta"; vars[0].lower = 30; vars[0].upper = 80;
+  vars[1].name = "gamma"; vars[1].lower = 5; vars[1].upper = 60;
+  vars[2].name = "a"; vars[2].lower = 1; vars[2].upper = 3;
+  check_gradient(s, vars, Eigen::Vector3d(58.0, 31.0, 2.1), 1e-6);
+}
+
+TEST_CASE("adjoint vs FD: one-crease, every objective plugin incl. the energy barrier", "[adjoint][fd][planar]") {
+  for (const char* obj : {"stored-energy", "reaction-at-end", "energy-barrier"}) {
+    Setup s("one-crease.yaml", with(kTight, {"analysis.increments=60"}));
+    s.objective(obj);
+    std::vector<DesignVariable> vars = {{"h0", 0.01, 1.99, 0.74}, {"l0", 1.0, 3.0, 2.0}};
+    check_gradient(s, vars, Eigen::Vector2d(0.74, 2.05), 1e-6);
+  }
+}
+
+TEST_CASE("the paper's eq. (33) versus the exact adjoint gradient", "[adjoint][eq33]") {
+  // Eq. (33): dU/dx0 = dU/dx0|_u - u^T d2U/(dx0 du). Measured here, reported in docs/adjoint.md.
+  Setup s("merlin-unitcell.yaml", with(kTight, {"analysis.increments=15", "displacements.0.value.z=-0.4"}));
+  s.objective("stored-energy");
+  SceneBuilder sb(s.loader, s.w.scene);
+  const auto ev = evaluate_design(sb, {}, s.objectives, s.w.path, Eigen::VectorXd(0), true);
+  REQUIRE(ev.ok);
+  const Model& m = ev.scene.model;
+  const Eigen::VectorXd& u = ev.path.states.back().u;
+  Eigen::VectorXd gX;
+  Eigen::SparseMatrix<double> KuX;
+  m.reference_sensitivities(u, &gX, &KuX);
+  const Eigen::VectorXd eq33 = gX - KuX.transpose() * u;
+  const double rel = (eq33 - ev.dJ_dX0).norm() / ev.dJ_dX0.norm();
+  WARN("Miura unit: |eq33 - exact| / |exact| = " << rel);
+  CHECK(rel > 1e-3);  // eq. (33) is not the exact gradient
+  // The exact one equals dE/dX0 at fixed u here (stored energy at equilibrium).
+  CHECK((gX - ev.dJ_dX0).norm() <= 1e-8 * gX.norm());
+}
+
+TEST_CASE("three-crease stage parameters follow eq. (26) and the paper's list", "[stages]") {
+  ScheduleEntry kb{"materials.bar.k", 1.2, 1.8, ScheduleLaw::Cubic, ""};
+  ScheduleEntry ks{"materials.spring2.k", 0.8, 0.3, ScheduleLaw::Cubic, ""};
+  // The paper's list (Section 3.3), printed to 4 decimals.
+  const double paper_kb[] = {1.2000, 1.2006, 1.2046, 1.2162, 1.2384, 1.2750, 1.3296, 1.4058, 1.5072, 1.6374, 1.8000};
+  const double paper_ks[] = {0.8000, 0.7995, 0.7960, 0.7865, 0.7680, 0.7375, 0.6920, 0.6285, 0.5440, 0.4355, 0.3000};
+  for (int k = 0; k <= 10; ++k) {
+    CHECK(StageSchedule::value(kb, k, 10) == Approx(1.2 + 0.6 * k * k * k / 1000.0).epsilon(1e-15));
+    CHECK(StageSchedule::value(ks, k, 10) == Approx(0.8 - 0.5 * k * k * k / 1000.0).epsilon(1e-15));
+    // The paper prints set (3) as K_b = 1.2046; eq. (26) gives 1.2048 (a misprint: every other
+    // entry of both lists agrees to the 4 printed decimals).
+    if (k == 2) CHECK(std::abs(StageSchedule::value(kb, k, 10) - paper_kb[k]) == Approx(2e-4).margin(1e-9));
+    else CHECK(std::abs(StageSchedule::value(kb, k, 10) - paper_kb[k]) <= 5e-5);
+    CHECK(std::abs(StageSchedule::value(ks, k, 10) - paper_ks[k]) <= 5e-5);
+  }
+  ScheduleEntry tol{"optimizer.xtol_rel", 1e-3, 1e-10, ScheduleLaw::Cubic, ""};
+  CHECK(StageSchedule::value(tol, 0, 10) == 1e-3);
+  CHECK(StageSchedule::value(tol, 10, 10) == Approx(1e-10));
+  ScheduleEntry geo{"optimizer.xtol_rel", 1e-3, 1e-9, ScheduleLaw::Geometric, ""};
+  CHECK(StageSchedule::value(geo, 5, 10) == Approx(1e-6));
+}
+
+TEST_CASE("developability holds to 1e-8 at a constrained optimum", "[constraints][miura]") {
+  Setup s("merlin-unitcell.yaml", with(kTight, {"analysis.increments=10", "displacements.0.value.z=-0.3"}));
+  s.objective("stored-energy");
+  DesignProblem P;
+  P.objectives = s.objectives;
+  P.path = s.w.path;
+  P.variables.resize(3);
+  const char* n[] = {"cx", "cy", "cz"};
+  const double x0[] = {1.732, 1.803, 0.866};
+  for (int c = 0; c < 3; ++c) {
+    P.variables[c].name = n[c];
+    P.variables[c].coordinates = {{4, c, 1.0}};
+    P.variables[c].initial = x0[c] * 1.02;
+    P.variables[c].lower = x0[c] * 0.8;
+    P.variables[c].upper = x0[c] * 1.2;
+  }
+  ConstraintSpec dev;
+  dev.kind = ConstraintKind::Developability;
+  dev.vertex = 4;
+  P.constraints = {dev};
+  P.optimizer.algorithm = "LD_SLSQP";
+  P.optimizer.max_evaluations = 60;
+  P.optimizer.optimality_tolerance = 1e-7;
+  SceneBuilder sb(s.loader, s.w.scene);
+  const auto os = optimize_design(sb, P);
+  INFO(os.message);
+  REQUIRE((os.termination == Termination::Converged || os.termination == Termination::StepLimit));
+  REQUIRE(os.constraint_residuals.size() == 1);
+  CHECK(std::abs(os.constraint_residuals[0]) <= 1e-8);
+  CHECK(os.objective < os.initial_objective);
+}
+
+TEST_CASE("constraint gradients (developability, Kawasaki, reach) match finite differences", "[constraints][fd]") {
+  Setup s("merlin-unitcell.yaml", {});
+  SceneBuilder sb(s.loader, s.w.scene);
+  std::vector<DesignVariable> vars(3);
+  for (int c = 0; c < 3; ++c) { vars[c].name = "c" + std::to_string(c); vars[c].coordinates = {{4, c, 1.0}}; vars[c].lower = -9; vars[c].upper = 9; }
+  ConstraintSpec a, b;
+  a.kind = ConstraintKind::Developability; a.vertex = 4;
+  b.kind = ConstraintKind::Kawasaki; b.vertex = 4;
+  const std::vector<ConstraintSpec> cs = {a, b};
+  const Eigen::Vector3d p(1.7, 1.9, 0.8);
+  Eigen::MatrixXd J;
+  const Eigen::VectorXd c0 = evaluate_constraints(sb, vars, cs, p, &J);
+  for (int i = 0; i < 3; ++i) {
+    Eigen::Vector3d pp = p, pm = p;
+    pp[i] += 1e-6;
+    pm[i] -= 1e-6;
+    const Eigen::VectorXd fd = (evaluate_constraints(sb, vars, cs, pp, nullptr) - evaluate_constraints(sb, vars, cs, pm, nullptr)) / 2e-6;
+    CHECK((J.col(i) - fd).norm() <= 1e-7 * std::max(1.0, fd.norm()));
+  }
+  // The Miura vertex is developable and flat-foldable as generated.
+  const Eigen::Vector3d miura(sb.build().pattern.nodes(4, 0), sb.build().pattern.nodes(4, 1), sb.build().pattern.nodes(4, 2));
+  const Eigen::VectorXd cm = evaluate_constraints(sb, vars, cs, miura, nullptr);
+  CHECK(std::abs(cm[0]) < 1e-12);
+  CHECK(std::abs(cm[1]) < 1e-12);
+}
+
+TEST_CASE("a failing stage ends the run with the stage and the reason, keeping earlier stages", "[stages][errors]") {
+  Setup s("one-crease.yaml", {});
+  s.objective("stored-energy");
+  DesignProblem P;
+  P.variables = s.w.design;
+  P.objectives = s.objectives;
+  P.path = s.w.path;
+  P.optimizer = s.w.optimizer;
+  StageSchedule sched;
+  sched.M = 4;
+  // The spring stiffness becomes negative at stage 2: its law refuses it.
+  sched.entries = {{"materials.spring.k", 0.025, -0.05, ScheduleLaw::Linear, "test"}};
+  SceneBuilder sb(s.loader, s.w.scene);
+  int finished = 0;
+  const StagedSummary ss = run_stages(sb, P, sched, [&](const StageResult&) { ++finished; });
+  CHECK(ss.termination != Termination::Converged);
+  CHECK(ss.failed_stage == 2);
+  CHECK(finished == 2);
+  CHECK(ss.message.find("stage 2") != std::string::npos);
+  CHECK(ss.message.find("k") != std::string::npos);
+}
