@@ -12,6 +12,9 @@
 #include <oristudio/stages.h>
 #include <oristudio/version.h>
 #include <functional>
+#include <set>
+#include <array>
+#include <oristudio/bifurcation.h>
 
 #include "io.h"
 #ifdef ORISTUDIO_HAVE_RENDER
@@ -265,6 +268,35 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   std::string status = initial.ok ? "converged" : to_string(initial.path.summary.termination);
   std::string message = initial.ok ? "analysis completed" : initial.message;
   if (!initial.ok) code = kExitSolver;
+
+  // Bifurcation diagram of the initial design (small scenes): CSV now, PNG with the plots.
+  std::vector<DiagramSegment> bif_segments;
+  if (w.bifurcation && initial.ok) {
+    const auto tb = Clock::now();
+    log.info("tracing the bifurcation diagram (" + std::to_string(w.bifurcation_options.steps) + " steps)");
+    const BifurcationDiagram bd = trace_bifurcation(initial.scene.model, initial.scene.bc, w.bifurcation_options);
+    summary["timings"]["bifurcation_s"] = seconds_since(tb);
+    int unstable = 0;
+    for (const auto& seg : stability_segments(bd)) unstable += !seg.stable;
+    summary["bifurcation"] = {{"status", to_string(bd.summary.termination)},
+                              {"message", bd.summary.message},
+                              {"branches", bd.branches.size()},
+                              {"unstable_segments", unstable}};
+    if (w.output.csv) {
+      try {
+        make_dirs(out.dir);
+        write_file_atomic(out.dir + "/bifurcation.csv", to_csv(bd));
+        out.add(out.dir + "/bifurcation.csv");
+      } catch (const std::exception& e) {
+        log.warn(e.what());
+        code = kExitOutput;
+      }
+    }
+    bif_segments = stability_segments(bd);
+    if (bd.summary.termination != Termination::Converged) {
+      out.warnings.push_back("bifurcation diagram: " + bd.summary.message);
+    }
+  }
 
   DesignEvaluation optimal;
   bool have_optimal = false;
@@ -562,6 +594,33 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
     }
 #endif
     if (staged_plots) staged_plots(can_render);
+#ifdef ORISTUDIO_HAVE_RENDER
+    if (can_render && w.output.plots && !bif_segments.empty()) {
+      // One colour per branch; stable runs solid, unstable runs dashed.
+      const std::array<std::array<double, 3>, 8> pal = {{{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
+                                                         {0.84, 0.15, 0.16}, {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29},
+                                                         {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5}}};
+      std::vector<render::Series> ser;
+      std::set<std::pair<int, bool>> named;
+      for (const auto& seg : bif_segments) {
+        render::Series se;
+        se.x = seg.x;
+        se.y = seg.y;
+        se.style = seg.stable ? "line" : "dashed";
+        if (se.x.size() < 2) se.style = "points";
+        se.color = pal[seg.branch % pal.size()];
+        se.name = "branch " + std::to_string(seg.branch) + (seg.stable ? " stable" : " unstable");
+        if (!named.insert({seg.branch, seg.stable}).second) se.name = "";
+        ser.push_back(se);
+      }
+      render::PlotOptions po;
+      po.title = "Bifurcation diagram (solid: stable, dashed: unstable)";
+      po.xlabel = "prescribed displacement";
+      po.ylabel = "stored energy";
+      render::render_plot(ser, po, out.dir + "/bifurcation.png");
+      out.add(out.dir + "/bifurcation.png");
+    }
+#endif
   } catch (const std::exception& e) {
     log.warn(std::string("output failed: ") + e.what());
     out.warnings.push_back(std::string("output failed: ") + e.what());

@@ -337,7 +337,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
 
   const std::vector<std::string> top = {"name", "plugin_paths", "pattern", "model", "materials", "supports",
                                         "displacements", "loads", "analysis", "objective", "design", "constraints", "optimizer", "stages",
-                                        "output", "fidelity"};
+                                        "output", "fidelity", "bifurcation"};
   ck.keys(root, "", top, {"pattern", "materials"});
   if (root["name"]) if (auto v = ck.string(root["name"], "name")) w.name = *v;
   if (root["plugin_paths"]) {
@@ -691,6 +691,38 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
         if (c[k]["tolerance"]) if (auto v = ck.real(c[k]["tolerance"], path + ".tolerance", 0, 1, true)) cs.tolerance = *v;
         w.constraints.push_back(cs);
       }
+  }
+
+  // bifurcation diagram (small scenes)
+  if (const YAML::Node b = root["bifurcation"]) {
+    if (b.IsScalar()) {
+      if (auto v = ck.boolean(b, "bifurcation")) w.bifurcation = *v;
+    } else if (ck.keys(b, "bifurcation", {"steps", "max_branches", "max_energy", "eigenvectors", "perturbations",
+                                           "search_every", "search_initial", "continue_backwards", "max_jump",
+                                           "same_solution_tolerance", "stability_tolerance", "eigenvalues"})) {
+      w.bifurcation = true;
+      auto& o = w.bifurcation_options;
+      if (b["steps"]) if (auto v = ck.integer(b["steps"], "bifurcation.steps", 1, 100000)) o.steps = static_cast<int>(*v);
+      if (b["max_branches"]) if (auto v = ck.integer(b["max_branches"], "bifurcation.max_branches", 1, 1000)) o.max_branches = static_cast<int>(*v);
+      if (b["max_energy"]) if (auto v = ck.real(b["max_energy"], "bifurcation.max_energy", 0)) o.max_energy = *v;
+      if (b["eigenvectors"]) if (auto v = ck.integer(b["eigenvectors"], "bifurcation.eigenvectors", 0, 100)) o.eigenvectors = static_cast<int>(*v);
+      if (b["search_every"]) if (auto v = ck.integer(b["search_every"], "bifurcation.search_every", 1, 100000)) o.search_every = static_cast<int>(*v);
+      if (b["search_initial"]) if (auto v = ck.boolean(b["search_initial"], "bifurcation.search_initial")) o.search_initial = *v;
+      if (b["continue_backwards"]) if (auto v = ck.boolean(b["continue_backwards"], "bifurcation.continue_backwards")) o.continue_backwards = *v;
+      if (b["max_jump"]) if (auto v = ck.real(b["max_jump"], "bifurcation.max_jump", 0, INFINITY, true)) o.max_jump = *v;
+      if (b["same_solution_tolerance"]) if (auto v = ck.real(b["same_solution_tolerance"], "bifurcation.same_solution_tolerance", 0, 1, true)) o.same_solution_tolerance = *v;
+      if (b["stability_tolerance"]) if (auto v = ck.real(b["stability_tolerance"], "bifurcation.stability_tolerance", 0)) o.stability_tolerance = *v;
+      if (b["eigenvalues"]) if (auto v = ck.integer(b["eigenvalues"], "bifurcation.eigenvalues", 1, 100)) o.num_eigenvalues = static_cast<int>(*v);
+      if (const YAML::Node pp = b["perturbations"]) {
+        if (!pp.IsSequence()) ck.error(pp, "bifurcation.perturbations", "expected a list of relative sizes, e.g. [0.01, 0.1]");
+        else {
+          o.perturbations.clear();
+          for (size_t k = 0; k < pp.size(); ++k) if (auto v = ck.real(pp[k], "bifurcation.perturbations", 0, INFINITY, true)) o.perturbations.push_back(*v);
+        }
+      }
+      std::string err;
+      if (ck.ok() && !o.IsValid(&err)) ck.error(b, "bifurcation", err);
+    }
   }
 
   // stages (continuation)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <oristudio/bifurcation.h>
 #include <oristudio/design.h>
 #include <oristudio/plugin_loader.h>
 #include <oristudio/scene.h>
@@ -51,6 +52,8 @@ struct Workflow {
   OptimizerOptions optimizer;
   bool staged = false;
   StageSchedule stages;
+  bool bifurcation = false;     ///< trace the bifurcation diagram of the initial design
+  BifurcationOptions bifurcation_options;
   OutputOptions output;
 };
 
