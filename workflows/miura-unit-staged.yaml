@@ -12,9 +12,10 @@ materials:
   fold: {law: enhanced-linear-spring, k: 0.04, theta1: 45, theta2: 315}   # K_f
   bend: {law: enhanced-linear-spring, k: 0.5, theta1: 45, theta2: 315}    # K_b
 supports:
-  - {nodes: [0], fix: [x, y, z]}     # MERLIN2's minimal supports: corners on the table, in-plane free
-  - {nodes: [6], fix: [y, z]}
-  - {nodes: [2, 8], fix: [z]}
+  # Two diagonal corners pinned, the other two resting on the table (z fixed, free in plane):
+  # a reading of Fig. 10 that gives the paper's energy levels (docs/paper-comparison.md).
+  - {nodes: [0, 8], fix: [x, y, z]}
+  - {nodes: [2, 6], fix: [z]}
 displacements:
   - {nodes: centre, value: {z: -24.0}}
 analysis:
@@ -22,7 +23,7 @@ analysis:
   stable_tracking: true
 objective: stored-energy
 design:
-  - {node: 4, component: x, lower: 22.4, upper: 25.4}
+  - {node: 4, component: x, lower: 21.4, upper: 26.4}
   - {node: 4, component: y, lower: 27.8, upper: 30.8}
   - {node: 4, component: z, lower: 10.6, upper: 13.6}
 constraints:

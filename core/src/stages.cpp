@@ -86,8 +86,10 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
   for (size_t k = 1; k < st.size(); ++k) {
     const bool interior = k + 1 < st.size();
     const double e = st[k].energy.total();
+    // The last state counts when the energy still falls into it: the second well may lie just
+    // beyond the end of the path, and releasing the load finds it.
     const bool local_min = interior ? (e <= st[k - 1].energy.total() && e <= st[k + 1].energy.total())
-                                    : (st[k].reaction <= 0 && e < st[k - 1].energy.total());
+                                    : (e < st[k - 1].energy.total());
     if (!local_min || st[k].displacement < 1e-6 * nv) continue;
     ++candidates;
     Eigen::VectorXd u = st[k].u;

@@ -84,6 +84,10 @@ TEST_CASE("Miura-unit staged optimization: developable optima that store less en
     CHECK(std::abs(st.optimization.constraint_residuals[0]) <= 1e-8);  // developability at node 5
     CHECK(st.optimization.objective < unopt[k] - 0.01);                 // measured: 2.5 % lower
   }
+  // Bistability emerges: the final optimum has a second stable state (released load, positive
+  // lowest eigenvalue) and an energy barrier.
+  CHECK(ss.stages.back().bistability.bistable);
+  CHECK(ss.stages.back().energy_barrier > 0);
   // The stage objectives are within 3 % of the paper's (2.15, 2.38, 2.60, 2.82, 3.03).
   const double paper[] = {2.15, 2.38, 2.60, 2.82, 3.03};
   for (int k = 0; k < 5; ++k) CHECK(std::abs(ss.stages[k].optimization.objective - paper[k]) <= 0.03 * paper[k]);
