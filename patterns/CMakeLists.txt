@@ -1,6 +1,7 @@
 # Built-in pattern generators (plugins like any other).
 set(_patterns
   one-crease one_crease.cpp
+  one-crease-3d one_crease_3d.cpp
   three-crease three_crease.cpp
   miura miura.cpp
   miura-unit miura_unit.cpp

@@ -128,3 +128,28 @@ TEST_CASE("one-crease: design gradient matches central finite differences", "[on
     CHECK((ev.gradient - fd).norm() <= 1e-6 * fd.norm());
   }
 }
+
+TEST_CASE("one-crease on the 3D model agrees with the planar model", "[one-crease][3d][consistency]") {
+  PluginLoader loader;
+  Workflow w3 = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/one-crease-3d.yaml", {}, loader);
+  std::vector<WeightedObjective> obj = {
+      {"stored-energy", 1.0, std::shared_ptr<const Objective>(loader.make_objective("stored-energy", ParamSet{}))}};
+  SceneBuilder sb3(loader, w3.scene);
+  Loaded L({});
+  SceneBuilder sb2(L.loader, L.w.scene);
+  // Energy profiles of the unoptimized design: the thin strip's bars share the planar bar
+  // stiffness to first order (k = K_b / (2 + cos^2 a)), so the profiles agree to ~1e-5.
+  const auto e3 = evaluate_design(sb3, w3.design, obj, w3.path, Eigen::VectorXd::Constant(1, 1.0), false);
+  const auto e2 = evaluate_design(sb2, L.w.design, L.objectives, L.w.path, Eigen::VectorXd::Constant(1, 1.0), false);
+  REQUIRE(e3.ok);
+  REQUIRE(e2.ok);
+  REQUIRE(e3.path.states.size() == e2.path.states.size());
+  const double Emax = e2.path.states[e2.path.states.size() / 2].energy.total();
+  for (size_t k = 0; k < e2.path.states.size(); ++k)
+    CHECK(std::abs(e3.path.states[k].energy.total() - e2.path.states[k].energy.total()) <= 1e-4 * Emax);
+  // Both models find the same optimum (measured: 0.7395550 in both).
+  const auto o3 = optimize_design(sb3, w3.design, obj, w3.path, w3.optimizer);
+  const auto o2 = optimize_design(sb2, L.w.design, L.objectives, L.w.path, L.w.optimizer);
+  CHECK(std::abs(o3.design[0] - o2.design[0]) <= 1e-5);
+  CHECK(std::abs(o3.objective - o2.objective) <= 1e-5 * o2.objective);
+}
