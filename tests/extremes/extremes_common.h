@@ -1,0 +1,114 @@
+#pragma once
+// Shared helpers of the extremes suite: linear laws for hand-built models, workflow loading,
+// and finiteness checks of path results.
+#include <oristudio/design.h>
+#include <oristudio/law.h>
+#include <oristudio/model.h>
+#include <oristudio/solver.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "workflow.h"
+
+namespace oristudio::extremes {
+
+struct LinearBar : BarLaw {
+  double k;
+  explicit LinearBar(double k_) : k(k_) {}
+  BarLawEval evaluate(double l, double L) const override {
+    BarLawEval e;
+    e.U = 0.5 * k * (l - L) * (l - L);
+    e.U_l = k * (l - L);
+    e.U_ll = k;
+    e.U_L = -k * (l - L);
+    e.U_lL = -k;
+    return e;
+  }
+  bool is_null() const override { return k == 0; }
+};
+
+struct LinearSpring : SpringLaw {
+  double k;
+  explicit LinearSpring(double k_) : k(k_) {}
+  SpringLawEval evaluate(double t, double t0, double L) const override {
+    SpringLawEval e;
+    const double d = t - t0;
+    e.U = 0.5 * k * L * d * d;
+    e.U_t = k * L * d;
+    e.U_tt = k * L;
+    e.U_r = -k * L * d;
+    e.U_tr = -k * L;
+    e.U_L = 0.5 * k * d * d;
+    e.U_tL = k * d;
+    return e;
+  }
+  bool is_null() const override { return k == 0; }
+};
+
+inline Family bar_family(const std::string& name, double k) {
+  Family f;
+  f.name = name;
+  f.kind = ElementKind::Bar;
+  f.law_name = "test-linear-bar";
+  f.bar_law = std::make_shared<LinearBar>(k);
+  f.bucket = "bar";
+  return f;
+}
+
+inline Family spring_family(const std::string& name, ElementKind kind, double k, const std::string& bucket) {
+  Family f;
+  f.name = name;
+  f.kind = kind;
+  f.law_name = "test-linear-spring";
+  f.spring_law = std::make_shared<LinearSpring>(k);
+  f.bucket = bucket;
+  return f;
+}
+
+inline std::map<std::string, FamilyLaw> linear_laws(double kb, double kf) {
+  std::map<std::string, FamilyLaw> laws;
+  laws["bar"] = FamilyLaw{"test-linear-bar", std::make_shared<LinearBar>(kb), nullptr};
+  laws["fold"] = FamilyLaw{"test-linear-spring", nullptr, std::make_shared<LinearSpring>(kf)};
+  laws["bend"] = FamilyLaw{"test-linear-spring", nullptr, std::make_shared<LinearSpring>(kf)};
+  laws["spring"] = FamilyLaw{"test-linear-spring", nullptr, std::make_shared<LinearSpring>(kf)};
+  return laws;
+}
+
+/// A workflow of workflows/ loaded with --set style overrides, with its objectives.
+struct LoadedWorkflow {
+  PluginLoader loader;
+  studio::Workflow w;
+  std::vector<WeightedObjective> objectives;
+  LoadedWorkflow(const std::string& file, const std::vector<std::string>& sets) {
+    w = studio::load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + file, sets, loader);
+    for (size_t k = 0; k < w.objective_names.size(); ++k)
+      objectives.push_back({w.objective_names[k].first, w.objective_names[k].second,
+                            std::shared_ptr<const Objective>(
+                                loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
+  }
+};
+
+inline bool finite(const EnergySplit& e) {
+  return std::isfinite(e.bar) && std::isfinite(e.spring) && std::isfinite(e.fold) && std::isfinite(e.bend);
+}
+
+/// Every recorded state is finite (displacements, energies, reaction, eigenvalues).
+inline bool all_finite(const PathResult& r) {
+  for (const auto& s : r.states) {
+    if (!s.u.allFinite() || !finite(s.energy) || !std::isfinite(s.reaction) || !std::isfinite(s.displacement))
+      return false;
+    for (double v : s.lowest_eigenvalues)
+      if (!std::isfinite(v)) return false;
+  }
+  return true;
+}
+
+/// A summary a person can act on: a known termination and, unless converged, a message.
+inline bool clean(const Summary& s) {
+  return s.termination == Termination::Converged || !s.message.empty();
+}
+
+}  // namespace oristudio::extremes
