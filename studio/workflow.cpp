@@ -387,7 +387,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
         w.path.newton.correction_tolerance = 1e-9;
         w.scene.model_options.panels = PanelScheme::N4B5;
       } else if (*v == "exact") {
-        w.path.increments = 200;
+        // Measured: beyond ~100 increments the end state does not change (docs/speed-accuracy.md).
+        w.path.increments = 100;
         w.path.newton.residual_tolerance = 1e-12;
         w.path.newton.correction_tolerance = 1e-12;
         w.scene.model_options.panels = PanelScheme::N5B8;
