@@ -15,6 +15,28 @@ target_compile_definitions(oristudio_core PRIVATE
   ORISTUDIO_BUILD_PLUGIN_DIR="${ORISTUDIO_BUILD_PLUGIN_DIR}"
   ORISTUDIO_BUILD_ROOT="${CMAKE_BINARY_DIR}"
   ORISTUDIO_INSTALL_PLUGIN_DIR="${CMAKE_INSTALL_PREFIX}/${ORISTUDIO_PLUGIN_INSTALL_DIR}")
+# SuiteSparse CHOLMOD (optional): supernodal sparse Cholesky for large tangents. Debian 12's
+# SuiteSparse 5.x ships no CMake config, so look for the header and the library directly.
+option(ORISTUDIO_USE_CHOLMOD "Use SuiteSparse CHOLMOD for large sparse factorizations when found" ON)
+if(ORISTUDIO_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  find_library(SUITESPARSE_CONFIG_LIBRARY suitesparseconfig)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY)
+    message(STATUS "CHOLMOD found: ${CHOLMOD_LIBRARY} (headers ${CHOLMOD_INCLUDE_DIR})")
+    target_include_directories(oristudio_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(oristudio_core PRIVATE ${CHOLMOD_LIBRARY})
+    if(SUITESPARSE_CONFIG_LIBRARY)
+      target_link_libraries(oristudio_core PRIVATE ${SUITESPARSE_CONFIG_LIBRARY})
+    endif()
+    target_compile_definitions(oristudio_core PRIVATE ORISTUDIO_HAVE_CHOLMOD=1)
+  else()
+    message(STATUS "CHOLMOD not found (install libsuitesparse-dev): large systems use Eigen's SimplicialLDLT")
+  endif()
+else()
+  message(STATUS "CHOLMOD disabled (ORISTUDIO_USE_CHOLMOD=OFF): large systems use Eigen's SimplicialLDLT")
+endif()
+
 install(TARGETS oristudio_core EXPORT OriStudioTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

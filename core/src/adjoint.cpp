@@ -1,7 +1,11 @@
 #include "oristudio/adjoint.h"
 
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <memory>
+
+#include "oristudio/linear_solver.h"
+#include "oristudio/model.h"
+#include "oristudio/solver.h"
 
 namespace oristudio {
 
@@ -11,6 +15,11 @@ AdjointResult adjoint_gradient(const ObjectiveContext& ctx, const ObjectiveValue
   const int n = m.num_dofs();
   const auto& free = ctx.path.free_dofs;
   res.dJ_dX0 = Eigen::VectorXd::Zero(n);
+  // One assembly pattern and one symbolic analysis for all terms; the factorization of a
+  // state is re-used by the terms that refer to the same state in a row.
+  std::unique_ptr<Assembler> A;
+  SymmetricSolver ldlt;
+  int factored_state = -1;
   for (const auto& term : value.terms) {
     if (term.state < 0 || term.state >= static_cast<int>(ctx.path.states.size())) {
       res.ok = false;
@@ -23,14 +32,19 @@ AdjointResult adjoint_gradient(const ObjectiveContext& ctx, const ObjectiveValue
     Eigen::VectorXd b(free.size());
     for (size_t k = 0; k < free.size(); ++k) b[k] = term.dJ_du[free[k]];
     if (b.lpNorm<Eigen::Infinity>() == 0) continue;  // stored energy at equilibrium: lambda = 0
-    Eigen::SparseMatrix<double> K, KuX;
-    m.energy_gradient_hessian(u, nullptr, &K);
-    const Eigen::SparseMatrix<double> Kff = restrict_to(K, free);
+    Eigen::SparseMatrix<double> KuX;
+    if (!A) A.reset(new Assembler(m, free));
+    A->evaluate(u, nullptr, true);
+    const Eigen::SparseMatrix<double>& Kff = A->Kff();
     // K_ff lambda = dJ/du_f (eq. 23-25 in general form).
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kff);
+    bool factored = factored_state == term.state;
+    if (!factored) {
+      factored = ldlt.factorize(Kff);
+      factored_state = factored ? term.state : -1;
+    }
     Eigen::VectorXd lambda;
-    if (ldlt.info() == Eigen::Success) lambda = ldlt.solve(b);
-    if (ldlt.info() != Eigen::Success || !lambda.allFinite()) {
+    bool solved = factored && ldlt.solve(b, lambda);
+    if (!solved) {
       Eigen::SparseLU<Eigen::SparseMatrix<double>> lu(Kff);
       if (lu.info() == Eigen::Success) lambda = lu.solve(b);
       if (lu.info() != Eigen::Success || !lambda.allFinite()) {

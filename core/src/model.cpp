@@ -2,8 +2,12 @@
 // sensitivities (paper Section 4.2, eq. 33-36, in their exact general form).
 #include "oristudio/model.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <thread>
 
 #include "oristudio/elements.h"
 
@@ -29,6 +33,9 @@ struct Local {
   double U = 0;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> g, gX;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12> K, KuX;
+  // Scratch of the bar kernel, reused from element to element (no allocation per bar).
+  Eigen::VectorXd bar_g, bar_gL;
+  Eigen::MatrixXd bar_H;
 };
 
 enum Want { kEnergy = 1, kGrad = 2, kHess = 4, kRefGrad = 8, kMixed = 16 };
@@ -43,8 +50,8 @@ void bar_local(const Model& m, const Bar& b, const Eigen::VectorXd& x, int want,
   const int dim = m.dim;
   set_dofs(L, b.n, 2, dim);
   const BarLaw& law = *m.families[b.family].bar_law;
-  Eigen::VectorXd gl;
-  Eigen::MatrixXd Hl;
+  Eigen::VectorXd& gl = L.bar_g;
+  Eigen::MatrixXd& Hl = L.bar_H;
   const bool need_h = want & (kHess | kMixed);
   const double l = bar_length(&x[b.n[0] * dim], &x[b.n[1] * dim], dim, &gl, need_h ? &Hl : nullptr);
   const BarLawEval e = law.evaluate(l, b.L0);
@@ -52,7 +59,7 @@ void bar_local(const Model& m, const Bar& b, const Eigen::VectorXd& x, int want,
   if (want & (kGrad | kRefGrad)) L.g = e.U_l * gl;
   if (want & (kHess | kMixed)) L.K = e.U_ll * gl * gl.transpose() + e.U_l * Hl;
   if (want & (kRefGrad | kMixed)) {
-    Eigen::VectorXd gL;
+    Eigen::VectorXd& gL = L.bar_gL;
     bar_length(&m.X0[b.n[0] * dim], &m.X0[b.n[1] * dim], dim, &gL, nullptr);
     if (want & kRefGrad) L.gX = L.g + e.U_L * gL;
     if (want & kMixed) L.KuX = L.K + e.U_lL * gl * gL.transpose();
@@ -99,7 +106,7 @@ void hinge_local(const Model& m, const Hinge& h, const Eigen::VectorXd& x, int w
     Eigen::Matrix<double, 12, 1> g0 = Eigen::Matrix<double, 12, 1>::Zero();
     if (h.rest_from_geometry)
       dihedral_angle(P(m.X0, h.n[0]), P(m.X0, h.n[1]), P(m.X0, h.n[2]), P(m.X0, h.n[3]), &g0, nullptr);
-    Eigen::VectorXd gL;
+    Eigen::VectorXd& gL = L.bar_gL;
     bar_length(&m.X0[h.n[0] * 3], &m.X0[h.n[1] * 3], 3, &gL, nullptr);
     Eigen::Matrix<double, 12, 1> gL12 = Eigen::Matrix<double, 12, 1>::Zero();
     gL12.head<6>() = gL;
@@ -126,6 +133,14 @@ void for_each_element(const Model& m, const Eigen::VectorXd& x, int want, F&& f)
     hinge_local(m, h, x, want, L);
     f(L, m.families[h.family]);
   }
+}
+
+// Bucket index of a family: 0 bar, 1 spring, 2 fold, 3 bend (add_bucket's rule).
+int bucket_index(const std::string& bucket) {
+  if (bucket == "spring") return 1;
+  if (bucket == "fold") return 2;
+  if (bucket == "bend") return 3;
+  return 0;
 }
 
 void add_bucket(EnergySplit& e, const std::string& bucket, double U) {
@@ -164,24 +179,23 @@ EnergySplit Model::energy(const Eigen::VectorXd& u) const {
 
 double Model::energy_gradient_hessian(const Eigen::VectorXd& u, Eigen::VectorXd* g,
                                       Eigen::SparseMatrix<double>* K) const {
+  if (K) {
+    // Through the pattern-once assembly (serial: bit for bit the sum of the element matrices
+    // in element order that setFromTriplets forms, at a fraction of its cost).
+    Assembler A(*this, {}, 1);
+    const double E = A.evaluate(u, g, true);
+    *K = A.K();
+    return E;
+  }
   const Eigen::VectorXd x = X0 + u;
   const int n = num_dofs();
   int want = kEnergy;
   if (g) { want |= kGrad; g->setZero(n); }
-  std::vector<Eigen::Triplet<double>> trip;
-  if (K) { want |= kHess; trip.reserve(bars.size() * 16 + springs.size() * 36 + hinges.size() * 144); }
   double E = 0;
   for_each_element(*this, x, want, [&](const Local& L, const Family&) {
     E += L.U;
     if (g) for (int a = 0; a < L.ndof; ++a) (*g)[L.dofs[a]] += L.g[a];
-    if (K)
-      for (int a = 0; a < L.ndof; ++a)
-        for (int b = 0; b < L.ndof; ++b) trip.emplace_back(L.dofs[a], L.dofs[b], L.K(a, b));
   });
-  if (K) {
-    K->resize(n, n);
-    K->setFromTriplets(trip.begin(), trip.end());
-  }
   return E;
 }
 
@@ -264,6 +278,291 @@ bool Model::check(std::string* error) const {
                   ") has a zero-area wing: its dihedral angle is undefined");
   }
   return true;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Assembler: pattern once, scatter into values.
+
+Assembler::Assembler(const Model& model, std::vector<int> free_dofs, int threads)
+    : model_(model), free_(std::move(free_dofs)) {
+  const Model& m = model_;
+  const int dim = m.dim, nn = m.num_nodes(), n = m.num_dofs();
+  if (dim != 2 && dim != 3) throw std::invalid_argument("Assembler: model dimension must be 2 or 3");
+  for (int d : free_)
+    if (d < 0 || d >= n) throw std::invalid_argument("Assembler: free dof " + std::to_string(d) + " out of range");
+  bucket_.resize(m.families.size());
+  for (size_t f = 0; f < m.families.size(); ++f) bucket_[f] = bucket_index(m.families[f].bucket);
+
+  // Elements that take part (null families cost nothing), in Model's order: bars, springs, hinges.
+  auto fam_ok = [&](int f) {
+    if (f < 0 || f >= static_cast<int>(m.families.size())) throw std::invalid_argument("Assembler: element family out of range");
+    return !m.families[f].is_null();
+  };
+  auto nodes_ok = [&](const int* v, int k) {
+    for (int a = 0; a < k; ++a)
+      if (v[a] < 0 || v[a] >= nn) throw std::invalid_argument("Assembler: element refers to a node that does not exist");
+  };
+  long nslots = 0;
+  for (size_t k = 0; k < m.bars.size(); ++k)
+    if (fam_ok(m.bars[k].family)) {
+      nodes_ok(m.bars[k].n, 2);
+      items_.push_back({0, static_cast<int>(k), nslots});
+      nslots += 4L * dim * dim;
+    }
+  for (size_t k = 0; k < m.springs.size(); ++k)
+    if (fam_ok(m.springs[k].family)) {
+      if (dim != 2) throw std::invalid_argument("Assembler: planar spring in a 3D model");
+      nodes_ok(m.springs[k].n, 3);
+      items_.push_back({1, static_cast<int>(k), nslots});
+      nslots += 36;
+    }
+  for (size_t k = 0; k < m.hinges.size(); ++k)
+    if (fam_ok(m.hinges[k].family)) {
+      if (dim != 3) throw std::invalid_argument("Assembler: dihedral hinge in a planar model");
+      nodes_ok(m.hinges[k].n, 4);
+      items_.push_back({2, static_cast<int>(k), nslots});
+      nslots += 144;
+    }
+  auto item_nodes = [&](const Item& it, int* v) -> int {
+    const int* src = it.kind == 0 ? m.bars[it.index].n : it.kind == 1 ? m.springs[it.index].n : m.hinges[it.index].n;
+    const int k = it.kind == 0 ? 2 : it.kind == 1 ? 3 : 4;
+    std::copy(src, src + k, v);
+    return k;
+  };
+
+  // Node adjacency -> the CSC pattern of K: node blocks are full, rows sorted.
+  std::vector<std::vector<int>> adj(nn);
+  int v[4];
+  for (const Item& it : items_) {
+    const int k = item_nodes(it, v);
+    for (int a = 0; a < k; ++a)
+      for (int b = 0; b < k; ++b) adj[v[b]].push_back(v[a]);
+  }
+  for (auto& a : adj) {
+    std::sort(a.begin(), a.end());
+    a.erase(std::unique(a.begin(), a.end()), a.end());
+  }
+  std::vector<int> outer(n + 1, 0);
+  for (int b = 0; b < nn; ++b)
+    for (int d = 0; d < dim; ++d) outer[b * dim + d + 1] = outer[b * dim + d] + static_cast<int>(adj[b].size()) * dim;
+  K_.resize(n, n);
+  K_.resizeNonZeros(outer[n]);
+  std::copy(outer.begin(), outer.end(), K_.outerIndexPtr());
+  int* inner = K_.innerIndexPtr();
+  for (int b = 0; b < nn; ++b)
+    for (int d = 0; d < dim; ++d) {
+      int p = outer[b * dim + d];
+      for (int a : adj[b])
+        for (int c = 0; c < dim; ++c) inner[p++] = a * dim + c;
+    }
+  std::fill(K_.valuePtr(), K_.valuePtr() + K_.nonZeros(), 0.0);
+
+  // Slots: entry (p, q) of an element matrix (local dofs p = a*dim + c, q = b*dim + d; stored
+  // column-major as the element matrices are) lands at
+  // outer[col] + (position of node a among node b's neighbours) * dim + c.
+  slots_.resize(nslots);
+  for (const Item& it : items_) {
+    const int k = item_nodes(it, v);
+    const int nd = k * dim;
+    int* s = &slots_[it.slot];
+    for (int b = 0; b < k; ++b)
+      for (int a = 0; a < k; ++a) {
+        const auto& nb = adj[v[b]];
+        const int pos = static_cast<int>(std::lower_bound(nb.begin(), nb.end(), v[a]) - nb.begin());
+        for (int d = 0; d < dim; ++d)
+          for (int c = 0; c < dim; ++c) s[(a * dim + c) + (b * dim + d) * nd] = outer[v[b] * dim + d] + pos * dim + c;
+      }
+  }
+
+  // K_ff: the free rows of the free columns, with every diagonal entry present.
+  // Free dofs in the caller's order (ascending in practice; any order works).
+  std::vector<int> map(n, -1);
+  for (size_t k = 0; k < free_.size(); ++k) {
+    if (map[free_[k]] >= 0) throw std::invalid_argument("Assembler: free dof " + std::to_string(free_[k]) + " listed twice");
+    map[free_[k]] = static_cast<int>(k);
+  }
+  const int nf = static_cast<int>(free_.size());
+  std::vector<int> fouter(nf + 1, 0), finner;
+  finner.reserve(K_.nonZeros());
+  ff_from_.reserve(K_.nonZeros());
+  ff_diag_.resize(nf);
+  std::vector<std::pair<int, int>> col_entries;  // (row in K_ff, position in K_), one column
+  for (int j = 0; j < nf; ++j) {
+    const int col = free_[j];
+    col_entries.clear();
+    bool diag = false;
+    for (int p = outer[col]; p < outer[col + 1]; ++p) {
+      const int r = map[inner[p]];
+      if (r < 0) continue;
+      col_entries.emplace_back(r, p);
+      diag = diag || r == j;
+    }
+    // A dof no element touches still gets its (zero) diagonal entry.
+    if (!diag) col_entries.emplace_back(j, -1);
+    std::sort(col_entries.begin(), col_entries.end());
+    for (const auto& e : col_entries) {
+      if (e.first == j) ff_diag_[j] = static_cast<int>(finner.size());
+      finner.push_back(e.first);
+      ff_from_.push_back(e.second);
+    }
+    fouter[j + 1] = static_cast<int>(finner.size());
+  }
+  Kff_.resize(nf, nf);
+  Kff_.resizeNonZeros(static_cast<Eigen::Index>(finner.size()));
+  std::copy(fouter.begin(), fouter.end(), Kff_.outerIndexPtr());
+  std::copy(finner.begin(), finner.end(), Kff_.innerIndexPtr());
+  std::fill(Kff_.valuePtr(), Kff_.valuePtr() + Kff_.nonZeros(), 0.0);
+
+  // Threads: contiguous element ranges of equal work, only when the work pays for them.
+  long work = 0;
+  std::vector<long> cum(items_.size() + 1, 0);
+  for (size_t k = 0; k < items_.size(); ++k) {
+    const long nd = items_[k].kind == 0 ? 2 * dim : items_[k].kind == 1 ? 6 : 12;
+    work += nd * nd;
+    cum[k + 1] = work;
+  }
+  int hw = static_cast<int>(std::thread::hardware_concurrency());
+  if (hw < 1) hw = 1;
+  int T = threads == 0 ? hw : std::max(1, threads);
+  T = static_cast<int>(std::min<long>(T, std::max<long>(1, work / kParallelMinWork)));
+  work_ = work;
+  T = std::min(T, 64);
+  threads_ = T;
+  split_at_.assign(T + 1, items_.size());
+  split_at_[0] = 0;
+  for (int t = 1; t < T; ++t)
+    split_at_[t] = static_cast<size_t>(std::lower_bound(cum.begin(), cum.end(), work * t / T) - cum.begin());
+  buffers_.resize(T > 1 ? T - 1 : 0);
+}
+
+void Assembler::run_range(size_t begin, size_t end, const Eigen::VectorXd& x, bool grad, bool hess, double* E,
+                          EnergySplit* split, double* g, double* K) const {
+  const Model& m = model_;
+  const int want = kEnergy | (grad ? kGrad : 0) | (hess ? kHess : 0);
+  Local L;
+  double e = 0;
+  double b[4] = {0, 0, 0, 0};
+  for (size_t k = begin; k < end; ++k) {
+    const Item& it = items_[k];
+    int fam;
+    if (it.kind == 0) {
+      const Bar& el = m.bars[it.index];
+      bar_local(m, el, x, want, L);
+      fam = el.family;
+    } else if (it.kind == 1) {
+      const PlanarSpring& el = m.springs[it.index];
+      spring_local(m, el, x, want, L);
+      fam = el.family;
+    } else {
+      const Hinge& el = m.hinges[it.index];
+      hinge_local(m, el, x, want, L);
+      fam = el.family;
+    }
+    e += L.U;
+    b[bucket_[fam]] += L.U;
+    const int nd = L.ndof;
+    if (grad)
+      for (int a = 0; a < nd; ++a) g[L.dofs[a]] += L.g[a];
+    if (hess) {
+      const int* s = &slots_[it.slot];
+      const double* kl = L.K.data();
+      for (int q = 0; q < nd * nd; ++q) K[s[q]] += kl[q];
+    }
+  }
+  *E = e;
+  split->bar = b[0];
+  split->spring = b[1];
+  split->fold = b[2];
+  split->bend = b[3];
+}
+
+double Assembler::evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* g, bool hessian, EnergySplit* split) {
+  const int n = model_.num_dofs();
+  if (u.size() != n) throw std::invalid_argument("Assembler::evaluate: u has the wrong size");
+  // The gradient comes with the Hessian at no extra cost: always computed with it.
+  const bool want_g = g != nullptr || hessian;
+  if (have_last_ && (!want_g || last_grad_) && (!hessian || last_hess_) && (u.array() == u_last_.array()).all()) {
+    ++reused_;
+    if (g) *g = g_last_;
+    if (split) *split = split_last_;
+    return E_last_;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  const Eigen::VectorXd x = model_.X0 + u;
+  if (want_g) g_last_.setZero(n);
+  double* Kv = K_.valuePtr();
+  const long nnz = K_.nonZeros();
+  if (hessian) std::fill(Kv, Kv + nnz, 0.0);
+  double E = 0;
+  EnergySplit sp;
+  if (threads_ <= 1) {
+    run_range(0, items_.size(), x, want_g, hessian, &E, &sp, want_g ? g_last_.data() : nullptr, Kv);
+  } else {
+    auto chunk = [&](int t) {
+      Buffers& B = buffers_[t - 1];
+      if (want_g) B.g.setZero(n);
+      if (hessian) B.K.assign(nnz, 0.0);
+      run_range(split_at_[t], split_at_[t + 1], x, want_g, hessian, &B.E, &B.split, want_g ? B.g.data() : nullptr,
+                B.K.data());
+    };
+    // The chunks are the same whether they run in parallel or one after the other, so the
+    // results do not depend on it. A gradient alone is too little work for a thread below
+    // kParallelMinWorkGradient.
+    const bool parallel = hessian || work_ >= kParallelMinWorkGradient;
+    std::vector<std::thread> pool;
+    if (parallel) {
+      pool.reserve(threads_ - 1);
+      for (int t = 1; t < threads_; ++t) pool.emplace_back(chunk, t);
+    }
+    run_range(split_at_[0], split_at_[1], x, want_g, hessian, &E, &sp, want_g ? g_last_.data() : nullptr, Kv);
+    if (parallel)
+      for (auto& th : pool) th.join();
+    else
+      for (int t = 1; t < threads_; ++t) chunk(t);
+    // Fixed order of the sums: bitwise reproducible.
+    for (int t = 1; t < threads_; ++t) {
+      const Buffers& B = buffers_[t - 1];
+      E += B.E;
+      sp.bar += B.split.bar;
+      sp.spring += B.split.spring;
+      sp.fold += B.split.fold;
+      sp.bend += B.split.bend;
+      if (want_g) g_last_ += B.g;
+      if (hessian)
+        for (long k = 0; k < nnz; ++k) Kv[k] += B.K[k];
+    }
+  }
+  if (hessian) {
+    double* fv = Kff_.valuePtr();
+    const long nf = Kff_.nonZeros();
+    for (long k = 0; k < nf; ++k) fv[k] = ff_from_[k] >= 0 ? Kv[ff_from_[k]] : 0.0;
+    ++hessians_;
+  }
+  ++evaluations_;
+  u_last_ = u;
+  E_last_ = E;
+  split_last_ = sp;
+  have_last_ = true;
+  last_grad_ = want_g;
+  last_hess_ = hessian;
+  if (g) *g = g_last_;
+  if (split) *split = sp;
+  seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return E;
+}
+
+double Assembler::max_abs_diagonal() const {
+  double kmax = 0;
+  const double* v = Kff_.valuePtr();
+  for (int k : ff_diag_) kmax = std::max(kmax, std::abs(v[k]));
+  return kmax;
+}
+
+Eigen::SparseMatrix<double> Assembler::shifted_Kff(double shift) const {
+  Eigen::SparseMatrix<double> S = Kff_;
+  double* v = S.valuePtr();
+  for (int k : ff_diag_) v[k] = v[k] + shift;
+  return S;
 }
 
 }  // namespace oristudio

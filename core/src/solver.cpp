@@ -6,8 +6,10 @@
 #include <Spectra/MatOp/SparseSymShiftSolve.h>
 #include <Spectra/SymEigsShiftSolver.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace oristudio {
 
@@ -17,6 +19,7 @@ bool NewtonOptions::IsValid(std::string* error) const {
   if (!(residual_tolerance > 0)) return fail("newton.residual_tolerance must be > 0");
   if (!(correction_tolerance > 0)) return fail("newton.correction_tolerance must be > 0");
   if (max_line_search < 0) return fail("newton.max_line_search must be >= 0");
+  if (threads < 0) return fail("newton.threads must be >= 0");
   return true;
 }
 
@@ -27,6 +30,7 @@ bool PathOptions::IsValid(std::string* error) const {
   if (num_eigenvalues < 1) return fail("num_eigenvalues must be >= 1");
   if (!(stability_tolerance >= 0)) return fail("stability_tolerance must be >= 0");
   if (!(perturbation > 0)) return fail("perturbation must be > 0");
+  if (dense_eigen_max_dofs < 0) return fail("dense_eigen_max_dofs must be >= 0");
   return newton.IsValid(error);
 }
 
@@ -68,19 +72,51 @@ double structure_size(const Model& m) {
 
 // Force scale for relative residuals: the reactions at constrained dofs, or, when those vanish
 // (an energy-free state), the force that moves a dof by the tolerance-free length scale.
-double force_scale(const Eigen::VectorXd& g, const std::vector<int>& free, const Eigen::SparseMatrix<double>& Kff,
-                   double size) {
+// kmax: max |K_ff(i,i)|.
+double force_scale(const Eigen::VectorXd& g, const std::vector<int>& free, double kmax, double size) {
   std::vector<char> isfree(g.size(), 0);
   for (int d : free) isfree[d] = 1;
   double react = 0;
   for (int d = 0; d < g.size(); ++d) if (!isfree[d]) react += g[d] * g[d];
   react = std::sqrt(react);
-  double kmax = 0;
-  for (int k = 0; k < Kff.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(Kff, k); it; ++it)
-      if (it.row() == it.col()) kmax = std::max(kmax, std::abs(it.value()));
   return std::max({react, kmax * size, 1e-300});
 }
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// What one solve shares across its Newton iterations, increments and labels: the assembly
+// pattern (Assembler) and the symbolic analysis of K_ff (SymmetricSolver).
+struct Context {
+  Assembler A;
+  SymmetricSolver S;
+  double size;
+  int dense_eigen_max;
+  LinearSolverKind kind;
+  double eigen_seconds = 0;
+  Clock::time_point start = Clock::now();
+  Context(const Model& m, const std::vector<int>& free, LinearSolverKind k, int threads, int dense_eigen)
+      : A(m, free, threads), S(k), size(structure_size(m)), dense_eigen_max(dense_eigen), kind(k) {}
+  const std::vector<int>& free() const { return A.free_dofs(); }
+
+  void report(PathTimings& t) const {
+    const LinearSolverStats& st = S.stats();
+    t.total_seconds = since(start);
+    t.assembly_seconds = A.seconds();
+    t.analysis_seconds = st.analysis_seconds;
+    t.factorization_seconds = st.factorization_seconds;
+    t.solve_seconds = st.solve_seconds;
+    t.eigen_seconds = eigen_seconds;
+    t.assemblies = A.evaluations();
+    t.tangent_assemblies = A.hessian_evaluations();
+    t.factorizations = st.factorizations;
+    t.fallbacks = st.fallbacks;
+    t.threads = A.threads();
+    t.free_dofs = static_cast<int>(A.free_dofs().size());
+    t.tangent_nonzeros = A.Kff().nonZeros();
+    t.linear_solver = S.backend();
+  }
+};
 
 struct Eval {
   double E = 0;
@@ -89,34 +125,36 @@ struct Eval {
   bool finite = true;
 };
 
-Eval evaluate(const Model& m, const std::vector<int>& free, const Eigen::VectorXd& u) {
+// `hessian`: also assemble the tangent (speculatively: a full Newton step is usually accepted
+// and the next iteration then finds it ready).
+Eval evaluate(Context& c, const Eigen::VectorXd& u, bool hessian) {
   Eval e;
-  e.E = m.energy_gradient_hessian(u, &e.g, nullptr);
-  e.r = gather(e.g, free);
+  e.E = c.A.evaluate(u, &e.g, hessian);
+  e.r = gather(e.g, c.free());
   e.finite = std::isfinite(e.E) && e.g.allFinite();
   return e;
 }
 
-// Solves (K + shift I) x = b; returns false if the factorization fails.
-bool factor_solve(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
-                  bool* indefinite = nullptr) {
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
-  if (ldlt.info() != Eigen::Success) return false;
-  if (indefinite) *indefinite = (ldlt.vectorD().array() <= 0).any();
-  x = ldlt.solve(b);
-  return ldlt.info() == Eigen::Success && x.allFinite();
+// Solves K x = b with the context's factorization; returns false if the factorization fails.
+// definite_only: a factorization is only wanted when K is positive definite.
+bool factor_solve(SymmetricSolver& S, const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  bool* indefinite = nullptr, bool definite_only = false) {
+  const bool ok = S.factorize(K, definite_only);
+  if (indefinite) *indefinite = S.indefinite();
+  if (!ok) return false;
+  return S.solve(b, x);
 }
 
 }  // namespace
 
-namespace detail {
+namespace {
 
 // Newton (or, with `descent`, a shifted Newton with an energy line search that only goes
 // downhill, used to leave an unstable equilibrium for a stable one).
-Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd& u,
-               const NewtonOptions& opt, bool descent) {
+Summary newton_solve(Context& c, Eigen::VectorXd& u, const NewtonOptions& opt, bool descent) {
   Summary s;
-  const double size = structure_size(model);
+  const std::vector<int>& free = c.free();
+  const double size = c.size;
   if (free.empty()) {
     s.termination = Termination::Converged;
     s.message = "no free degrees of freedom";
@@ -125,17 +163,17 @@ Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd
   double last_step = std::numeric_limits<double>::infinity();
   for (int it = 0; it <= opt.max_iterations; ++it) {
     Eigen::VectorXd g;
-    Eigen::SparseMatrix<double> K;
-    const double E = model.energy_gradient_hessian(u, &g, &K);
+    const double E = c.A.evaluate(u, &g, true);
     if (!std::isfinite(E) || !g.allFinite()) {
       s.termination = Termination::Diverged;
       s.iterations = it;
       s.message = "energy or force became non-finite (element inverted or law out of range)";
       return s;
     }
-    const Eigen::SparseMatrix<double> Kff = restrict_to(K, free);
+    const Eigen::SparseMatrix<double>& Kff = c.A.Kff();
     const Eigen::VectorXd r = gather(g, free);
-    const double scale = force_scale(g, free, Kff, size);
+    const double kdiag = c.A.max_abs_diagonal();
+    const double scale = force_scale(g, free, kdiag, size);
     const double rn = r.norm();
     s.residual = rn / scale;
     s.iterations = it;
@@ -149,30 +187,19 @@ Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd
     if (it == opt.max_iterations) break;
     Eigen::VectorXd du;
     bool indefinite = false;
-    bool ok = factor_solve(Kff, -r, du, &indefinite);
+    bool ok = factor_solve(c.S, Kff, -r, du, &indefinite, descent);
     if (descent && (indefinite || !ok || du.dot(r) >= 0)) {
       // Shift until the system is positive definite: a step that lowers the energy.
-      double kmax = 0;
-      for (int k = 0; k < Kff.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator i2(Kff, k); i2; ++i2)
-          if (i2.row() == i2.col()) kmax = std::max(kmax, std::abs(i2.value()));
-      double mu = std::max(kmax, 1e-300) * 1e-6;
-      Eigen::SparseMatrix<double> I(Kff.rows(), Kff.cols());
-      I.setIdentity();
+      double mu = std::max(kdiag, 1e-300) * 1e-6;
       for (int tries = 0; tries < 60; ++tries, mu *= 4) {
-        ok = factor_solve(Kff + mu * I, -r, du, &indefinite);
+        ok = factor_solve(c.S, c.A.shifted_Kff(mu), -r, du, &indefinite, true);
         if (ok && !indefinite) break;
       }
     }
     if (!ok) {
       // Singular tangent: fall back to a regularized step rather than stop.
-      Eigen::SparseMatrix<double> I(Kff.rows(), Kff.cols());
-      I.setIdentity();
-      double kmax = 1e-300;
-      for (int k = 0; k < Kff.outerSize(); ++k)
-        for (Eigen::SparseMatrix<double>::InnerIterator i2(Kff, k); i2; ++i2)
-          if (i2.row() == i2.col()) kmax = std::max(kmax, std::abs(i2.value()));
-      ok = factor_solve(Kff + (1e-10 * kmax) * I, -r, du);
+      const double kmax = std::max(kdiag, 1e-300);
+      ok = factor_solve(c.S, c.A.shifted_Kff(1e-10 * kmax), -r, du);
       if (!ok) {
         s.termination = Termination::Diverged;
         s.message = "tangent stiffness could not be factorized (singular at a bifurcation or mechanism)";
@@ -187,7 +214,7 @@ Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd
     for (int ls = 0; ls <= (opt.line_search ? opt.max_line_search : 0); ++ls) {
       trial = u;
       for (size_t k = 0; k < free.size(); ++k) trial[free[k]] += alpha * du[k];
-      Eval e = evaluate(model, free, trial);
+      Eval e = evaluate(c, trial, ls == 0);
       if (e.finite) {
         if (descent) {
           if (e.E <= E + 1e-4 * alpha * r.dot(du) + 1e-14 * std::abs(E)) { accepted = true; break; }
@@ -205,7 +232,7 @@ Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd
       trial = u;
       alpha = 1.0;
       for (size_t k = 0; k < free.size(); ++k) trial[free[k]] += du[k];
-      if (!evaluate(model, free, trial).finite) {
+      if (!evaluate(c, trial, true).finite) {
         s.termination = Termination::Diverged;
         s.message = "Newton step leads to a non-finite state and the line search found no decrease";
         return s;
@@ -222,30 +249,93 @@ Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd
   return s;
 }
 
+}  // namespace
+
+namespace detail {
+
+Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd& u,
+               const NewtonOptions& opt, bool descent) {
+  Context c(model, free, opt.linear_solver, opt.threads, kDenseEigenMaxDofs);
+  return newton_solve(c, u, opt, descent);
+}
+
 }  // namespace detail
 
 Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, const std::vector<int>& free_dofs,
                           Eigen::VectorXd& u, const NewtonOptions& options) {
-  (void)bc;
-  return detail::newton(model, free_dofs, u, options, false);
+  return solve_equilibrium(model, bc, free_dofs, u, options, nullptr);
 }
 
-void lowest_eigenpairs(const Model& model, const std::vector<int>& free, const Eigen::VectorXd& u, int count,
-                       Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
-  Eigen::SparseMatrix<double> K;
-  model.energy_gradient_hessian(u, nullptr, &K);
-  const Eigen::SparseMatrix<double> Kff = restrict_to(K, free);
-  const int n = static_cast<int>(free.size());
+Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, const std::vector<int>& free_dofs,
+                          Eigen::VectorXd& u, const NewtonOptions& options, PathTimings* timings) {
+  (void)bc;
+  Context c(model, free_dofs, options.linear_solver, options.threads, kDenseEigenMaxDofs);
+  const Summary s = newton_solve(c, u, options, false);
+  if (timings) {
+    c.report(*timings);
+    timings->newton_iterations = s.iterations;
+  }
+  return s;
+}
+
+namespace {
+
+// (K - sigma I)^-1 for Spectra's shift-invert mode, on the sparse symmetric factorization
+// (SymmetricSolver: LDL' where K - sigma I is indefinite).
+class ShiftSolve {
+ public:
+  using Scalar = double;
+  ShiftSolve(const Eigen::SparseMatrix<double>& K, LinearSolverKind kind) : K_(K), S_(kind) {}
+  Eigen::Index rows() const { return K_.rows(); }
+  Eigen::Index cols() const { return K_.cols(); }
+  void set_shift(double sigma) {
+    Eigen::SparseMatrix<double> I(K_.rows(), K_.cols());
+    I.setIdentity();
+    const Eigen::SparseMatrix<double> M = K_ - sigma * I;
+    if (!S_.factorize(M)) throw std::invalid_argument("shift-invert: factorization failed");
+  }
+  void perform_op(const double* x_in, double* y_out) const {
+    const Eigen::VectorXd b = Eigen::Map<const Eigen::VectorXd>(x_in, K_.rows());
+    Eigen::VectorXd y;
+    if (!S_.solve(b, y)) throw std::invalid_argument("shift-invert: solve failed");
+    Eigen::Map<Eigen::VectorXd>(y_out, K_.rows()) = y;
+  }
+
+ private:
+  const Eigen::SparseMatrix<double>& K_;
+  mutable SymmetricSolver S_;
+};
+
+void dense_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(Kff), vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+  if (values) *values = es.eigenvalues().head(count);
+  if (vectors) *vectors = es.eigenvectors().leftCols(count);
+}
+
+template <class Op>
+bool lanczos(Op& op, int n, int count, double sigma, Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
+  Spectra::SymEigsShiftSolver<Op> eigs(op, count, std::min(n, std::max(2 * count + 1, 20)), sigma);
+  eigs.init();
+  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
+  if (eigs.info() != Spectra::CompInfo::Successful) return false;
+  if (values) *values = eigs.eigenvalues();
+  if (vectors) *vectors = eigs.eigenvectors();
+  return true;
+}
+
+}  // namespace
+
+void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
+                       int dense_max_dofs, LinearSolverKind solver) {
+  const int n = static_cast<int>(Kff.rows());
   count = std::min(count, n);
   if (n == 0) {
     if (values) values->resize(0);
     if (vectors) vectors->resize(0, 0);
     return;
   }
-  if (n <= 400 || count >= n - 1) {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(Kff), vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
-    if (values) *values = es.eigenvalues().head(count);
-    if (vectors) *vectors = es.eigenvectors().leftCols(count);
+  if (n <= dense_max_dofs || count >= n - 1) {
+    dense_eigenpairs(Kff, count, values, vectors);
     return;
   }
   // Large systems: shift-invert Lanczos around a shift just below zero finds the eigenvalues
@@ -255,41 +345,60 @@ void lowest_eigenpairs(const Model& model, const std::vector<int>& free, const E
     for (Eigen::SparseMatrix<double>::InnerIterator it(Kff, k); it; ++it)
       if (it.row() == it.col()) kmax = std::max(kmax, std::abs(it.value()));
   const double sigma = -1e-6 * std::max(kmax, 1e-300);
-  Spectra::SparseSymShiftSolve<double> op(Kff);
-  Spectra::SymEigsShiftSolver<Spectra::SparseSymShiftSolve<double>> eigs(op, count, std::min(n, std::max(2 * count + 1, 20)), sigma);
-  eigs.init();
-  eigs.compute(Spectra::SortRule::LargestMagn, 1000, 1e-10, Spectra::SortRule::SmallestAlge);
-  if (eigs.info() != Spectra::CompInfo::Successful) {
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(Kff), vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
-    if (values) *values = es.eigenvalues().head(count);
-    if (vectors) *vectors = es.eigenvectors().leftCols(count);
-    return;
+  try {
+    ShiftSolve op(Kff, solver);
+    if (lanczos(op, n, count, sigma, values, vectors)) return;
+  } catch (const std::invalid_argument&) {
   }
-  if (values) *values = eigs.eigenvalues();
-  if (vectors) *vectors = eigs.eigenvectors();
+  // The sparse symmetric factorization failed (a zero pivot without pivoting): pivoted LU.
+  try {
+    Spectra::SparseSymShiftSolve<double> op(Kff);
+    if (lanczos(op, n, count, sigma, values, vectors)) return;
+  } catch (const std::invalid_argument&) {
+  }
+  dense_eigenpairs(Kff, count, values, vectors);
+}
+
+void lowest_eigenpairs(const Model& model, const std::vector<int>& free, const Eigen::VectorXd& u, int count,
+                       Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
+  Assembler A(model, free, 0);
+  A.evaluate(u, nullptr, true);
+  lowest_eigenpairs(A.Kff(), count, values, vectors, 400, LinearSolverKind::Auto);
 }
 
 namespace {
 
-void label(const Model& model, const std::vector<int>& free, const PathOptions& opt, PathState& st,
-           Eigen::MatrixXd* vecs) {
+// Stability label of a state from the tangent at st.u (re-used when it is the last one assembled).
+void label(Context& c, int num_eigenvalues, double stability_tolerance, PathState& st, Eigen::MatrixXd* vecs) {
+  const auto t0 = Clock::now();
+  const double a0 = c.A.seconds();
+  c.A.evaluate(st.u, nullptr, true);
+  const double assembly = c.A.seconds() - a0;
   Eigen::VectorXd vals;
-  lowest_eigenpairs(model, free, st.u, opt.num_eigenvalues, &vals, vecs);
+  const Eigen::SparseMatrix<double>& Kff = c.A.Kff();
+  const int n = static_cast<int>(Kff.rows());
+  // The dense eigenvectors cost five times the eigenvalues and are only used to leave an
+  // unstable state: compute them when the state turns out unstable (the eigenvalues of the
+  // two modes are bitwise the same).
+  const bool dense = n <= c.dense_eigen_max || std::min(num_eigenvalues, n) >= n - 1;
+  lowest_eigenpairs(Kff, num_eigenvalues, &vals, dense ? nullptr : vecs, c.dense_eigen_max, c.kind);
   st.lowest_eigenvalues.assign(vals.data(), vals.data() + vals.size());
-  Eigen::SparseMatrix<double> K;
-  model.energy_gradient_hessian(st.u, nullptr, &K);
-  const auto Kff = restrict_to(K, free);
-  double kmax = 0;
-  for (int k = 0; k < Kff.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(Kff, k); it; ++it)
-      if (it.row() == it.col()) kmax = std::max(kmax, std::abs(it.value()));
-  st.stable = vals.size() == 0 || vals[0] >= -opt.stability_tolerance * std::max(kmax, 1e-300);
+  const double kmax = c.A.max_abs_diagonal();
+  st.stable = vals.size() == 0 || vals[0] >= -stability_tolerance * std::max(kmax, 1e-300);
+  if (dense && vecs) {
+    if (st.stable) vecs->resize(n, 0);
+    else lowest_eigenpairs(Kff, num_eigenvalues, nullptr, vecs, c.dense_eigen_max, c.kind);
+  }
+  c.eigen_seconds += since(t0) - assembly;
 }
 
-void fill_state(const Model& model, const BoundaryConditions& bc, PathState& st) {
-  st.energy = model.energy(st.u);
+void label(Context& c, const PathOptions& opt, PathState& st, Eigen::MatrixXd* vecs) {
+  label(c, opt.num_eigenvalues, opt.stability_tolerance, st, vecs);
+}
+
+void fill_state(Context& c, const BoundaryConditions& bc, PathState& st) {
   Eigen::VectorXd g;
-  model.energy_gradient_hessian(st.u, &g, nullptr);
+  c.A.evaluate(st.u, &g, false, &st.energy);
   const double nv = bc.prescribed_norm();
   double r = 0;
   for (const auto& p : bc.prescribed) r += g[p.dof] * p.value;
@@ -314,13 +423,16 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
   }
   const auto free = bc.free_dofs(model.num_dofs());
   res.free_dofs = free;
-  std::vector<char> isfree(model.num_dofs(), 0);
-  for (int d : free) isfree[d] = 1;
+  Context c(model, free, opt.newton.linear_solver, opt.newton.threads, opt.dense_eigen_max_dofs);
+  auto finish = [&]() {
+    c.report(res.timings);
+    res.timings.newton_iterations = res.summary.iterations;
+  };
 
   PathState s0;
   s0.u = Eigen::VectorXd::Zero(model.num_dofs());
-  fill_state(model, bc, s0);
-  if (opt.stability) label(model, free, opt, s0, nullptr);
+  fill_state(c, bc, s0);
+  if (opt.stability) label(c, opt, s0, nullptr);
   res.states.push_back(s0);
 
   const double nominal = 1.0 / opt.increments;
@@ -337,21 +449,19 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
     {
       Eigen::VectorXd dup = Eigen::VectorXd::Zero(model.num_dofs());
       for (const auto& p : bc.prescribed) dup[p.dof] = p.value * dt;
-      Eigen::SparseMatrix<double> K;
-      model.energy_gradient_hessian(u, nullptr, &K);
-      const Eigen::VectorXd rhs = gather(-(K * dup), free);
+      c.A.evaluate(u, nullptr, true);
+      const Eigen::VectorXd rhs = gather(-(c.A.K() * dup), free);
       Eigen::VectorXd duf;
       for (const auto& p : bc.prescribed) trial[p.dof] = p.value * t1;
-      if (!free.empty() && factor_solve(restrict_to(K, free), rhs, duf))
+      if (!free.empty() && factor_solve(c.S, c.A.Kff(), rhs, duf))
         for (size_t k = 0; k < free.size(); ++k) trial[free[k]] += duf[k];
     }
-    Eigen::VectorXd guess = trial;
-    Summary ns = detail::newton(model, free, trial, opt.newton, false);
+    Summary ns = newton_solve(c, trial, opt.newton, false);
     if (!ns.ok()) {
       // Retry from the last converged state without the predictor before cutting the step.
       trial = u;
       for (const auto& p : bc.prescribed) trial[p.dof] = p.value * t1;
-      ns = detail::newton(model, free, trial, opt.newton, false);
+      ns = newton_solve(c, trial, opt.newton, false);
     }
     total_newton += ns.iterations;
     if (!ns.ok()) {
@@ -362,6 +472,7 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
           << " step cuts: " << ns.message << "; the path stops at t = " << t;
         res.summary.message = m.str();
         res.summary.iterations = total_newton;
+        finish();
         return res;
       }
       dt *= 0.5;
@@ -374,12 +485,12 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
     st.load_factor = t;
     st.u = trial;
     st.newton_iterations = ns.iterations;
-    fill_state(model, bc, st);
+    fill_state(c, bc, st);
     Eigen::MatrixXd vecs;
-    if (opt.stability) label(model, free, opt, st, opt.stable_tracking ? &vecs : nullptr);
+    if (opt.stability) label(c, opt, st, opt.stable_tracking ? &vecs : nullptr);
     if (opt.stability && opt.stable_tracking && !st.stable && vecs.cols() > 0) {
       // Leave the unstable equilibrium along its unstable mode, to the lower stable state.
-      const double size = structure_size(model);
+      const double size = c.size;
       const Eigen::VectorXd v = vecs.col(0).normalized();
       PathState best;
       bool found = false;
@@ -388,12 +499,12 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
         for (size_t k = 0; k < free.size(); ++k) up[free[k]] += sign * opt.perturbation * size * v[k];
         NewtonOptions dn = opt.newton;
         dn.max_iterations = std::max(dn.max_iterations, 200);
-        Summary ds = detail::newton(model, free, up, dn, true);
+        Summary ds = newton_solve(c, up, dn, true);
         if (!ds.ok()) continue;
         PathState cand = st;
         cand.u = up;
-        fill_state(model, bc, cand);
-        label(model, free, opt, cand, nullptr);
+        fill_state(c, bc, cand);
+        label(c, opt, cand, nullptr);
         if (!cand.stable) continue;
         if (!found || cand.energy.total() < best.energy.total()) { best = cand; found = true; }
       }
@@ -460,6 +571,7 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
   std::ostringstream m;
   m << "path completed: " << res.states.size() - 1 << " increments, " << total_newton << " Newton iterations";
   res.summary.message = m.str();
+  finish();
   return res;
 }
 
@@ -474,6 +586,8 @@ bool LoadPathOptions::IsValid(std::string* error) const {
   if (!(correction_tolerance > 0) || !(residual_tolerance > 0)) return fail("tolerances must be > 0");
   if (max_iterations < 2) return fail("max_iterations must be >= 2");
   if (!(growth >= 1)) return fail("growth must be >= 1");
+  if (threads < 0) return fail("threads must be >= 0");
+  if (dense_eigen_max_dofs < 0) return fail("dense_eigen_max_dofs must be >= 0");
   return true;
 }
 
@@ -504,21 +618,23 @@ PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, con
   if (monitored < 0) F.cwiseAbs().maxCoeff(&monitored);
   const Eigen::VectorXd Ff = gather(F, free);
   const double Fnorm = F.norm();
-  const double size = structure_size(model);
+  Context c(model, free, opt.linear_solver, opt.threads, opt.dense_eigen_max_dofs);
+  const double size = c.size;
+  auto finish = [&]() {
+    c.report(res.timings);
+    res.timings.newton_iterations = res.summary.iterations;
+  };
 
-  PathOptions lab;
-  lab.num_eigenvalues = opt.num_eigenvalues;
-  lab.stability_tolerance = opt.stability_tolerance;
   auto record = [&](const Eigen::VectorXd& u, double lambda, int step, int iters) {
     PathState st;
     st.step = step;
     st.load_factor = lambda;
     st.u = u;
-    st.energy = model.energy(u);
+    c.A.evaluate(u, nullptr, false, &st.energy);
     st.displacement = u[monitored];
     st.reaction = lambda * Fnorm;
     st.newton_iterations = iters;
-    if (opt.stability) label(model, free, lab, st, nullptr);
+    if (opt.stability) label(c, opt.num_eigenvalues, opt.stability_tolerance, st, nullptr);
     return st;
   };
   Eigen::VectorXd U = Eigen::VectorXd::Zero(n);
@@ -539,15 +655,12 @@ PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, con
     double dl_first = 0;
     for (it = 1; it <= opt.max_iterations; ++it) {
       Eigen::VectorXd g;
-      Eigen::SparseMatrix<double> K;
-      model.energy_gradient_hessian(u, &g, &K);
+      c.A.evaluate(u, &g, true);
       if (!g.allFinite()) { failed = true; break; }
-      const Eigen::SparseMatrix<double> Kff = restrict_to(K, free);
       const Eigen::VectorXd R = lam * Ff - gather(g, free);
-      Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kff);
-      if (ldlt.info() != Eigen::Success) { failed = true; break; }
-      const Eigen::VectorXd dp = ldlt.solve(Ff), dr = ldlt.solve(R);
-      if (!dp.allFinite() || !dr.allFinite()) { failed = true; break; }
+      if (!c.S.factorize(c.A.Kff())) { failed = true; break; }
+      Eigen::VectorXd dp, dr;
+      if (!c.S.solve(Ff, dp) || !c.S.solve(R, dr)) { failed = true; break; }
       double dl;
       if (it == 1) {
         if (res.states.size() == 1 && gsp0 == 0) {
@@ -567,8 +680,9 @@ PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, con
       for (size_t k = 0; k < free.size(); ++k) u[free[k]] += du[k];
       lam += dl;
       if (it >= 2 && du.norm() <= opt.correction_tolerance * size) {
+        // With the tangent: the next iteration or increment starts from this state.
         Eigen::VectorXd g2;
-        model.energy_gradient_hessian(u, &g2, nullptr);
+        c.A.evaluate(u, &g2, true);
         const double rn = (lam * Ff - gather(g2, free)).norm();
         if (rn <= opt.residual_tolerance * std::max(std::abs(lam) * Ff.norm(), 1e-300) || rn <= 1e-12 * Ff.norm()) {
           converged = true;
@@ -585,6 +699,7 @@ PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, con
                               std::to_string(opt.max_cuts) + " reductions of the load step (lambda = " +
                               std::to_string(lambda) + "); the path stops there";
         res.summary.iterations = total;
+        finish();
         return res;
       }
       b *= 0.5;  // MERLIN: halve b_lambda and redo the increment
@@ -621,6 +736,7 @@ PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, con
   res.summary.termination = Termination::Converged;
   res.summary.iterations = total;
   res.summary.message = "load path completed: " + std::to_string(res.states.size() - 1) + " increments";
+  finish();
   return res;
 }
 
@@ -634,6 +750,10 @@ PathResult solve_path(const Model& model, const BoundaryConditions& bc, const Pa
   lo.stability = options.stability;
   lo.num_eigenvalues = options.num_eigenvalues;
   lo.stability_tolerance = options.stability_tolerance;
+  // Performance settings follow the path's unless the load options set their own.
+  if (lo.linear_solver == LinearSolverKind::Auto) lo.linear_solver = options.newton.linear_solver;
+  if (lo.threads == 0) lo.threads = options.newton.threads;
+  if (lo.dense_eigen_max_dofs == kDenseEigenMaxDofs) lo.dense_eigen_max_dofs = options.dense_eigen_max_dofs;
   return solve_load_path(model, bc, lo);
 }
 

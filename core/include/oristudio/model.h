@@ -90,4 +90,97 @@ class Model {
   bool check(std::string* error) const;
 };
 
+/// Fast repeated assembly of one Model for one set of free dofs.
+///
+/// The sparsity pattern of K (all dofs) and of K_ff (free rows and columns) is computed once,
+/// with, for every element matrix entry, its slot in K's value array: an assembly scatters
+/// straight into the values (no triplets, no sorting) and K_ff's values are gathered from K's
+/// through a precomputed index map. Families with a null law are skipped, as in Model.
+///
+/// The element loop runs on several threads when the model is large enough to pay for them
+/// (`threads`: 0 = automatic, 1 = serial, N = at most N). Each thread accumulates into its own
+/// buffers over a fixed, contiguous range of elements and the buffers are summed in a fixed
+/// order, so results are bitwise reproducible from run to run; the serial loop reproduces
+/// Model::energy_gradient_hessian bit for bit.
+///
+/// The last evaluation is remembered: asking again at the same u (bitwise) for no more than
+/// was computed costs nothing (a converged Newton state is re-used by the reaction, the
+/// stability label and the next tangent predictor).
+///
+/// The Model must outlive the Assembler and must not change while it is in use.
+class Assembler {
+ public:
+  /// free_dofs: the rows/columns of Kff(), in this order (BoundaryConditions::free_dofs()).
+  /// Throws std::invalid_argument on element or dof indices out of range.
+  Assembler(const Model& model, std::vector<int> free_dofs, int threads = 0);
+
+  /// Evaluates the energy at u (returned), its split by bucket, the gradient g (full, size
+  /// num_dofs()) if g != nullptr, and, with `hessian`, the values of K() and Kff().
+  double evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* g, bool hessian, EnergySplit* split = nullptr);
+
+  /// Tangent of the last evaluation with `hessian` (all dofs; symmetric, both triangles).
+  const Eigen::SparseMatrix<double>& K() const { return K_; }
+  /// Its free-dof submatrix (same as restrict_to(K(), free_dofs())); every diagonal entry is
+  /// stored, so adding a multiple of the identity keeps the pattern.
+  const Eigen::SparseMatrix<double>& Kff() const { return Kff_; }
+  /// Positions of the diagonal entries of Kff() in its value array.
+  const std::vector<int>& Kff_diagonal() const { return ff_diag_; }
+  /// max_i |Kff_ii| of the last Hessian (0 without free dofs).
+  double max_abs_diagonal() const;
+  /// Copy of Kff() + shift * I.
+  Eigen::SparseMatrix<double> shifted_Kff(double shift) const;
+
+  const std::vector<int>& free_dofs() const { return free_; }
+  const Model& model() const { return model_; }
+  /// Threads the element loop uses for this model (1 below the size threshold).
+  int threads() const { return threads_; }
+
+  /// Element work (sum over elements of (element dofs)^2) each thread must get at least:
+  /// a Miura sheet of 14 x 14 cells (about 2500 dofs) is the smallest to use two threads
+  /// for its tangent; gradients alone (a tenth of the work) only from ten times that size.
+  static constexpr long kParallelMinWork = 200000;
+  static constexpr long kParallelMinWorkGradient = 4000000;
+
+  /// Wall time spent in evaluate() and the counts of calls that computed something.
+  double seconds() const { return seconds_; }
+  long evaluations() const { return evaluations_; }
+  long hessian_evaluations() const { return hessians_; }
+  long reused() const { return reused_; }
+
+ private:
+  struct Item {
+    int kind;   // 0 bar, 1 spring, 2 hinge
+    int index;  // into the model's element vector
+    long slot;  // offset of its ndof^2 slots in slots_
+  };
+  struct Buffers {
+    double E = 0;
+    EnergySplit split;
+    Eigen::VectorXd g;
+    std::vector<double> K;
+  };
+  void run_range(size_t begin, size_t end, const Eigen::VectorXd& x, bool grad, bool hess, double* E,
+                 EnergySplit* split, double* g, double* K) const;
+
+  const Model& model_;
+  std::vector<int> free_;
+  std::vector<Item> items_;
+  std::vector<int> bucket_;        // per family: 0 bar, 1 spring, 2 fold, 3 bend
+  std::vector<int> slots_;         // per element entry (column-major), index into K_'s values
+  std::vector<size_t> split_at_;   // item ranges of the threads: [split_at_[t], split_at_[t+1])
+  Eigen::SparseMatrix<double> K_, Kff_;
+  std::vector<int> ff_from_;       // Kff_ value k = K_ value ff_from_[k] (-1: structural zero)
+  std::vector<int> ff_diag_;
+  int threads_ = 1;
+  long work_ = 0;
+  std::vector<Buffers> buffers_;   // threads 1..T-1
+  // Memo of the last evaluation.
+  Eigen::VectorXd u_last_, g_last_;
+  double E_last_ = 0;
+  EnergySplit split_last_;
+  bool have_last_ = false, last_grad_ = false, last_hess_ = false;
+  double seconds_ = 0;
+  long evaluations_ = 0, hessians_ = 0, reused_ = 0;
+};
+
 }  // namespace oristudio

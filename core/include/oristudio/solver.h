@@ -7,10 +7,14 @@
 #include <vector>
 
 #include "oristudio/boundary.h"
+#include "oristudio/linear_solver.h"
 #include "oristudio/model.h"
 #include "oristudio/summary.h"
 
 namespace oristudio {
+
+/// Default size (free dofs) up to which stability labels use dense eigen-decompositions.
+constexpr int kDenseEigenMaxDofs = 400;
 
 struct NewtonOptions {
   int max_iterations = 50;
@@ -22,6 +26,11 @@ struct NewtonOptions {
   bool line_search = true;
   int max_line_search = 30;
   bool IsValid(std::string* error) const;
+  /// Factorization of K_ff (linear_solver.h); Auto chooses by the number of free dofs.
+  LinearSolverKind linear_solver = LinearSolverKind::Auto;
+  /// Threads of the element loops: 0 = automatic (a second thread only for large models),
+  /// 1 = serial, N = at most N.
+  int threads = 0;
 };
 
 /// One converged (or last attempted) equilibrium state along a path.
@@ -69,6 +78,12 @@ struct LoadPathOptions {
   int num_eigenvalues = 3;
   double stability_tolerance = 1e-9;
   bool IsValid(std::string* error) const;
+  /// Factorization of K_ff and element-loop threads, as in NewtonOptions.
+  LinearSolverKind linear_solver = LinearSolverKind::Auto;
+  int threads = 0;
+  /// Stability labels: all eigenvalues of the dense K_ff up to this many free dofs,
+  /// shift-invert Lanczos (Spectra) on the sparse factorization above.
+  int dense_eigen_max_dofs = kDenseEigenMaxDofs;
 };
 
 /// How a path is driven.
@@ -95,6 +110,29 @@ struct PathOptions {
   bool stable_tracking = true;
   double perturbation = 1e-3;  ///< relative size of the perturbation along the eigenvector
   bool IsValid(std::string* error) const;
+  /// Stability labels: dense eigenvalues up to this many free dofs, shift-invert Lanczos above.
+  /// (The linear solver and the threads are newton.linear_solver and newton.threads.)
+  int dense_eigen_max_dofs = kDenseEigenMaxDofs;
+};
+
+/// Where the time of a solve went (wall clock, seconds). The parts do not overlap; what is
+/// left of total_seconds is bookkeeping (vectors, line-search updates, copies of states).
+struct PathTimings {
+  double total_seconds = 0;
+  double assembly_seconds = 0;       ///< element loops: energies, forces and tangents
+  double analysis_seconds = 0;       ///< symbolic analyses of K_ff (once per pattern)
+  double factorization_seconds = 0;  ///< numeric factorizations for Newton steps and predictors
+  double solve_seconds = 0;          ///< their triangular solves
+  double eigen_seconds = 0;          ///< stability labels (eigen-decompositions, shift-invert)
+  int newton_iterations = 0;         ///< tangent solves of Newton / MGDCM iterations
+  long assemblies = 0;               ///< element loops run (the rest were re-used states)
+  long tangent_assemblies = 0;       ///< of which with the tangent stiffness
+  int factorizations = 0;            ///< numeric factorizations (incl. LDL' fallbacks, shifts)
+  int fallbacks = 0;                 ///< LLT attempts redone as LDL' (indefinite K_ff)
+  int threads = 1;                   ///< element-loop threads used
+  int free_dofs = 0;
+  long tangent_nonzeros = 0;         ///< stored entries of K_ff
+  std::string linear_solver;         ///< backend of the last factorization
 };
 
 struct PathResult {
@@ -102,6 +140,7 @@ struct PathResult {
   std::vector<PathEvent> events;
   Summary summary;
   std::vector<int> free_dofs;
+  PathTimings timings;
 };
 
 /// Solves R_free(u) = 0 by Newton from the initial guess u (prescribed/fixed entries of u are
@@ -109,6 +148,10 @@ struct PathResult {
 Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc,
                           const std::vector<int>& free_dofs, Eigen::VectorXd& u,
                           const NewtonOptions& options);
+/// Same, reporting where the time went.
+Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc,
+                          const std::vector<int>& free_dofs, Eigen::VectorXd& u,
+                          const NewtonOptions& options, PathTimings* timings);
 
 /// Follows the displacement-controlled path t = 0 .. 1 in `options.increments` equal steps
 /// (cut adaptively on failure). Every accepted state is recorded.
@@ -128,6 +171,13 @@ PathResult solve_path(const Model& model, const BoundaryConditions& bc, const Pa
 void lowest_eigenpairs(const Model& model, const std::vector<int>& free_dofs,
                        const Eigen::VectorXd& u, int count, Eigen::VectorXd* values,
                        Eigen::MatrixXd* vectors);
+
+/// Same for a given free-dof tangent Kff (symmetric, both triangles; e.g. Assembler::Kff()):
+/// all eigenvalues of the dense matrix up to dense_max_dofs, else shift-invert Lanczos
+/// (Spectra) around a shift just below zero, factorized by `solver` (linear_solver.h).
+void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values,
+                       Eigen::MatrixXd* vectors, int dense_max_dofs = 400,
+                       LinearSolverKind solver = LinearSolverKind::Auto);
 
 /// Free-dof submatrix of a full sparse matrix (rows and columns restricted to `free_dofs`).
 Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K,

@@ -1,0 +1,9 @@
+# Benchmarks: programs that measure, not tests (not registered with ctest).
+add_executable(oristudio_bench_scaling scaling.cpp)
+target_link_libraries(oristudio_bench_scaling PRIVATE oristudio_core)
+# The scenes load these plugins from the build tree's plugin folder.
+foreach(_p ori-miura ori-ogden-bar ori-enhanced-linear-spring)
+  if(TARGET ${_p})
+    add_dependencies(oristudio_bench_scaling ${_p})
+  endif()
+endforeach()

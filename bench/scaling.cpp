@@ -1,0 +1,229 @@
+// oristudio_bench_scaling: how the solver's time grows with the size of the model.
+//
+// Builds Miura-ori sheets of n x n unit cells in code (pattern "miura" with the materials and
+// the support layout of workflows/merlin-miura5x5.yaml, generalized to any n: node (0,0) fixed,
+// the even nodes of the edge x = 0 held in x and z, node (2n,0) in y and z, the even nodes of
+// the edge x = 2n in z), pushes the centre node down under displacement control and prints, per
+// n: nodes, dofs, increments, Newton iterations, time per Newton iteration, the shares of
+// assembly and factorization, and the total time; then fits time ~ dofs^p on log-log axes.
+//
+//   oristudio_bench_scaling [--short] [--n 5,10,20] [--solver auto|dense|simplicial|cholmod]
+//                           [--threads N] [--increments 5] [--displacement 1.0] [--stability]
+//
+// --short runs n = 5, 10 only (for CI). Plugins come from the build tree (or
+// $ORISTUDIO_PLUGIN_PATH), like the CLI's.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <oristudio/linear_solver.h>
+#include <oristudio/plugin_loader.h>
+#include <oristudio/scene.h>
+#include <oristudio/solver.h>
+
+using namespace oristudio;
+
+namespace {
+
+struct Args {
+  std::vector<int> sizes = {5, 10, 20, 40, 80};
+  LinearSolverKind solver = LinearSolverKind::Auto;
+  int threads = 0;
+  int increments = 5;
+  double displacement = 1.0;
+  bool stability = false;
+};
+
+[[noreturn]] void usage(const char* why) {
+  std::fprintf(stderr,
+               "%s\nusage: oristudio_bench_scaling [--short] [--n 5,10,20] [--solver auto|dense|simplicial|cholmod]\n"
+               "                              [--threads N] [--increments K] [--displacement D] [--stability]\n",
+               why);
+  std::exit(2);
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage(("missing value after " + s).c_str());
+      return argv[++i];
+    };
+    if (s == "--short") a.sizes = {5, 10};
+    else if (s == "--n") {
+      a.sizes.clear();
+      std::stringstream ss(value());
+      std::string t;
+      while (std::getline(ss, t, ',')) a.sizes.push_back(std::atoi(t.c_str()));
+      for (int n : a.sizes) if (n < 1) usage("--n: sizes must be >= 1");
+    } else if (s == "--solver") {
+      if (!parse_linear_solver(value(), &a.solver)) usage("--solver: one of auto, dense, simplicial, cholmod");
+    } else if (s == "--threads") a.threads = std::atoi(value().c_str());
+    else if (s == "--increments") a.increments = std::atoi(value().c_str());
+    else if (s == "--displacement") a.displacement = std::atof(value().c_str());
+    else if (s == "--stability") a.stability = true;
+    else if (s == "--help" || s == "-h") usage("");
+    else usage(("unknown argument " + s).c_str());
+  }
+  if (a.increments < 1) usage("--increments must be >= 1");
+  if (a.threads < 0) usage("--threads must be >= 0");
+  return a;
+}
+
+SceneDescription miura_scene(int n, double displacement) {
+  SceneDescription d;
+  d.pattern = "miura";
+  d.pattern_params.set("x_divs", static_cast<long>(n));
+  d.pattern_params.set("y_divs", static_cast<long>(n));
+  d.pattern_params.set("theta", 60.0);
+  d.pattern_params.set("a", 2.0);
+  d.pattern_params.set("b", 2.0);
+  d.pattern_params.set("gamma", 30.0);
+  auto material = [&](const char* family, const char* law, std::vector<std::pair<const char*, double>> params) {
+    MaterialSpec m;
+    m.family = family;
+    m.law = law;
+    for (const auto& p : params) m.params.set(p.first, p.second);
+    d.materials.push_back(m);
+  };
+  material("bar", "ogden-bar", {{"E0", 1.0e4}, {"A", 0.1}});
+  material("fold", "enhanced-linear-spring", {{"k", 0.1}, {"theta1", 45.0}, {"theta2", 315.0}});
+  material("bend", "enhanced-linear-spring", {{"k", 1.0}, {"theta1", 45.0}, {"theta2", 315.0}});
+  const int ny = 2 * n;
+  auto id = [&](int i, int j) { return i * (ny + 1) + j; };
+  auto support = [&](std::vector<int> ids, std::vector<int> components) {
+    SupportSpec s;
+    s.nodes.kind = NodeSelector::Kind::Ids;
+    s.nodes.ids = std::move(ids);
+    s.components = std::move(components);
+    d.supports.push_back(s);
+  };
+  std::vector<int> left, right;
+  for (int j = 2; j <= ny; j += 2) left.push_back(id(0, j));
+  for (int j = 2; j <= ny; j += 2) right.push_back(id(2 * n, j));
+  support({id(0, 0)}, {0, 1, 2});
+  support(left, {0, 2});
+  support({id(2 * n, 0)}, {1, 2});
+  support(right, {2});
+  DisplacementSpec push;
+  push.nodes.kind = NodeSelector::Kind::Set;
+  push.nodes.set = "centre";
+  push.value[2] = -displacement;
+  d.displacements.push_back(push);
+  return d;
+}
+
+struct Row {
+  int n = 0, nodes = 0, dofs = 0, free = 0;
+  long nnz = 0;
+  int increments = 0, iterations = 0;
+  PathTimings t;
+  double build_seconds = 0;
+  bool ok = false;
+  std::string message;
+};
+
+// Least-squares slope of log(y) against log(x).
+double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
+  const size_t m = x.size();
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t k = 0; k < m; ++k) {
+    const double lx = std::log(x[k]), ly = std::log(y[k]);
+    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
+  }
+  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Args args = parse(argc, argv);
+  std::printf("OriStudio scaling benchmark: Miura n x n, centre node pushed down by %g in %d increments, stability %s\n",
+              args.displacement, args.increments, args.stability ? "on" : "off");
+  std::printf("linear solver: %s (CHOLMOD %s), element-loop threads: %s, hardware threads: %u\n\n", to_string(args.solver),
+              cholmod_available() ? "available" : "not built", args.threads == 0 ? "auto" : std::to_string(args.threads).c_str(),
+              std::thread::hardware_concurrency());
+  std::printf("%4s %7s %7s %7s %9s %5s %6s %12s %6s %6s %6s %9s  %-22s %s\n", "n", "nodes", "DOFs", "free", "nnz(Kff)", "incr",
+              "Newton", "ms/iteration", "asm%", "fact%", "solve%", "total s", "factorization", "threads");
+  std::fflush(stdout);
+  PluginLoader loader;
+  std::vector<Row> rows;
+  for (int n : args.sizes) {
+    Row r;
+    r.n = n;
+    const auto t0 = std::chrono::steady_clock::now();
+    SceneInstance scene;
+    try {
+      SceneBuilder builder(loader, miura_scene(n, args.displacement));
+      scene = builder.build();
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "n = %d: cannot build the scene: %s\n", n, e.what());
+      return 1;
+    }
+    r.build_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    r.nodes = scene.model.num_nodes();
+    r.dofs = scene.model.num_dofs();
+    r.free = static_cast<int>(scene.bc.free_dofs(r.dofs).size());
+    if (args.solver == LinearSolverKind::DenseLDLT && r.free > 6000) {
+      std::printf("%4d %7d %7d %7d   (dense factorization skipped above 6000 free dofs: n^2 memory, n^3 time)\n", n, r.nodes,
+                  r.dofs, r.free);
+      std::fflush(stdout);
+      continue;
+    }
+    PathOptions po;
+    po.increments = args.increments;
+    po.stability = args.stability;
+    po.stable_tracking = false;
+    po.newton.linear_solver = args.solver;
+    po.newton.threads = args.threads;
+    const PathResult res = solve_path(scene.model, scene.bc, po);
+    r.ok = res.summary.ok();
+    r.message = res.summary.message;
+    r.increments = static_cast<int>(res.states.size()) - 1;
+    r.iterations = res.summary.iterations;
+    r.t = res.timings;
+    r.nnz = r.t.tangent_nonzeros;
+    const double T = std::max(r.t.total_seconds, 1e-12);
+    std::printf("%4d %7d %7d %7d %9ld %5d %6d %12.3f %6.1f %6.1f %6.1f %9.3f  %-22s %d%s\n", n, r.nodes, r.dofs, r.free, r.nnz,
+                r.increments, r.iterations, 1e3 * T / std::max(1, r.iterations), 100 * r.t.assembly_seconds / T,
+                100 * (r.t.analysis_seconds + r.t.factorization_seconds) / T, 100 * r.t.solve_seconds / T, T,
+                r.t.linear_solver.c_str(), r.t.threads, r.ok ? "" : "  (path stopped early)");
+    if (!r.ok) std::printf("     %s\n", r.message.c_str());
+    std::fflush(stdout);
+    rows.push_back(r);
+  }
+  std::printf("\n(asm%% = element loops; fact%% = symbolic analysis + numeric factorizations; solve%% = triangular solves;\n"
+              " the rest is vector bookkeeping%s. Scene construction is not included.)\n",
+              args.stability ? " and stability labels" : "");
+  // Growth with the size: least squares on log-log axes.
+  std::vector<double> x, per_it, total, asm_it, fact_it;
+  for (const Row& r : rows) {
+    if (r.iterations < 1) continue;
+    x.push_back(r.free);
+    per_it.push_back(r.t.total_seconds / r.iterations);
+    total.push_back(r.t.total_seconds);
+    asm_it.push_back(std::max(r.t.assembly_seconds, 1e-9) / r.iterations);
+    fact_it.push_back(std::max(r.t.analysis_seconds + r.t.factorization_seconds, 1e-9) / r.iterations);
+  }
+  if (x.size() >= 2) {
+    std::printf("\nGrowth with the number of free DOFs N (least-squares fit of log time on log N, %zu sizes):\n", x.size());
+    std::printf("  time per Newton iteration ~ N^%.2f\n", loglog_slope(x, per_it));
+    std::printf("    assembly per iteration      ~ N^%.2f\n", loglog_slope(x, asm_it));
+    std::printf("    factorization per iteration ~ N^%.2f\n", loglog_slope(x, fact_it));
+    std::printf("  total time of the path       ~ N^%.2f\n", loglog_slope(x, total));
+    if (x.size() >= 3) {
+      std::vector<double> xl(x.end() - 2, x.end()), yl(per_it.end() - 2, per_it.end());
+      std::printf("  (between the two largest sizes: time per iteration ~ N^%.2f)\n", loglog_slope(xl, yl));
+    }
+  }
+  for (const Row& r : rows)
+    if (!r.ok) return 1;
+  return 0;
+}

@@ -1,0 +1,91 @@
+#pragma once
+// Factorization of the symmetric free-dof tangent K_ff, with the backend chosen by size.
+//
+// The tangent's sparsity pattern does not change along a path, so the symbolic analysis
+// (fill-reducing ordering, elimination tree, supernodes) is done once and every Newton
+// iteration only refactorizes numerically. Backends:
+//   DenseLDLT       dense Cholesky (blocked LLT); pivoted LDLT when K is not positive definite.
+//   SimplicialLDLT  Eigen's SimplicialLDLT with AMD ordering (no external dependency).
+//   Cholmod         SuiteSparse CHOLMOD: supernodal LLT with CHOLMOD's ordering (AMD/METIS);
+//                   K_ff is indefinite at unstable states, where LLT fails: the same matrix is
+//                   then factorized by CHOLMOD's simplicial LDL' on the same ordering.
+//   Auto            SimplicialLDLT, CHOLMOD from cholmod_min_dofs (when built with CHOLMOD);
+//                   dense up to LinearSolverPolicy::dense_max_dofs (0 by default).
+// Every backend factorizes symmetric matrices without pivoting across the sparse pattern, so
+// the sign of the pivots gives the inertia: indefinite() is true when a pivot is <= 0.
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <memory>
+#include <string>
+
+namespace oristudio {
+
+enum class LinearSolverKind { Auto, DenseLDLT, SimplicialLDLT, Cholmod };
+
+/// "auto", "dense", "simplicial", "cholmod".
+const char* to_string(LinearSolverKind kind);
+/// Parses the names of to_string (also "dense-ldlt", "simplicial-ldlt", "eigen"). False if unknown.
+bool parse_linear_solver(const std::string& name, LinearSolverKind* kind);
+/// True when the core was built with SuiteSparse CHOLMOD.
+bool cholmod_available();
+
+/// Sizes at which Auto switches backends (free dofs). Measured on 2 cores (docs/performance.md).
+/// Dense LLT beats SimplicialLDLT only below about 60 dofs, where either takes microseconds,
+/// so Auto does not use it by default (small models then reproduce earlier results bit for bit).
+struct LinearSolverPolicy {
+  int dense_max_dofs = 0;       ///< Auto: dense at or below this size
+  int cholmod_min_dofs = 6000;  ///< Auto: CHOLMOD at or above this size (if available)
+};
+
+/// The backend Auto (or an explicit choice) resolves to for an n x n system. An explicit
+/// Cholmod without CHOLMOD in the build resolves to SimplicialLDLT.
+LinearSolverKind resolve_linear_solver(LinearSolverKind kind, int n, const LinearSolverPolicy& policy = {});
+
+/// Accumulated cost of a solver's work (seconds of wall time).
+struct LinearSolverStats {
+  int analyses = 0;          ///< symbolic analyses (once per pattern)
+  int factorizations = 0;    ///< numeric factorizations (every attempt, including LDL' fallbacks)
+  int fallbacks = 0;         ///< LLT attempts that failed (not positive definite) and were redone as LDL'
+  int solves = 0;
+  double analysis_seconds = 0;
+  double factorization_seconds = 0;
+  double solve_seconds = 0;
+};
+
+/// A factorization of a symmetric matrix whose pattern is analysed once and reused.
+class SymmetricSolver {
+ public:
+  explicit SymmetricSolver(LinearSolverKind kind = LinearSolverKind::Auto, LinearSolverPolicy policy = {});
+  ~SymmetricSolver();
+  SymmetricSolver(SymmetricSolver&&) noexcept;
+  SymmetricSolver& operator=(SymmetricSolver&&) noexcept;
+  SymmetricSolver(const SymmetricSolver&) = delete;
+  SymmetricSolver& operator=(const SymmetricSolver&) = delete;
+
+  /// Factorizes A (square, symmetric, both triangles stored; the lower one is read). The
+  /// symbolic analysis is redone only when the pattern (size, column pointers, row indices)
+  /// differs from the previous call's.
+  /// definite_only: the caller only needs a factorization when A is positive definite (a
+  /// descent step); an LLT that fails then reports indefinite() without the LDL' fallback.
+  /// Returns false when no usable factorization was obtained (singular, non-finite, or
+  /// indefinite with definite_only).
+  bool factorize(const Eigen::SparseMatrix<double>& A, bool definite_only = false);
+  /// x = A^-1 b with the last successful factorization. False when x is not finite.
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;
+  /// Some pivot of the last factorization is <= 0 (A is not positive definite).
+  bool indefinite() const;
+
+  /// Requested kind (possibly Auto) and the backend used by the last factorize().
+  LinearSolverKind requested() const;
+  LinearSolverKind kind() const;
+  /// Name of the last factorization: "dense-llt", "dense-ldlt", "simplicial-ldlt",
+  /// "cholmod-supernodal-llt", "cholmod-simplicial-ldl" (empty before the first call).
+  const std::string& backend() const;
+  const LinearSolverStats& stats() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace oristudio
