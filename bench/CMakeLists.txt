@@ -7,3 +7,8 @@ foreach(_p ori-miura ori-ogden-bar ori-enhanced-linear-spring)
     add_dependencies(oristudio_bench_scaling ${_p})
   endif()
 endforeach()
+
+# Speed against accuracy (docs/speed-accuracy.md); its --short mode is a ctest test.
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/speed_accuracy/CMakeLists.txt")
+  add_subdirectory(speed_accuracy)
+endif()
