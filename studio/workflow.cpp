@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <oristudio/constraints.h>
+#include <oristudio/linear_solver.h>
 #include <oristudio/text.h>
 
 namespace oristudio::studio {
@@ -560,7 +561,23 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       if (a["stable_tracking"]) if (auto v = ck.boolean(a["stable_tracking"], "analysis.stable_tracking")) w.path.stable_tracking = *v;
       if (a["eigenvalues"]) if (auto v = ck.integer(a["eigenvalues"], "analysis.eigenvalues", 1, 100)) w.path.num_eigenvalues = static_cast<int>(*v);
       if (const YAML::Node n = a["newton"]) {
-        if (ck.keys(n, "analysis.newton", {"max_iterations", "residual_tolerance", "correction_tolerance", "line_search"})) {
+        if (ck.keys(n, "analysis.newton", {"max_iterations", "residual_tolerance", "correction_tolerance", "line_search",
+                                           "linear_solver", "threads"})) {
+          if (n["linear_solver"]) if (auto v = ck.string(n["linear_solver"], "analysis.newton.linear_solver")) {
+            LinearSolverKind kind;
+            if (parse_linear_solver(*v, &kind)) {
+              w.path.newton.linear_solver = kind;
+              w.path.load.linear_solver = kind;
+            } else {
+              ck.error(n["linear_solver"], "analysis.newton.linear_solver", "unknown linear solver '" + *v + "'" +
+                                                                          did_you_mean(*v, {"auto", "dense", "simplicial", "cholmod"}) +
+                                                                          "; use auto, dense, simplicial or cholmod");
+            }
+          }
+          if (n["threads"]) if (auto v = ck.integer(n["threads"], "analysis.newton.threads", 0, 64)) {
+            w.path.newton.threads = static_cast<int>(*v);
+            w.path.load.threads = static_cast<int>(*v);
+          }
           if (n["max_iterations"]) if (auto v = ck.integer(n["max_iterations"], "analysis.newton.max_iterations", 1, 100000)) w.path.newton.max_iterations = static_cast<int>(*v);
           if (n["residual_tolerance"]) if (auto v = ck.real(n["residual_tolerance"], "analysis.newton.residual_tolerance", 0, 1, true)) w.path.newton.residual_tolerance = *v;
           if (n["correction_tolerance"]) if (auto v = ck.real(n["correction_tolerance"], "analysis.newton.correction_tolerance", 0, 1, true)) w.path.newton.correction_tolerance = *v;
