@@ -43,7 +43,9 @@ std::string ParamSpec::range_string() const {
   }
   if (type != ParamType::Real && type != ParamType::Integer && type != ParamType::RealList) return "";
   if (std::isinf(lower) && std::isinf(upper)) return "";
-  return std::string(lower_open ? "(" : "[") + num(lower) + ", " + num(upper) + (upper_open ? ")" : "]");
+  // An infinite end is never attained: always an open bracket.
+  const bool lo = lower_open || std::isinf(lower), hi = upper_open || std::isinf(upper);
+  return std::string(lo ? "(" : "[") + num(lower) + ", " + num(upper) + (hi ? ")" : "]");
 }
 
 static bool in_range(const ParamSpec& s, double x, std::string* why) {

@@ -455,9 +455,9 @@ TEST_CASE("cli: plugins lists the built-in plugins with their parameters and doc
   CHECK_THAT(o, Contains("- h0 (real, (0, ") && Contains("height of the middle joint"));
   CHECK_THAT(o, Contains("\nbar-law plugins:"));
   CHECK_THAT(o, Contains("\n  linear-bar  (") && Contains("/ori-linear-bar.so)"));
-  CHECK_THAT(o, Contains("- k (real, [0, inf], required): axial stiffness"));
+  CHECK_THAT(o, Contains("- k (real, [0, inf), required): axial stiffness"));
   CHECK_THAT(o, Contains("\nspring-law plugins:"));
-  CHECK_THAT(o, Contains("\n  linear-spring  (") && Contains("- k (real, [0, inf], required): rotational stiffness"));
+  CHECK_THAT(o, Contains("\n  linear-spring  (") && Contains("- k (real, [0, inf), required): rotational stiffness"));
   CHECK_THAT(o, Contains("\nobjective plugins:"));
   CHECK_THAT(o, Contains("\n  stored-energy  (") && Contains("- state (integer, default -1): path state"));
   // Each plugin's doc line follows its name line.
