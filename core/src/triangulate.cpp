@@ -186,8 +186,9 @@ bool diagonal_crossing(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec
   return true;
 }
 
+// FOLD 'J' (join) marks an edge inside one physical panel, like 'F': a bending hinge.
 bool is_fold_assignment(char c) {
-  return c == 'M' || c == 'V' || c == 'U' || c == 'C' || c == 'J';
+  return c == 'M' || c == 'V' || c == 'U' || c == 'C';
 }
 
 std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
