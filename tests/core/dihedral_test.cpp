@@ -8,6 +8,8 @@
 //    under reordering, and invariance under rigid motions.
 #include <catch2/catch.hpp>
 
+#include "../reference_csv.h"
+
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
 
@@ -30,25 +32,7 @@ using Vec3 = Eigen::Vector3d;
 using Vec12 = Eigen::Matrix<double, 12, 1>;
 using Mat12 = Eigen::Matrix<double, 12, 12>;
 
-// Numeric rows of a reference CSV ('#' comment lines and the column-name line skipped).
-std::vector<std::vector<double>> read_csv(const std::string& name) {
-  const std::string path = std::string(ORISTUDIO_REFERENCE_DIR) + "/merlin/" + name;
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header_seen) { header_seen = true; continue; }
-    std::vector<double> row;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
+using oristudio::test::read_csv;
 
 bool close(double a, double b, double tol) { return std::abs(a - b) <= tol * std::max(1.0, std::abs(b)); }
 

@@ -8,6 +8,8 @@
 //  * degenerate faces rejected with the face index in the message.
 #include <catch2/catch.hpp>
 
+#include "../reference_csv.h"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -35,24 +37,7 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-std::vector<std::vector<double>> read_csv(const std::string& name) {
-  const std::string path = std::string(ORISTUDIO_REFERENCE_DIR) + "/merlin/" + name;
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header_seen) { header_seen = true; continue; }
-    std::vector<double> row;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
+using oristudio::test::read_csv;
 
 // Faces of MERLIN's ConfigMiura grid, [n1, n2, n2+1, n1+1] (bar-and-hinge.md), 0-based.
 std::vector<std::vector<int>> miura_faces(int numx, int numy) {

@@ -7,6 +7,8 @@
 //    hinge orientation triangulate() uses), and the two generators agree.
 #include <catch2/catch.hpp>
 
+#include "../reference_csv.h"
+
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -26,24 +28,7 @@
 
 namespace {
 
-std::vector<std::vector<double>> read_csv(const std::string& name) {
-  const std::string path = std::string(ORISTUDIO_REFERENCE_DIR) + "/merlin/" + name;
-  std::ifstream in(path);
-  REQUIRE(in.good());
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header_seen = false;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!header_seen) { header_seen = true; continue; }
-    std::vector<double> row;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
+using oristudio::test::read_csv;
 
 const oristudio::PluginEntry& find_pattern(const std::string& name) {
   for (const auto& e : oristudio::detail::local_plugin_registry())
