@@ -18,7 +18,6 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   ChartsCore)
 
 add_library(oristudio_render SHARED
-  src/atomic.cpp
   src/frame_check.cpp
   src/vtu.cpp
   src/offscreen.cpp
@@ -29,7 +28,8 @@ add_library(OriStudio::render ALIAS oristudio_render)
 target_include_directories(oristudio_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(oristudio_render PUBLIC cxx_std_17)
-target_link_libraries(oristudio_render PUBLIC Eigen3::Eigen PRIVATE ${VTK_LIBRARIES})
+# The core only for its atomic file writer (oristudio/atomic_file.h), shared with the studio.
+target_link_libraries(oristudio_render PUBLIC Eigen3::Eigen PRIVATE oristudio_core ${VTK_LIBRARIES})
 # Registers the OpenGL2 / FreeType / context-device object factories; without it
 # vtkRenderWindow::New() returns nullptr and text and charts do not draw.
 vtk_module_autoinit(TARGETS oristudio_render MODULES ${VTK_LIBRARIES})

@@ -1,8 +1,20 @@
 # studio: wires workflows (YAML) to the core and the render layer; the oristudio CLI.
-add_library(oristudio_studio STATIC workflow.cpp run.cpp io.cpp)
+# A run is a pipeline of steps (steps.cpp, staged_step.cpp) whose outputs are written by one
+# writer per format (outputs.h); the writers backed by the render layer are compiled only with it.
+add_library(oristudio_studio STATIC
+  workflow.cpp
+  run.cpp
+  steps.cpp
+  staged_step.cpp
+  summary_json.cpp
+  writers.cpp
+  csv_writer.cpp
+  csv.cpp
+  log.cpp)
 target_include_directories(oristudio_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(oristudio_studio PUBLIC oristudio_core yaml-cpp nlohmann_json::nlohmann_json)
 if(TARGET oristudio_render)
+  target_sources(oristudio_studio PRIVATE render_writers.cpp plot_writer.cpp)
   target_link_libraries(oristudio_studio PUBLIC oristudio_render)
   target_compile_definitions(oristudio_studio PUBLIC ORISTUDIO_HAVE_RENDER=1)
 endif()

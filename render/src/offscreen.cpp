@@ -9,7 +9,7 @@
 
 #include <stdexcept>
 
-#include "atomic.h"
+#include <oristudio/atomic_file.h>
 
 namespace oristudio::render::detail {
 
@@ -60,7 +60,7 @@ void capture_png(vtkRenderWindow* win, const std::string& png) {
   vtkUnsignedCharArray* bytes = w->GetResult();
   if (!bytes || bytes->GetNumberOfValues() == 0)
     throw std::runtime_error("cannot write '" + png + "': PNG encoding failed");
-  detail::write_file_atomic(
+  write_file_atomic(
       png, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
                        static_cast<size_t>(bytes->GetNumberOfValues())));
 }

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic.h"
+#include <oristudio/atomic_file.h>
 #include "frame_check.h"
 #include "oristudio/render/render.h"
 
@@ -131,7 +131,7 @@ std::vector<std::string> write_vtu_series(const std::vector<Frame>& frames, cons
     // way; the atomic writer owns the file system side.
     w->WriteToOutputStringOn();
     if (w->Write() != 1) throw std::runtime_error("cannot write '" + path + "': VTK XML writer failed");
-    detail::write_file_atomic(path, w->GetOutputString());
+    write_file_atomic(path, w->GetOutputString());
     written.push_back(path);
     names.push_back(name);
   }
@@ -147,7 +147,7 @@ std::vector<std::string> write_vtu_series(const std::vector<Frame>& frames, cons
         << xml_escape(names[i]) << "\"/>\n";
   pvd << "  </Collection>\n</VTKFile>\n";
   const std::string pvd_path = join(dir, stem + ".pvd");
-  detail::write_file_atomic(pvd_path, pvd.str());
+  write_file_atomic(pvd_path, pvd.str());
   written.push_back(pvd_path);
   return written;
 }

@@ -1,6 +1,7 @@
-#include "atomic.h"
+#include "oristudio/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -8,9 +9,9 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace oristudio::render::detail {
+namespace oristudio {
 
-std::string temp_path(const std::string& path) {
+std::string atomic_temp_path(const std::string& path) {
   return path + ".tmp-" + std::to_string(static_cast<long>(::getpid()));
 }
 
@@ -24,7 +25,7 @@ namespace {
 }  // namespace
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
-  const std::string tmp = temp_path(path);
+  const std::string tmp = atomic_temp_path(path);
   // O_EXCL is deliberately absent: a stale temp file from a crashed run with the same pid is
   // simply overwritten.
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -43,9 +44,34 @@ void write_file_atomic(const std::string& path, const std::string& bytes) {
     p += n;
     left -= static_cast<size_t>(n);
   }
+  // Without fsync a crash after the rename can leave an empty file under the final name.
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const int err = errno;
+    ::close(fd);
+    fail(path, tmp, "fsync failed", err);
+  }
   // close() is where NFS and full disks report deferred write errors.
   if (::close(fd) != 0) fail(path, tmp, "close failed", errno);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) fail(path, tmp, "rename failed", errno);
 }
 
-}  // namespace oristudio::render::detail
+void make_dirs(const std::string& dir) {
+  if (dir.empty()) return;
+  std::string cur = dir[0] == '/' ? "/" : "";
+  size_t at = 0;
+  while (at <= dir.size()) {
+    size_t next = dir.find('/', at);
+    if (next == std::string::npos) next = dir.size();
+    const std::string part = dir.substr(at, next - at);
+    at = next + 1;
+    if (part.empty()) continue;
+    cur += part + "/";
+    if (::mkdir(cur.c_str(), 0755) != 0 && errno != EEXIST)
+      throw std::runtime_error("cannot create folder " + cur + ": " + std::strerror(errno));
+  }
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw std::runtime_error("cannot create folder " + dir + ": a file of that name is in the way");
+}
+
+}  // namespace oristudio

@@ -1,0 +1,95 @@
+// CSV outputs (docs/summary-json.md): energy profiles, the optimization history, the stages
+// table and the bifurcation diagram.
+#include <cstdio>
+
+#include "csv.h"
+#include "outputs.h"
+#include "summary_json.h"
+
+namespace oristudio::studio {
+
+namespace {
+
+CsvTable profile_table(const PathResult& p) {
+  CsvTable t({"step", "load_factor", "displacement", "reaction", "E_total", "E_bar", "E_spring", "E_fold", "E_bend",
+              "newton_iterations", "min_eigenvalue", "stable"});
+  for (const auto& s : p.states)
+    t.add({double(s.step), s.load_factor, s.displacement, s.reaction, s.energy.total(), s.energy.bar, s.energy.spring,
+           s.energy.fold, s.energy.bend, double(s.newton_iterations),
+           s.lowest_eigenvalues.empty() ? std::nan("") : s.lowest_eigenvalues[0], s.stable ? 1.0 : 0.0});
+  return t;
+}
+
+CsvTable history_table(const Workflow& w, const std::vector<HistoryRow>& history) {
+  std::vector<std::string> h = {"stage", "iteration", "evaluation", "objective"};
+  for (const auto& v : w.design) h.push_back(v.name);
+  h.push_back("first_order_optimality");
+  h.push_back("step");
+  h.push_back("max_constraint_violation");
+  CsvTable t(h);
+  for (const auto& hr : history) {
+    const IterationRecord& r = hr.record;
+    std::vector<double> row = {double(hr.stage), double(r.iteration), double(r.evaluation), r.objective};
+    for (int k = 0; k < r.design.size(); ++k) row.push_back(r.design[k]);
+    row.push_back(r.first_order_optimality);
+    row.push_back(r.step);
+    row.push_back(r.max_constraint_violation);
+    t.add(row);
+  }
+  return t;
+}
+
+CsvTable stages_table(const Workflow& w, const std::vector<StageRecord>& stages) {
+  std::vector<std::string> h = {"stage"};
+  for (const auto& e : w.stages.entries) h.push_back(e.key);
+  for (const auto& v : w.design) h.push_back(v.name);
+  for (const char* c : {"objective", "objective_unoptimized", "bistable", "energy_barrier", "branch_switches",
+                        "branch_switches_unoptimized"})
+    h.push_back(c);
+  for (const auto& c : w.constraints) h.push_back("residual_" + c.label());
+  h.push_back("termination");
+  CsvTable t(h);
+  for (const StageRecord& s : stages) {
+    const StageResult& r = s.result;
+    const DesignEvaluation& un = s.unoptimized;
+    std::vector<std::string> row = {std::to_string(r.stage)};
+    for (const auto& e : w.stages.entries) row.push_back(fmt_double(r.parameters.at(e.key)));
+    for (int k = 0; k < r.optimization.design.size(); ++k) row.push_back(fmt_double(r.optimization.design[k]));
+    row.push_back(fmt_double(r.optimization.objective));
+    row.push_back(un.ok ? fmt_double(un.objective) : "nan");
+    row.push_back(r.bistability.bistable ? "1" : "0");
+    row.push_back(fmt_double(r.energy_barrier));
+    row.push_back(std::to_string(count_switches(r.evaluation.path)));
+    row.push_back(un.ok ? std::to_string(count_switches(un.path)) : "-1");
+    for (int k = 0; k < r.optimization.constraint_residuals.size(); ++k)
+      row.push_back(fmt_double(r.optimization.constraint_residuals[k]));
+    row.push_back(to_string(r.optimization.termination));
+    t.add_text(row);
+  }
+  return t;
+}
+
+class CsvWriter : public OutputWriter {
+ public:
+  const char* name() const override { return "csv"; }
+
+  void write_stage(const RunResults& run, const StageRecord& s, OutputFiles& out) override {
+    out.write(s.tag + "/profile_optimal.csv", profile_table(s.result.evaluation.path).str());
+    if (s.unoptimized.ok) out.write(s.tag + "/profile_unoptimized.csv", profile_table(s.unoptimized.path).str());
+    // Rewritten after every stage, so it always lists the stages finished so far.
+    out.write("stages.csv", stages_table(*run.workflow, run.stages).str());
+  }
+
+  void write(const RunResults& run, OutputFiles& out) override {
+    const Workflow& w = *run.workflow;
+    if (run.bifurcation) out.write("bifurcation.csv", to_csv(*run.bifurcation));
+    if (w.optimize && run.initial.ok) out.write("history.csv", history_table(w, run.history).str());
+    for (const DesignOutput& d : run.designs()) out.write("profile_" + d.tag + ".csv", profile_table(*d.path).str());
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<OutputWriter> make_csv_writer() { return std::make_unique<CsvWriter>(); }
+
+}  // namespace oristudio::studio

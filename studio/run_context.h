@@ -1,0 +1,54 @@
+#pragma once
+// The state of one `oristudio run`, shared by its steps (steps.cpp): the workflow, what has been
+// computed so far (read by the output writers), the summary being built and the exit code.
+#include <chrono>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "log.h"
+#include "outputs.h"
+#include "run.h"
+
+namespace oristudio::studio {
+
+struct RunContext {
+  RunContext(const Workflow& workflow, PluginLoader& loader, Log& log, OutputFiles& out, Writers& writers);
+
+  const Workflow& w;
+  Log& log;
+  OutputFiles& out;
+  Writers& writers;
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+
+  std::vector<WeightedObjective> objectives;  ///< the workflow's objective plugins, weighted
+  SceneBuilder scene;
+  PathOptions path;                           ///< every solve's path options, with the ticker
+  Eigen::VectorXd p0;                         ///< the initial design
+  RunResults results;
+
+  nlohmann::json summary;
+  std::string status, message;
+  int code = kExitOk;
+  bool summary_written = false;
+
+  /// The design problem of the workflow (variables, objectives, constraints, path, optimizer).
+  DesignProblem problem() const;
+  /// Runs `what` (writing outputs); a failure becomes a warning and exit code 4.
+  template <class F>
+  void guarded_output(const std::string& what, F&& f);
+};
+
+/// Seconds since `t0`.
+double seconds_since(std::chrono::steady_clock::time_point t0);
+
+template <class F>
+void RunContext::guarded_output(const std::string& what, F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    out.warn("output failed (" + what + "): " + e.what());
+    code = kExitOutput;
+  }
+}
+
+}  // namespace oristudio::studio

@@ -1,0 +1,195 @@
+// The steps of a run (steps.h), except the staged continuation (staged_step.cpp).
+#include "steps.h"
+
+#include <iostream>
+#include <sstream>
+
+#include <oristudio/atomic_file.h>
+#include <oristudio/version.h>
+
+#include "summary_json.h"
+
+namespace oristudio::studio {
+
+using json = nlohmann::json;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+RunContext::RunContext(const Workflow& workflow, PluginLoader& loader, Log& l, OutputFiles& o, Writers& ws)
+    : w(workflow), log(l), out(o), writers(ws), scene(loader, workflow.scene), path(workflow.path) {
+  // Objectives are plugins named by the workflow (already loaded by validation).
+  for (size_t k = 0; k < w.objective_names.size(); ++k) {
+    WeightedObjective wo;
+    wo.name = w.objective_names[k].first;
+    wo.weight = w.objective_names[k].second;
+    wo.objective = std::shared_ptr<const Objective>(loader.make_objective(wo.name, w.objective_params[k]));
+    objectives.push_back(wo);
+  }
+  path.progress = [this](const PathProgress& p) { log.increment(p); };
+  p0.resize(w.design.size());
+  for (size_t k = 0; k < w.design.size(); ++k) p0[k] = w.design[k].initial;
+  results.workflow = &w;
+  summary["oristudio_version"] = ORISTUDIO_VERSION_STRING;
+  summary["workflow"] = w.file;
+  summary["name"] = w.name;
+  // The settings actually used (after the fidelity preset and explicit overrides).
+  summary["settings"] = settings_json(w);
+}
+
+DesignProblem RunContext::problem() const {
+  DesignProblem P;
+  P.variables = w.design;
+  P.objectives = objectives;
+  P.constraints = w.constraints;
+  P.path = path;
+  P.optimizer = w.optimizer;
+  return P;
+}
+
+void analyse(RunContext& c, const std::string& tag, const Eigen::VectorXd& p, DesignEvaluation& ev) {
+  const auto ta = std::chrono::steady_clock::now();
+  c.log.info("analysing the " + tag + " design");
+  c.log.set_phase("analysing the " + tag + " design:");
+  ev = evaluate_design(c.scene, c.w.design, c.objectives, c.path, p, false);
+  c.log.end_progress();
+  c.log.set_phase("");
+  c.summary["timings"]["analysis_" + tag + "_s"] = seconds_since(ta);
+}
+
+namespace {
+
+void analyse_initial(RunContext& c) {
+  DesignEvaluation& initial = c.results.initial;
+  analyse(c, "initial", c.p0, initial);
+  if (initial.scene.pattern.faces.empty()) c.summary["settings"]["panels"] = "none";  // no panels to discretise
+  if (initial.scene.model.num_dofs() > 0) {
+    std::vector<std::string> motions;
+    const int nfree = initial.scene.bc.free_rigid_motions(initial.scene.model.X0, initial.scene.model.dim, &motions);
+    if (nfree > 0) {
+      std::string list;
+      for (const auto& m : motions) list += (list.empty() ? "" : ", ") + m;
+      c.out.warn("the supports leave " + std::to_string(nfree) + " rigid-body motion(s) free (" + list +
+                 "): equilibria are not unique and stable tracking may record switches that change "
+                 "no energy; hold more dofs under supports");
+    }
+  }
+  c.summary["analysis"]["initial"] = path_json(initial.path);
+  if (!c.objectives.empty() && initial.ok) c.summary["objective"]["initial"] = initial.objective;
+  c.summary["initial_design"] = design_json(c.w.design, c.p0);
+  c.status = initial.ok ? "converged" : to_string(initial.path.summary.termination);
+  c.message = initial.ok ? "analysis completed" : initial.message;
+  if (!initial.ok) c.code = kExitSolver;
+}
+
+// The bifurcation diagram of the initial design (small scenes).
+void bifurcation(RunContext& c) {
+  const auto tb = std::chrono::steady_clock::now();
+  c.log.info("tracing the bifurcation diagram (" + std::to_string(c.w.bifurcation_options.steps) + " steps)");
+  const DesignEvaluation& initial = c.results.initial;
+  c.results.bifurcation = trace_bifurcation(initial.scene.model, initial.scene.bc, c.w.bifurcation_options);
+  const BifurcationDiagram& bd = *c.results.bifurcation;
+  c.summary["timings"]["bifurcation_s"] = seconds_since(tb);
+  int unstable = 0;
+  for (const auto& seg : stability_segments(bd)) unstable += !seg.stable;
+  c.summary["bifurcation"] = {{"status", to_string(bd.summary.termination)},
+                              {"message", bd.summary.message},
+                              {"branches", bd.branches.size()},
+                              {"unstable_segments", unstable}};
+  if (bd.summary.termination != Termination::Converged) c.out.warn("bifurcation diagram: " + bd.summary.message);
+}
+
+// One optimization, then the analysis of its optimum.
+void optimise(RunContext& c) {
+  const Workflow& w = c.w;
+  const auto to = std::chrono::steady_clock::now();
+  c.log.info("optimizing " + std::to_string(w.design.size()) + " design variable(s) with " + w.optimizer.algorithm);
+  OptimizationSummary os = optimize_design(c.scene, c.problem(), [&](const IterationRecord& r) {
+    c.results.history.push_back({0, r});
+    std::ostringstream m;
+    m << "iteration " << r.iteration << "  objective " << r.objective << "  optimality " << r.first_order_optimality
+      << "  elapsed " << static_cast<int>(seconds_since(to)) << " s";
+    c.log.progress(m.str());
+    c.log.set_phase(m.str());
+  });
+  c.log.end_progress();
+  json& s = c.summary;
+  s["timings"]["optimization_s"] = seconds_since(to);
+  s["optimizer"] = {{"algorithm", w.optimizer.algorithm},
+                    {"status", to_string(os.termination)},
+                    {"nlopt_result", os.nlopt_result},
+                    {"message", os.message},
+                    {"iterations", os.iterations},
+                    {"evaluations", os.evaluations},
+                    {"rejected_designs", os.rejected},
+                    {"numerical_geometry_jacobian", os.numerical_geometry_jacobian}};
+  if (!w.constraints.empty()) s["constraint_residuals"] = residuals_json(w.constraints, os.constraint_residuals);
+  if (os.numerical_geometry_jacobian)
+    c.out.warn("the pattern provides no exact node Jacobian: d(X0)/d(parameters) by central differences");
+  c.status = to_string(os.termination);
+  c.message = os.message;
+  if (os.termination != Termination::Converged) c.code = kExitSolver;
+  s["design"] = design_json(w.design, os.design);
+  s["objective"]["optimal"] = os.objective;
+  s["iterations"] = os.iterations;
+  DesignEvaluation& optimal = c.results.optimal;
+  analyse(c, "optimal", os.design, optimal);
+  c.results.have_optimal = optimal.ok;
+  s["analysis"]["optimal"] = path_json(optimal.path);
+  if (optimal.ok) {
+    const BistabilityVerdict b = assess_bistability(optimal.scene, optimal.path);
+    s["bistable"] = b.bistable;
+    s["bistability"] = b.message;
+    s["energy_barrier"] = energy_barrier(optimal.path);
+  }
+}
+
+// Every writer, each on its own: a failing format does not keep the others from being written.
+void write_outputs(RunContext& c) {
+  const auto tw = std::chrono::steady_clock::now();
+  if (!c.w.optimize) c.summary["design"] = design_json(c.w.design, c.p0);
+  c.guarded_output("output folder", [&] { make_dirs(c.out.dir()); });
+  for (auto& writer : c.writers) c.guarded_output(writer->name(), [&] { writer->write(c.results, c.out); });
+  c.summary["timings"]["output_s"] = seconds_since(tw);
+}
+
+// summary.json, written last.
+void summarise(RunContext& c) {
+  json& s = c.summary;
+  s["status"] = c.status;
+  s["message"] = c.message;
+  s["timings"]["total_s"] = seconds_since(c.t0);
+  s["warnings"] = c.out.warnings();
+  s["exit_code"] = c.code;
+  std::vector<std::string> files = c.out.files();
+  files.push_back("summary.json");
+  s["files"] = files;
+  try {
+    make_dirs(c.out.dir());
+    write_file_atomic(c.out.path("summary.json"), s.dump(2) + "\n");
+    c.summary_written = true;
+  } catch (const std::exception& e) {
+    std::cerr << "oristudio: error: " << e.what() << "\n";
+    c.code = kExitOutput;
+  }
+}
+
+bool always(const RunContext&) { return true; }
+bool bifurcation_applies(const RunContext& c) { return c.w.bifurcation && c.results.initial.ok; }
+bool optimise_applies(const RunContext& c) { return c.w.optimize && c.results.initial.ok && !c.w.staged; }
+bool staged_applies(const RunContext& c) { return c.w.optimize && c.results.initial.ok && c.w.staged; }
+
+}  // namespace
+
+const std::vector<Step>& run_steps() {
+  static const std::vector<Step> steps = {{"analyse", always, analyse_initial},
+                                          {"bifurcation", bifurcation_applies, bifurcation},
+                                          {"optimise", optimise_applies, optimise},
+                                          {"staged", staged_applies, run_staged},
+                                          {"write outputs", always, write_outputs},
+                                          {"summarise", always, summarise}};
+  return steps;
+}
+
+}  // namespace oristudio::studio

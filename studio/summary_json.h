@@ -1,0 +1,26 @@
+#pragma once
+// The pieces of summary.json (docs/summary-json.md), built from core results.
+#include <nlohmann/json.hpp>
+
+#include <oristudio/design.h>
+#include <oristudio/solver.h>
+
+#include "outputs.h"
+#include "workflow.h"
+
+namespace oristudio::studio {
+
+/// A path solve: status, message, increments, Newton iterations, the final state, the events.
+nlohmann::json path_json(const PathResult& p);
+/// Design variable name -> value.
+nlohmann::json design_json(const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p);
+/// Constraint label -> residual.
+nlohmann::json residuals_json(const std::vector<ConstraintSpec>& constraints, const Eigen::VectorXd& c);
+/// The settings in force (after the fidelity preset and explicit keys): summary.json `settings`.
+nlohmann::json settings_json(const Workflow& w);
+/// One entry of summary.json `stages`.
+nlohmann::json stage_json(const Workflow& w, const StageRecord& s);
+/// Branch switches recorded along a path.
+int count_switches(const PathResult& p);
+
+}  // namespace oristudio::studio
