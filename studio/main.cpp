@@ -6,6 +6,7 @@
 #include <oristudio/plugin_loader.h>
 #include <oristudio/version.h>
 
+#include "output_folder.h"
 #include "run.h"
 #include "workflow.h"
 
@@ -44,7 +45,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("oristudio ") + ORISTUDIO_VERSION_STRING + " (plugin API " +
                                         std::to_string(ORISTUDIO_API_VERSION) + ")");
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 ok, 1 internal error, 2 bad input, 3 solver/optimizer failure, 4 output not written.");
+  app.footer("Exit codes: 0 ok, 1 internal error, 2 bad input, 3 solver/optimizer failure, 4 output not written or "
+             "output folder unusable (e.g. in use by another run), 130/143 interrupted by SIGINT/SIGTERM.");
 
   std::string file, outdir;
   std::vector<std::string> sets, plugin_dirs;
@@ -70,7 +72,8 @@ int main(int argc, char** argv) {
   };
   auto* run = app.add_subcommand("run", "Validate and run a workflow, writing every output");
   run->add_option("FILE", file, "workflow YAML file")->required();
-  run->add_option("-o,--output", outdir, "output folder (overrides output.dir)");
+  auto* output_opt = run->add_option("-o,--output", outdir,
+                                     "output folder (overrides output.dir; relative to the current folder)");
   add_edits(run);
   run->add_flag("-q,--quiet", quiet, "only warnings and errors");
   auto* validate = app.add_subcommand("validate", "Check a workflow against the plugins' declarations; write nothing");
@@ -84,6 +87,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitBadInput;
+  }
+  if (*run && output_opt->count() > 0) {
+    const std::string bad = output_path_problem(outdir);
+    if (!bad.empty()) {
+      std::cerr << "oristudio: -o: " << bad << "; nothing was written\n";
+      return kExitBadInput;
+    }
   }
   try {
     PluginLoader loader;

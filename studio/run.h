@@ -1,6 +1,7 @@
 #pragma once
 // Runs a validated workflow: analysis of the initial design, optional optimization, analysis of
-// the optimum, and every output (summary.json, CSV, VTU/PVD, PNG snapshots and plots).
+// the optimum, and every output (summary.json, CSV, VTU/PVD, PNG snapshots and plots), written
+// into a fresh folder that replaces the output folder when the run ends (output_folder.h).
 #include <string>
 
 #include "workflow.h"
@@ -13,7 +14,9 @@ enum ExitCode {
   kExitInternal = 1,   ///< a bug or an unexpected exception
   kExitBadInput = 2,   ///< malformed workflow, unknown key, plugin problems, degenerate pattern
   kExitSolver = 3,     ///< the analysis or the optimization did not converge
-  kExitOutput = 4      ///< an output file could not be written
+  kExitOutput = 4,     ///< an output could not be written, or the output folder cannot be used
+  kExitSigint = 130,   ///< interrupted by SIGINT (128 + 2): the summary says `interrupted`
+  kExitSigterm = 143   ///< interrupted by SIGTERM (128 + 15)
 };
 
 struct RunOptions {
@@ -21,7 +24,8 @@ struct RunOptions {
   bool quiet = false;
 };
 
-/// Runs `w` and returns the exit code. Messages go to stderr.
+/// Runs `w` and returns the exit code. Messages go to stderr. SIGINT and SIGTERM stop the run at
+/// the next increment or iteration (interrupt.h): exit code 130 or 143.
 int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& options);
 
 }  // namespace oristudio::studio

@@ -30,6 +30,13 @@ struct RunContext {
   std::string status, message;
   int code = kExitOk;
   bool summary_written = false;
+  bool interrupted = false;  ///< a signal stopped the computation (interrupt.h)
+
+  /// Raises the exit code to `c` if it is graver: interrupted (128 + signal) > an output not
+  /// written (4) > a solver or optimizer failure (3) > ok.
+  void raise_code(int c);
+  /// A signal stopped step `step`: the summary says so and the exit code is 128 + signal.
+  void record_interruption(const std::string& step, int signal);
 
   /// The design problem of the workflow (variables, objectives, constraints, path, optimizer).
   DesignProblem problem() const;
@@ -47,7 +54,7 @@ void RunContext::guarded_output(const std::string& what, F&& f) {
     f();
   } catch (const std::exception& e) {
     out.warn("output failed (" + what + "): " + e.what());
-    code = kExitOutput;
+    raise_code(kExitOutput);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "interrupt.h"
 #include "steps.h"
 #include "summary_json.h"
 
@@ -26,6 +27,8 @@ void stage_finished(RunContext& c, const StageResult& r, std::chrono::steady_clo
   m << "stage " << r.stage << "/" << w.stages.M << " done: objective " << r.optimization.objective
     << (r.bistability.bistable ? " (bistable)" : "") << ", elapsed " << static_cast<int>(seconds_since(to)) << " s";
   c.log.info(m.str());
+  test_signal_point("after-stage", r.stage);
+  check_interrupt();
 }
 
 void stage_iteration(RunContext& c, int stage, const IterationRecord& r, std::chrono::steady_clock::time_point to) {
@@ -38,6 +41,7 @@ void stage_iteration(RunContext& c, int stage, const IterationRecord& r, std::ch
   if (stage > 0) m << "  time left ~" << static_cast<int>(el / stage * (M + 1 - stage)) << " s";
   c.log.progress(m.str());
   c.log.set_phase(m.str());
+  check_interrupt();
 }
 
 // The staged run's verdict in the summary, and its final design as the run's optimum.
@@ -62,7 +66,7 @@ void staged_summary(RunContext& c, const StagedSummary& ss) {
   }
   c.status = to_string(ss.termination);
   c.message = ss.message;
-  if (ss.termination != Termination::Converged) c.code = kExitSolver;
+  if (ss.termination != Termination::Converged) c.raise_code(kExitSolver);
   s["optimizer"] = {{"algorithm", w.optimizer.algorithm}, {"status", to_string(ss.termination)}, {"message", ss.message}};
   if (!ss.stages.empty() && ss.failed_stage != static_cast<int>(ss.stages.size()) - 1) {
     const StageResult& last = ss.stages.back();
@@ -89,9 +93,26 @@ void run_staged(RunContext& c) {
   const auto to = std::chrono::steady_clock::now();
   c.log.info("staged optimization: " + std::to_string(w.stages.M + 1) + " stages, " + std::to_string(w.design.size()) +
              " design variable(s), " + w.optimizer.algorithm);
-  const StagedSummary ss = run_stages(
-      c.scene, c.problem(), w.stages, [&](const StageResult& r) { stage_finished(c, r, to); },
-      [&](int stage, const IterationRecord& r) { stage_iteration(c, stage, r, to); });
+  StagedSummary ss;
+  try {
+    ss = run_stages(
+        c.scene, c.problem(), w.stages, [&](const StageResult& r) { stage_finished(c, r, to); },
+        [&](int stage, const IterationRecord& r) { stage_iteration(c, stage, r, to); });
+  } catch (const Interrupted&) {
+    // The finished stages are in the summary already; the last one's design is the run's so far.
+    json& s = c.summary;
+    if (!s.contains("stages")) s["stages"] = json::array();
+    s["stages_status"] = "interrupted";
+    s["stages_message"] = std::to_string(c.results.stages.size()) + " of " + std::to_string(w.stages.M + 1) +
+                          " stages finished before the run was interrupted";
+    if (!c.results.stages.empty()) {
+      const StageResult& last = c.results.stages.back().result;
+      s["design"] = design_json(w.design, last.optimization.design);
+      s["objective"]["optimal"] = last.optimization.objective;
+    }
+    s["timings"]["optimization_s"] = seconds_since(to);
+    throw;
+  }
   c.log.end_progress();
   c.summary["timings"]["optimization_s"] = seconds_since(to);
   staged_summary(c, ss);

@@ -7,6 +7,7 @@
 #include <oristudio/atomic_file.h>
 #include <oristudio/version.h>
 
+#include "interrupt.h"
 #include "summary_json.h"
 
 namespace oristudio::studio {
@@ -27,7 +28,11 @@ RunContext::RunContext(const Workflow& workflow, PluginLoader& loader, Log& l, O
     wo.objective = std::shared_ptr<const Objective>(loader.make_objective(wo.name, w.objective_params[k]));
     objectives.push_back(wo);
   }
-  path.progress = [this](const PathProgress& p) { log.increment(p); };
+  // Every converged increment of every solve is a boundary at which a signal stops the run.
+  path.progress = [this](const PathProgress& p) {
+    check_interrupt();
+    log.increment(p);
+  };
   p0.resize(w.design.size());
   for (size_t k = 0; k < w.design.size(); ++k) p0[k] = w.design[k].initial;
   results.workflow = &w;
@@ -36,6 +41,20 @@ RunContext::RunContext(const Workflow& workflow, PluginLoader& loader, Log& l, O
   summary["name"] = w.name;
   // The settings actually used (after the fidelity preset and explicit overrides).
   summary["settings"] = settings_json(w);
+}
+
+void RunContext::raise_code(int c) {
+  auto rank = [](int x) { return x >= 128 ? 3 : x == kExitOutput ? 2 : x == kExitSolver ? 1 : 0; };
+  if (rank(c) > rank(code)) code = c;
+}
+
+void RunContext::record_interruption(const std::string& step, int signal) {
+  interrupted = true;
+  raise_code(128 + signal);
+  status = "interrupted";
+  message = "interrupted by " + signal_name(signal) + " during the " + step + " step; the outputs of what finished are kept";
+  summary["interrupted"] = {{"signal", signal_name(signal)}, {"step", step}};
+  log.end_progress();
 }
 
 DesignProblem RunContext::problem() const {
@@ -80,7 +99,7 @@ void analyse_initial(RunContext& c) {
   c.summary["initial_design"] = design_json(c.w.design, c.p0);
   c.status = initial.ok ? "converged" : to_string(initial.path.summary.termination);
   c.message = initial.ok ? "analysis completed" : initial.message;
-  if (!initial.ok) c.code = kExitSolver;
+  if (!initial.ok) c.raise_code(kExitSolver);
 }
 
 // The bifurcation diagram of the initial design (small scenes).
@@ -107,6 +126,8 @@ void optimise(RunContext& c) {
   c.log.info("optimizing " + std::to_string(w.design.size()) + " design variable(s) with " + w.optimizer.algorithm);
   OptimizationSummary os = optimize_design(c.scene, c.problem(), [&](const IterationRecord& r) {
     c.results.history.push_back({0, r});
+    test_signal_point("after-iteration", r.iteration);
+    check_interrupt();
     std::ostringstream m;
     m << "iteration " << r.iteration << "  objective " << r.objective << "  optimality " << r.first_order_optimality
       << "  elapsed " << static_cast<int>(seconds_since(to)) << " s";
@@ -129,7 +150,7 @@ void optimise(RunContext& c) {
     c.out.warn("the pattern provides no exact node Jacobian: d(X0)/d(parameters) by central differences");
   c.status = to_string(os.termination);
   c.message = os.message;
-  if (os.termination != Termination::Converged) c.code = kExitSolver;
+  if (os.termination != Termination::Converged) c.raise_code(kExitSolver);
   s["design"] = design_json(w.design, os.design);
   s["objective"]["optimal"] = os.objective;
   s["iterations"] = os.iterations;
@@ -150,7 +171,16 @@ void write_outputs(RunContext& c) {
   const auto tw = std::chrono::steady_clock::now();
   if (!c.w.optimize) c.summary["design"] = design_json(c.w.design, c.p0);
   c.guarded_output("output folder", [&] { make_dirs(c.out.dir()); });
-  for (auto& writer : c.writers) c.guarded_output(writer->name(), [&] { writer->write(c.results, c.out); });
+  for (auto& writer : c.writers) {
+    // Between two formats is a boundary too: a signal now keeps the formats written so far.
+    // (After an interruption of the computation, every format is written: a second signal
+    // ends the process at once.)
+    if (!c.interrupted && interrupt_signal() != 0) {
+      c.record_interruption("write outputs", interrupt_signal());
+      break;
+    }
+    c.guarded_output(writer->name(), [&] { writer->write(c.results, c.out); });
+  }
   c.summary["timings"]["output_s"] = seconds_since(tw);
 }
 
@@ -171,7 +201,7 @@ void summarise(RunContext& c) {
     c.summary_written = true;
   } catch (const std::exception& e) {
     std::cerr << "oristudio: error: " << e.what() << "\n";
-    c.code = kExitOutput;
+    c.raise_code(kExitOutput);
   }
 }
 
@@ -183,13 +213,30 @@ bool staged_applies(const RunContext& c) { return c.w.optimize && c.results.init
 }  // namespace
 
 const std::vector<Step>& run_steps() {
-  static const std::vector<Step> steps = {{"analyse", always, analyse_initial},
-                                          {"bifurcation", bifurcation_applies, bifurcation},
-                                          {"optimise", optimise_applies, optimise},
-                                          {"staged", staged_applies, run_staged},
-                                          {"write outputs", always, write_outputs},
-                                          {"summarise", always, summarise}};
+  static const std::vector<Step> steps = {{"analyse", always, analyse_initial, true},
+                                          {"bifurcation", bifurcation_applies, bifurcation, true},
+                                          {"optimise", optimise_applies, optimise, true},
+                                          {"staged", staged_applies, run_staged, true},
+                                          {"write outputs", always, write_outputs, false},
+                                          {"summarise", always, summarise, false}};
   return steps;
+}
+
+void run_pipeline(RunContext& c) {
+  for (const Step& step : run_steps()) {
+    if (step.computes && c.interrupted) continue;
+    if (!step.applies(c)) continue;
+    if (!step.computes) {
+      step.run(c);
+      continue;
+    }
+    try {
+      check_interrupt();  // a signal between two steps
+      step.run(c);
+    } catch (const Interrupted& e) {
+      c.record_interruption(step.name, e.signal());
+    }
+  }
 }
 
 }  // namespace oristudio::studio

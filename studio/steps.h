@@ -12,10 +12,17 @@ struct Step {
   const char* name;
   bool (*applies)(const RunContext&);
   void (*run)(RunContext&);
+  /// A computing step: skipped once a signal has stopped the run (writing and summarising are
+  /// not: they keep what finished).
+  bool computes;
 };
 
 /// The steps of a run, in order.
 const std::vector<Step>& run_steps();
+/// Runs the steps over `c`. A signal (interrupt.h) noticed inside a computing step ends the
+/// computation: the remaining computing steps are skipped, the outputs of what finished and the
+/// summary are written.
+void run_pipeline(RunContext& c);
 
 /// Analyses design `p` (tagged "initial" / "optimal") into `ev`, timing it in the summary.
 void analyse(RunContext& c, const std::string& tag, const Eigen::VectorXd& p, DesignEvaluation& ev);

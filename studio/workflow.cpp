@@ -1,5 +1,7 @@
 #include "workflow.h"
 
+#include "output_folder.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -947,7 +949,12 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   // output
   if (const YAML::Node o = root["output"]) {
     if (ck.keys(o, "output", {"dir", "vtu", "png", "plots", "csv"})) {
-      if (o["dir"]) if (auto v = ck.string(o["dir"], "output.dir")) w.output.dir = *v;
+      if (o["dir"])
+        if (auto v = ck.string(o["dir"], "output.dir")) {
+          const std::string bad = output_path_problem(*v);  // "" and "/" (output_folder.h)
+          if (bad.empty()) w.output.dir = *v;
+          else ck.error(o["dir"], "output.dir", bad);
+        }
       if (o["vtu"]) if (auto v = ck.boolean(o["vtu"], "output.vtu")) w.output.vtu = *v;
       if (o["plots"]) if (auto v = ck.boolean(o["plots"], "output.plots")) w.output.plots = *v;
       if (o["csv"]) if (auto v = ck.boolean(o["csv"], "output.csv")) w.output.csv = *v;

@@ -4,7 +4,9 @@
 
 #include <nlopt.h>
 
+#include <algorithm>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -211,6 +213,9 @@ struct Ctx {
   int failures = 0;
   std::string last_failure;
   nlopt_opt opt = nullptr;
+  /// An exception thrown during an evaluation (a callback asking to stop, a plugin error): kept
+  /// here and rethrown once NLopt has returned, since it must not unwind through NLopt's C code.
+  std::exception_ptr error;
 };
 
 double violation(const Eigen::VectorXd& c, const std::vector<ConstraintSpec>& cs) {
@@ -272,8 +277,7 @@ double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g
   return gf.size() ? gf.lpNorm<Eigen::Infinity>() : 0.0;
 }
 
-double objective_cb(unsigned n, const double* x, double* grad, void* data) {
-  Ctx& c = *static_cast<Ctx*>(data);
+double objective_value(Ctx& c, unsigned n, const double* x, double* grad) {
   const DesignProblem& P = *c.prob;
   Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(x, n);
   DesignEvaluation ev = evaluate_design(*c.scene, P.variables, P.objectives, P.path, p, grad != nullptr);
@@ -333,6 +337,18 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
   return ev.objective;
 }
 
+double objective_cb(unsigned n, const double* x, double* grad, void* data) {
+  Ctx& c = *static_cast<Ctx*>(data);
+  try {
+    return objective_value(c, n, x, grad);
+  } catch (...) {
+    c.error = std::current_exception();
+    if (c.opt) nlopt_force_stop(c.opt);
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return std::numeric_limits<double>::infinity();
+  }
+}
+
 struct ConCtx {
   Ctx* c;
   size_t index;
@@ -389,6 +405,7 @@ nlopt_result run_nlopt(Ctx& c, const std::vector<double>& lb, const std::vector<
   if (inner) nlopt_destroy(inner);
   nlopt_destroy(o);
   c.opt = nullptr;
+  if (c.error) std::rethrow_exception(c.error);
   return r;
 }
 

@@ -23,6 +23,8 @@
 
 #include <oristudio/version.h>
 
+#include "cli_util.h"
+
 #ifndef ORISTUDIO_CLI
 #error "ORISTUDIO_CLI must be the path of the oristudio executable"
 #endif
@@ -35,16 +37,10 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary);
-  out << text;
-}
+using clitest::scratch;
+using clitest::slurp;
+using clitest::spit;
+
 std::string quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
@@ -55,25 +51,6 @@ struct CliResult {
   int rc = -1;
   std::string out, err;
 };
-
-// Scratch folders of this process, under the build tree; removed when the process ends.
-const fs::path& scratch_root() {
-  static const fs::path root = fs::path(ORISTUDIO_BINARY_DIR) / "test-tmp" / ("cli_errors_" + std::to_string(getpid()));
-  static struct Cleanup {
-    ~Cleanup() {
-      std::error_code ec;
-      fs::remove_all(root, ec);
-    }
-  } cleanup;
-  return root;
-}
-// A fresh scratch folder per test case.
-fs::path scratch(const std::string& name) {
-  const fs::path d = scratch_root() / name;
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 // Runs `oristudio ARGS` in `cwd` without any ORISTUDIO_PLUGIN_PATH of the caller.
 CliResult cli(const std::string& args, const fs::path& cwd) {

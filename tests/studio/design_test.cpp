@@ -326,3 +326,37 @@ TEST_CASE("a staged run whose stages stop on the evaluation budget does not repo
   CHECK(ss.termination == Termination::StepLimit);
   CHECK(ss.message.find("stage(s) 0, 1, 2 stopped on the optimizer's budget") != std::string::npos);
 }
+
+TEST_CASE("an exception thrown during an evaluation stops NLopt and comes out of optimize_design", "[design]") {
+  // The cancellation hook of a run (studio/interrupt.h): a progress or iteration callback throws
+  // at a boundary; the exception must cross NLopt's C code (kept and rethrown, never unwound
+  // through it), with the iterations before it recorded.
+  struct Stop {
+    int at;
+  };
+  Setup s("one-crease.yaml", {});
+  s.objective("stored-energy");
+  SceneBuilder sb(s.loader, s.w.scene);
+  SECTION("from the iteration callback") {
+    int seen = 0;
+    try {
+      optimize_design(sb, s.problem(), [&](const IterationRecord& r) {
+        seen = r.iteration;
+        if (r.iteration == 2) throw Stop{r.iteration};
+      });
+      FAIL("optimize_design returned");
+    } catch (const Stop& e) {
+      CHECK(e.at == 2);
+    }
+    CHECK(seen == 2);
+  }
+  SECTION("from a path solve's progress callback, in the middle of an evaluation") {
+    DesignProblem P = s.problem();
+    int increments = 0;
+    P.path.progress = [&](const PathProgress&) {
+      if (++increments == 100) throw std::runtime_error("stop at increment 100");
+    };
+    CHECK_THROWS_WITH(optimize_design(sb, P), "stop at increment 100");
+    CHECK(increments == 100);
+  }
+}

@@ -128,6 +128,10 @@ struct OptimizationSummary {
 
 using IterationCallback = std::function<void(const IterationRecord&)>;
 
+/// Minimizes the weighted objectives over the design variables with NLopt (problem.optimizer).
+/// An exception thrown during an evaluation (by `on_iteration`, by problem.path.progress, e.g. to
+/// cancel a run at an increment or iteration boundary, or by a plugin) stops NLopt and is
+/// rethrown from here; it never unwinds through NLopt's C code.
 OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProblem& problem,
                                     IterationCallback on_iteration = nullptr);
 

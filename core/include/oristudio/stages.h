@@ -79,7 +79,9 @@ using StageIterationCallback = std::function<void(int stage, const IterationReco
 
 /// Runs the stages. `scene` is modified (material parameters set per stage). A stage whose
 /// optimization fails (infeasible, diverged) stops the run: the summary names the stage and why,
-/// and `on_stage` has already been called for every stage that finished.
+/// and `on_stage` has already been called for every stage that finished. An exception thrown by a
+/// callback (on_stage, on_iteration, problem.path.progress) ends the run and propagates, after
+/// on_stage was called for the stages that finished before it.
 StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, const StageSchedule& schedule,
                          StageCallback on_stage = nullptr, StageIterationCallback on_iteration = nullptr);
 
