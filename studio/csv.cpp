@@ -1,21 +1,16 @@
 #include "csv.h"
 
-#include <cmath>
-#include <cstdio>
+#include "finite.h"
 
 namespace oristudio::studio {
 
-std::string fmt_double(double v) {
-  if (std::isnan(v)) return "nan";
-  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.17g", v);
-  return buf;
-}
-
-void CsvTable::add(const std::vector<double>& row) {
+void CsvTable::add(const std::vector<Cell>& row) {
   std::string s;
-  for (size_t k = 0; k < row.size(); ++k) s += (k ? "," : "") + fmt_double(row[k]);
+  for (size_t k = 0; k < row.size(); ++k) {
+    const std::string what = "column " + (k < header_.size() ? header_[k] : std::to_string(k)) + ", row " +
+                             std::to_string(rows_.size() + 1);
+    s += (k ? "," : "") + number_text(row[k], what);
+  }
   rows_.push_back(s);
 }
 

@@ -1,8 +1,10 @@
 // CSV outputs (docs/summary-json.md): energy profiles, the optimization history, the stages
 // table and the bifurcation diagram.
+#include <cmath>
 #include <cstdio>
 
 #include "csv.h"
+#include "finite.h"
 #include "outputs.h"
 #include "summary_json.h"
 
@@ -16,7 +18,7 @@ CsvTable profile_table(const PathResult& p) {
   for (const auto& s : p.states)
     t.add({double(s.step), s.load_factor, s.displacement, s.reaction, s.energy.total(), s.energy.bar, s.energy.spring,
            s.energy.fold, s.energy.bend, double(s.newton_iterations),
-           s.lowest_eigenvalues.empty() ? std::nan("") : s.lowest_eigenvalues[0], s.stable ? 1.0 : 0.0});
+           s.lowest_eigenvalues.empty() ? Cell() : Cell(s.lowest_eigenvalues[0]), s.stable ? 1.0 : 0.0});
   return t;
 }
 
@@ -29,9 +31,10 @@ CsvTable history_table(const Workflow& w, const std::vector<HistoryRow>& history
   CsvTable t(h);
   for (const auto& hr : history) {
     const IterationRecord& r = hr.record;
-    std::vector<double> row = {double(hr.stage), double(r.iteration), double(r.evaluation), r.objective};
+    std::vector<Cell> row = {double(hr.stage), double(r.iteration), double(r.evaluation), r.objective};
     for (int k = 0; k < r.design.size(); ++k) row.push_back(r.design[k]);
-    row.push_back(r.first_order_optimality);
+    // NaN: no gradient at this evaluation (a derivative-free optimizer), so no value.
+    row.push_back(std::isnan(r.first_order_optimality) ? Cell() : Cell(r.first_order_optimality));
     row.push_back(r.step);
     row.push_back(r.max_constraint_violation);
     t.add(row);
@@ -53,16 +56,17 @@ CsvTable stages_table(const Workflow& w, const std::vector<StageRecord>& stages)
     const StageResult& r = s.result;
     const DesignEvaluation& un = s.unoptimized;
     std::vector<std::string> row = {std::to_string(r.stage)};
-    for (const auto& e : w.stages.entries) row.push_back(fmt_double(r.parameters.at(e.key)));
-    for (int k = 0; k < r.optimization.design.size(); ++k) row.push_back(fmt_double(r.optimization.design[k]));
-    row.push_back(fmt_double(r.optimization.objective));
-    row.push_back(un.ok ? fmt_double(un.objective) : "nan");
+    auto num = [&](const Cell& v) { return number_text(v, "stages.csv, stage " + row[0] + ", column " + h[row.size()]); };
+    for (const auto& e : w.stages.entries) row.push_back(num(r.parameters.at(e.key)));
+    for (int k = 0; k < r.optimization.design.size(); ++k) row.push_back(num(r.optimization.design[k]));
+    row.push_back(num(r.optimization.objective));
+    row.push_back(num(un.ok ? Cell(un.objective) : Cell()));  // no value when it could not be analysed
     row.push_back(r.bistability.bistable ? "1" : "0");
-    row.push_back(fmt_double(r.energy_barrier));
+    row.push_back(num(r.energy_barrier));
     row.push_back(std::to_string(count_switches(r.evaluation.path)));
-    row.push_back(un.ok ? std::to_string(count_switches(un.path)) : "-1");
+    row.push_back(un.ok ? std::to_string(count_switches(un.path)) : "");
     for (int k = 0; k < r.optimization.constraint_residuals.size(); ++k)
-      row.push_back(fmt_double(r.optimization.constraint_residuals[k]));
+      row.push_back(num(r.optimization.constraint_residuals[k]));
     row.push_back(to_string(r.optimization.termination));
     t.add_text(row);
   }

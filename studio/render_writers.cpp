@@ -7,6 +7,8 @@
 
 #include <oristudio/atomic_file.h>
 
+#include "finite.h"
+
 namespace oristudio::studio {
 
 bool RenderSession::available(OutputFiles& out) {
@@ -48,6 +50,10 @@ std::vector<render::Frame> frames_of(const SceneInstance& sc, const PathResult& 
     f.line_data["bar_strain"] = strain;
     f.polygons = polys;
     f.time = s.displacement;
+    const std::string what = "frame " + std::to_string(out.size());
+    require_finite(f.points, what + ", point coordinates");
+    require_finite(disp, what + ", point data 'displacement'");
+    require_finite(strain, what + ", cell data 'bar_strain'");
     out.push_back(std::move(f));
   }
   return out;

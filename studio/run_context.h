@@ -31,10 +31,14 @@ struct RunContext {
   int code = kExitOk;
   bool summary_written = false;
   bool interrupted = false;  ///< a signal stopped the computation (interrupt.h)
+  bool stopped = false;      ///< the computation stopped early (interrupted, or a non-finite result)
 
   /// Raises the exit code to `c` if it is graver: interrupted (128 + signal) > an output not
   /// written (4) > a solver or optimizer failure (3) > ok.
   void raise_code(int c);
+  /// Adds an optimizer iteration to the history. Throws NonFiniteResult (finite.h), naming the
+  /// evaluation, if one of its numbers is not finite.
+  void record_iteration(int stage, const IterationRecord& r);
   /// A signal stopped step `step`: the summary says so and the exit code is 128 + signal.
   void record_interruption(const std::string& step, int signal);
 

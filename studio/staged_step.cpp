@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "finite.h"
 #include "interrupt.h"
 #include "steps.h"
 #include "summary_json.h"
@@ -19,6 +20,12 @@ void stage_finished(RunContext& c, const StageResult& r, std::chrono::steady_clo
   char tag[32];
   std::snprintf(tag, sizeof(tag), "stage_%02d", r.stage);
   StageRecord rec{tag, r, evaluate_design(c.scene, w.design, c.objectives, c.path, c.p0, false)};
+  for (const DesignEvaluation* ev : {&rec.result.evaluation, &rec.unoptimized}) {
+    const std::string bad = first_nonfinite_state(ev->scene, ev->path, nullptr);
+    if (!bad.empty())
+      throw NonFiniteResult("stage " + std::to_string(r.stage) + ", the " +
+                            (ev == &rec.unoptimized ? "unoptimized" : "optimized") + " design: " + bad);
+  }
   c.summary["stages"].push_back(stage_json(w, rec));
   c.results.stages.push_back(std::move(rec));
   for (auto& writer : c.writers)
@@ -32,7 +39,7 @@ void stage_finished(RunContext& c, const StageResult& r, std::chrono::steady_clo
 }
 
 void stage_iteration(RunContext& c, int stage, const IterationRecord& r, std::chrono::steady_clock::time_point to) {
-  c.results.history.push_back({stage, r});
+  c.record_iteration(stage, r);
   const int M = c.w.stages.M;
   const double el = seconds_since(to);
   std::ostringstream m;
@@ -98,13 +105,16 @@ void run_staged(RunContext& c) {
     ss = run_stages(
         c.scene, c.problem(), w.stages, [&](const StageResult& r) { stage_finished(c, r, to); },
         [&](int stage, const IterationRecord& r) { stage_iteration(c, stage, r, to); });
-  } catch (const Interrupted&) {
-    // The finished stages are in the summary already; the last one's design is the run's so far.
+  } catch (const std::exception& e) {
+    // Interrupted, or a non-finite result: the finished stages are in the summary already; the
+    // last one's design is the run's so far.
+    const bool interrupted = dynamic_cast<const Interrupted*>(&e) != nullptr;
     json& s = c.summary;
     if (!s.contains("stages")) s["stages"] = json::array();
-    s["stages_status"] = "interrupted";
+    s["stages_status"] = interrupted ? "interrupted" : "failed";
     s["stages_message"] = std::to_string(c.results.stages.size()) + " of " + std::to_string(w.stages.M + 1) +
-                          " stages finished before the run was interrupted";
+                          " stages finished before the run " +
+                          (interrupted ? std::string("was interrupted") : "failed: " + std::string(e.what()));
     if (!c.results.stages.empty()) {
       const StageResult& last = c.results.stages.back().result;
       s["design"] = design_json(w.design, last.optimization.design);

@@ -1,12 +1,14 @@
 // The steps of a run (steps.h), except the staged continuation (staged_step.cpp).
 #include "steps.h"
 
+#include <cmath>
 #include <iostream>
 #include <sstream>
 
 #include <oristudio/atomic_file.h>
 #include <oristudio/version.h>
 
+#include "finite.h"
 #include "interrupt.h"
 #include "summary_json.h"
 
@@ -48,8 +50,14 @@ void RunContext::raise_code(int c) {
   if (rank(c) > rank(code)) code = c;
 }
 
+void RunContext::record_iteration(int stage, const IterationRecord& r) {
+  const std::string bad = nonfinite_iteration(r, w.design);
+  if (!bad.empty()) throw NonFiniteResult(bad);
+  results.history.push_back({stage, r});
+}
+
 void RunContext::record_interruption(const std::string& step, int signal) {
-  interrupted = true;
+  interrupted = stopped = true;
   raise_code(128 + signal);
   status = "interrupted";
   message = "interrupted by " + signal_name(signal) + " during the " + step + " step; the outputs of what finished are kept";
@@ -72,12 +80,28 @@ void analyse(RunContext& c, const std::string& tag, const Eigen::VectorXd& p, De
   c.log.info("analysing the " + tag + " design");
   c.log.set_phase("analysing the " + tag + " design:");
   ev = evaluate_design(c.scene, c.w.design, c.objectives, c.path, p, false);
+  check_finite(ev, "the " + tag + " design");
   c.log.end_progress();
   c.log.set_phase("");
   c.summary["timings"]["analysis_" + tag + "_s"] = seconds_since(ta);
 }
 
 namespace {
+
+// The first bifurcation point with a non-finite number, named; "".
+std::string nonfinite_point(const BifurcationDiagram& bd) {
+  for (const Branch& b : bd.branches)
+    for (size_t k = 0; k < b.points.size(); ++k) {
+      const BifurcationPoint& p = b.points[k];
+      bool ok = std::isfinite(p.load_factor) && std::isfinite(p.displacement) && std::isfinite(p.energy.total()) &&
+                std::isfinite(p.reaction) && std::isfinite(p.min_eigenvalue);
+      for (double e : p.lowest_eigenvalues) ok = ok && std::isfinite(e);
+      if (!ok)
+        return "a number overflowed at branch " + std::to_string(b.id) + ", point " + std::to_string(k) + " (step " +
+               std::to_string(p.step) + ")";
+    }
+  return "";
+}
 
 void analyse_initial(RunContext& c) {
   DesignEvaluation& initial = c.results.initial;
@@ -110,6 +134,15 @@ void bifurcation(RunContext& c) {
   c.results.bifurcation = trace_bifurcation(initial.scene.model, initial.scene.bc, c.w.bifurcation_options);
   const BifurcationDiagram& bd = *c.results.bifurcation;
   c.summary["timings"]["bifurcation_s"] = seconds_since(tb);
+  const std::string bad = nonfinite_point(bd);
+  if (!bad.empty()) {
+    // Not written: the diagram fails, the rest of the run goes on.
+    c.summary["bifurcation"] = {{"status", "failed"}, {"message", bad}};
+    c.out.warn("bifurcation diagram: " + bad);
+    c.results.bifurcation.reset();
+    c.raise_code(kExitSolver);
+    return;
+  }
   int unstable = 0;
   for (const auto& seg : stability_segments(bd)) unstable += !seg.stable;
   c.summary["bifurcation"] = {{"status", to_string(bd.summary.termination)},
@@ -125,7 +158,7 @@ void optimise(RunContext& c) {
   const auto to = std::chrono::steady_clock::now();
   c.log.info("optimizing " + std::to_string(w.design.size()) + " design variable(s) with " + w.optimizer.algorithm);
   OptimizationSummary os = optimize_design(c.scene, c.problem(), [&](const IterationRecord& r) {
-    c.results.history.push_back({0, r});
+    c.record_iteration(0, r);
     test_signal_point("after-iteration", r.iteration);
     check_interrupt();
     std::ostringstream m;
@@ -187,6 +220,14 @@ void write_outputs(RunContext& c) {
 // summary.json, written last.
 void summarise(RunContext& c) {
   json& s = c.summary;
+  // The last guard (finite.h): a number that escaped the checks of the results is not written.
+  const std::vector<std::string> bad = null_nonfinite(s);
+  if (!bad.empty()) {
+    std::string keys;
+    for (const auto& k : bad) keys += (keys.empty() ? "" : ", ") + k;
+    c.out.warn("summary.json: not finite, written as null: " + keys);
+    c.raise_code(kExitSolver);
+  }
   s["status"] = c.status;
   s["message"] = c.message;
   s["timings"]["total_s"] = seconds_since(c.t0);
@@ -224,7 +265,7 @@ const std::vector<Step>& run_steps() {
 
 void run_pipeline(RunContext& c) {
   for (const Step& step : run_steps()) {
-    if (step.computes && c.interrupted) continue;
+    if (step.computes && c.stopped) continue;
     if (!step.applies(c)) continue;
     if (!step.computes) {
       step.run(c);
@@ -235,6 +276,11 @@ void run_pipeline(RunContext& c) {
       step.run(c);
     } catch (const Interrupted& e) {
       c.record_interruption(step.name, e.signal());
+    } catch (const NonFiniteResult& e) {
+      c.stopped = true;
+      c.status = "failed";
+      c.message = e.what();
+      c.raise_code(kExitSolver);
     }
   }
 }

@@ -80,7 +80,7 @@ json stage_json(const Workflow& w, const StageRecord& s) {
   js["iterations"] = r.optimization.iterations;
   js["evaluations"] = r.optimization.evaluations;
   js["branch_switches"] = count_switches(r.evaluation.path);
-  js["branch_switches_unoptimized"] = un.ok ? count_switches(un.path) : -1;
+  js["branch_switches_unoptimized"] = un.ok ? json(count_switches(un.path)) : json(nullptr);
   js["analysis"] = path_json(r.evaluation.path);
   return js;
 }

@@ -134,6 +134,11 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
   }
   ev.ok = std::isfinite(ev.objective);
   if (!ev.ok) ev.message = "objective is not finite";
+  // A gradient that overflowed would reach NLopt and the history as NaN: a failed evaluation.
+  if (ev.ok && with_gradient && !ev.gradient.allFinite()) {
+    ev.ok = false;
+    ev.message = "the objective's design gradient is not finite";
+  }
   return ev;
 }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -177,37 +178,73 @@ void Model::update_rest_state() {
   }
 }
 
-std::string Model::first_nonfinite_element(const Eigen::VectorXd& u) const {
-  const Eigen::VectorXd x = X0 + u;
+namespace {
+
+// Walks the elements that have a law (bars, springs, hinges, in that order) with their local
+// values `want` at x, calling visit(L, describe) until it returns true; describe() names the
+// element for a person ("bar 3 (nodes 1-2, family 'bar', law 'linear-bar', rest length 1)").
+template <class F>
+void walk_elements(const Model& m, const Eigen::VectorXd& x, int want, F&& visit) {
   Local L;
-  auto bad = [&]() { return !std::isfinite(L.U) || !L.g.head(L.ndof).allFinite(); };
   auto nodes = [](const int* n, int k) {
     std::string s;
     for (int a = 0; a < k; ++a) s += (a ? "-" : "") + std::to_string(n[a]);
     return s;
   };
-  auto family = [&](int f) { return "family '" + families[f].name + "', law '" + families[f].law_name + "'"; };
-  for (size_t k = 0; k < bars.size(); ++k) {
-    const Bar& b = bars[k];
-    if (families[b.family].is_null()) continue;
-    bar_local(*this, b, x, kEnergy | kGrad, L);
-    if (bad())
-      return "bar " + std::to_string(k) + " (nodes " + nodes(b.n, 2) + ", " + family(b.family) + ", rest length " +
-             std::to_string(b.L0) + ")";
+  auto family = [&](int f) { return "family '" + m.families[f].name + "', law '" + m.families[f].law_name + "'"; };
+  for (size_t k = 0; k < m.bars.size(); ++k) {
+    const Bar& b = m.bars[k];
+    if (m.families[b.family].is_null()) continue;
+    bar_local(m, b, x, want, L);
+    if (visit(L, [&] {
+          return "bar " + std::to_string(k) + " (nodes " + nodes(b.n, 2) + ", " + family(b.family) + ", rest length " +
+                 std::to_string(b.L0) + ")";
+        }))
+      return;
   }
-  for (size_t k = 0; k < springs.size(); ++k) {
-    const PlanarSpring& s = springs[k];
-    if (families[s.family].is_null()) continue;
-    spring_local(*this, s, x, kEnergy | kGrad, L);
-    if (bad()) return "spring " + std::to_string(k) + " (nodes " + nodes(s.n, 3) + ", " + family(s.family) + ")";
+  for (size_t k = 0; k < m.springs.size(); ++k) {
+    const PlanarSpring& s = m.springs[k];
+    if (m.families[s.family].is_null()) continue;
+    spring_local(m, s, x, want, L);
+    if (visit(L, [&] { return "spring " + std::to_string(k) + " (nodes " + nodes(s.n, 3) + ", " + family(s.family) + ")"; }))
+      return;
   }
-  for (size_t k = 0; k < hinges.size(); ++k) {
-    const Hinge& h = hinges[k];
-    if (families[h.family].is_null()) continue;
-    hinge_local(*this, h, x, kEnergy | kGrad, L);
-    if (bad()) return "hinge " + std::to_string(k) + " (nodes " + nodes(h.n, 4) + ", " + family(h.family) + ")";
+  for (size_t k = 0; k < m.hinges.size(); ++k) {
+    const Hinge& h = m.hinges[k];
+    if (m.families[h.family].is_null()) continue;
+    hinge_local(m, h, x, want, L);
+    if (visit(L, [&] { return "hinge " + std::to_string(k) + " (nodes " + nodes(h.n, 4) + ", " + family(h.family) + ")"; }))
+      return;
   }
-  return "";
+}
+
+}  // namespace
+
+std::string Model::first_nonfinite_element(const Eigen::VectorXd& u) const {
+  std::string found;
+  walk_elements(*this, X0 + u, kEnergy | kGrad, [&](const Local& L, auto describe) {
+    if (std::isfinite(L.U) && L.g.head(L.ndof).allFinite()) return false;
+    found = describe();
+    return true;
+  });
+  return found;
+}
+
+std::string Model::stiffest_element(const Eigen::VectorXd& u, double* largest) const {
+  std::string found;
+  double best = -1;
+  walk_elements(*this, X0 + u, kHess, [&](const Local& L, auto describe) {
+    const auto K = L.K.topLeftCorner(L.ndof, L.ndof);
+    // A non-finite entry is the largest of all.
+    const double a = K.allFinite() ? K.cwiseAbs().maxCoeff() : std::numeric_limits<double>::infinity();
+    if (a > best) {
+      best = a;
+      found = describe();
+    }
+    return !std::isfinite(a);
+  });
+  if (largest) *largest = best;
+  return found;
 }
 
 EnergySplit Model::energy(const Eigen::VectorXd& u) const {

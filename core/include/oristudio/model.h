@@ -92,6 +92,11 @@ class Model {
   /// at displacement u, described for a person ("bar 3 (nodes 1-2, family 'bar', ...)"); ""
   /// if every element is finite.
   std::string first_nonfinite_element(const Eigen::VectorXd& u) const;
+  /// The element whose tangent stiffness at displacement u has the largest entry in magnitude
+  /// (the first with a non-finite entry, if any), described as above, and that entry in
+  /// `largest` (may be null); "" for a model without elements. Names the cause of a tangent that
+  /// overflows double precision (eigenvalues of inf) while energies and forces are finite.
+  std::string stiffest_element(const Eigen::VectorXd& u, double* largest) const;
   /// Checks element geometry (zero-length bars, degenerate wings, ...). Returns false and a
   /// message naming the element on failure.
   bool check(std::string* error) const;
