@@ -12,13 +12,23 @@ namespace oristudio::studio {
 
 namespace {
 
-CsvTable profile_table(const PathResult& p) {
-  CsvTable t({"step", "load_factor", "displacement", "reaction", "E_total", "E_bar", "E_spring", "E_fold", "E_bend",
-              "newton_iterations", "min_eigenvalue", "stable"});
-  for (const auto& s : p.states)
-    t.add({double(s.step), s.load_factor, s.displacement, s.reaction, s.energy.total(), s.energy.bar, s.energy.spring,
-           s.energy.fold, s.energy.bend, double(s.newton_iterations),
-           s.lowest_eigenvalues.empty() ? Cell() : Cell(s.lowest_eigenvalues[0]), s.stable ? 1.0 : 0.0});
+// `displacement` is the axis (the first control); with several controls, one column per control
+// follows at the end, so the columns before keep their places.
+CsvTable profile_table(const PathResult& p, const DisplacementAxis& axis) {
+  std::vector<std::string> h = {"step", "load_factor", "displacement", "reaction", "E_total", "E_bar", "E_spring",
+                                "E_fold", "E_bend", "newton_iterations", "min_eigenvalue", "stable"};
+  const auto& controls = axis.controls();
+  const size_t extra = controls.size() > 1 ? controls.size() : 0;
+  for (size_t k = 0; k < extra; ++k) h.push_back(controls[k].column);
+  CsvTable t(h);
+  for (const auto& s : p.states) {
+    std::vector<Cell> row = {double(s.step), s.load_factor, axis.at(s), s.reaction, s.energy.total(), s.energy.bar,
+                             s.energy.spring, s.energy.fold, s.energy.bend, double(s.newton_iterations),
+                             s.lowest_eigenvalues.empty() ? Cell() : Cell(s.lowest_eigenvalues[0]),
+                             s.stable ? 1.0 : 0.0};
+    for (size_t k = 0; k < extra; ++k) row.push_back(axis.value(k, s));
+    t.add(row);
+  }
   return t;
 }
 
@@ -78,8 +88,8 @@ class CsvWriter : public OutputWriter {
   const char* name() const override { return "csv"; }
 
   void write_stage(const RunResults& run, const StageRecord& s, OutputFiles& out) override {
-    out.write(s.tag + "/profile_optimal.csv", profile_table(s.result.evaluation.path).str());
-    if (s.unoptimized.ok) out.write(s.tag + "/profile_unoptimized.csv", profile_table(s.unoptimized.path).str());
+    out.write(s.tag + "/profile_optimal.csv", profile_table(s.result.evaluation.path, run.axis).str());
+    if (s.unoptimized.ok) out.write(s.tag + "/profile_unoptimized.csv", profile_table(s.unoptimized.path, run.axis).str());
     // Rewritten after every stage, so it always lists the stages finished so far.
     out.write("stages.csv", stages_table(*run.workflow, run.stages).str());
   }
@@ -88,7 +98,8 @@ class CsvWriter : public OutputWriter {
     const Workflow& w = *run.workflow;
     if (run.bifurcation) out.write("bifurcation.csv", to_csv(*run.bifurcation));
     if (w.optimize && run.initial.ok) out.write("history.csv", history_table(w, run.history).str());
-    for (const DesignOutput& d : run.designs()) out.write("profile_" + d.tag + ".csv", profile_table(*d.path).str());
+    for (const DesignOutput& d : run.designs())
+      out.write("profile_" + d.tag + ".csv", profile_table(*d.path, run.axis).str());
   }
 };
 

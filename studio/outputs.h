@@ -14,6 +14,7 @@
 #include <oristudio/design.h>
 #include <oristudio/stages.h>
 
+#include "controls.h"
 #include "log.h"
 #include "workflow.h"
 
@@ -42,6 +43,7 @@ struct HistoryRow {
 /// What a run computed, as the writers see it (read-only).
 struct RunResults {
   const Workflow* workflow = nullptr;  ///< the workflow, with its output options (workflow->output)
+  DisplacementAxis axis;               ///< what the `displacement` columns and plot axes show
   DesignEvaluation initial;
   DesignEvaluation optimal;
   bool have_optimal = false;

@@ -21,10 +21,10 @@ class PlotWriter : public OutputWriter {
   void write(const RunResults& run, OutputFiles& out) override {
     const bool any = !run.designs().empty() || !run.history.empty() || !run.stages.empty() || run.bifurcation;
     if (!any || !session_->available(out)) return;
-    for (const DesignOutput& d : run.designs()) energy_profile(d, out);
+    for (const DesignOutput& d : run.designs()) energy_profile(d, run.axis, out);
     if (!run.history.empty()) convergence(run.history, out);
     if (!run.stages.empty()) stages(run, out);
-    if (run.bifurcation) bifurcation(*run.bifurcation, out);
+    if (run.bifurcation) bifurcation(*run.bifurcation, run, out);
   }
 
  private:
@@ -42,22 +42,21 @@ class PlotWriter : public OutputWriter {
     out.add(file);
   }
 
-  static void energy_profile(const DesignOutput& d, OutputFiles& out) {
+  static void energy_profile(const DesignOutput& d, const DisplacementAxis& axis, OutputFiles& out) {
     Series series(4);
     series[0].name = "bars";
     series[1].name = "springs / folds";
     series[2].name = "bending";
     series[3].name = "total";
     for (const auto& s : d.path->states) {
-      for (auto& se : series) se.x.push_back(s.displacement);
+      for (auto& se : series) se.x.push_back(axis.at(s));
       series[0].y.push_back(s.energy.bar);
       series[1].y.push_back(s.energy.spring + s.energy.fold);
       series[2].y.push_back(s.energy.bend);
       series[3].y.push_back(s.energy.total());
     }
     if (d.scene->model.hinges.empty()) series.erase(series.begin() + 2);
-    plot(series, "Energy profile, " + d.tag + " design", "prescribed displacement", "stored energy",
-         "energy_" + d.tag + ".png", out);
+    plot(series, "Energy profile, " + d.tag + " design", axis.label(), "stored energy", "energy_" + d.tag + ".png", out);
   }
 
   // Stages follow each other along one iteration axis (stage k starts after stage k-1's last
@@ -100,11 +99,11 @@ class PlotWriter : public OutputWriter {
   static void stages(const RunResults& run, OutputFiles& out) {
     const Workflow& w = *run.workflow;
     Series optimized, unoptimized;
-    auto profile = [](const std::string& name, const PathResult& p) {
+    auto profile = [&](const std::string& name, const PathResult& p) {
       render::Series s;
       s.name = name;
       for (const auto& st : p.states) {
-        s.x.push_back(st.displacement);
+        s.x.push_back(run.axis.at(st));
         s.y.push_back(st.energy.total());
       }
       return s;
@@ -113,11 +112,11 @@ class PlotWriter : public OutputWriter {
       optimized.push_back(profile(s.tag, s.result.evaluation.path));
       if (s.unoptimized.ok) unoptimized.push_back(profile(s.tag, s.unoptimized.path));
     }
-    plot(optimized, "Energy profiles of the optimized design per stage", "prescribed displacement", "stored energy",
+    plot(optimized, "Energy profiles of the optimized design per stage", run.axis.label(), "stored energy",
          "energy_stages.png", out);
     if (!unoptimized.empty())
-      plot(unoptimized, "Energy profiles of the unoptimized design per stage", "prescribed displacement",
-           "stored energy", "energy_unoptimized_stages.png", out);
+      plot(unoptimized, "Energy profiles of the unoptimized design per stage", run.axis.label(), "stored energy",
+           "energy_unoptimized_stages.png", out);
     Series design(w.design.size());
     for (size_t k = 0; k < w.design.size(); ++k) design[k].name = w.design[k].name;
     for (size_t st = 0; st < run.stages.size(); ++st)
@@ -129,7 +128,7 @@ class PlotWriter : public OutputWriter {
   }
 
   // One colour per branch; stable runs solid, unstable runs dashed.
-  static void bifurcation(const BifurcationDiagram& bd, OutputFiles& out) {
+  static void bifurcation(const BifurcationDiagram& bd, const RunResults& run, OutputFiles& out) {
     const std::vector<DiagramSegment> segments = stability_segments(bd);
     if (segments.empty()) return;
     const std::array<std::array<double, 3>, 8> pal = {{{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
@@ -139,7 +138,7 @@ class PlotWriter : public OutputWriter {
     std::set<std::pair<int, bool>> named;
     for (const auto& seg : segments) {
       render::Series se;
-      se.x = seg.x;
+      for (double x : seg.x) se.x.push_back(run.axis.from_core(x, run.initial.scene));
       se.y = seg.y;
       se.style = seg.stable ? "line" : "dashed";
       if (se.x.size() < 2) se.style = "points";
@@ -148,7 +147,7 @@ class PlotWriter : public OutputWriter {
       if (!named.insert({seg.branch, seg.stable}).second) se.name = "";
       ser.push_back(se);
     }
-    plot(ser, "Bifurcation diagram (solid: stable, dashed: unstable)", "prescribed displacement", "stored energy",
+    plot(ser, "Bifurcation diagram (solid: stable, dashed: unstable)", run.axis.label(), "stored energy",
          "bifurcation.png", out);
   }
 };

@@ -96,8 +96,8 @@ class PngFramesWriter : public OutputWriter {
         std::snprintf(name, sizeof(name), "/%s_%04zu.png", d.tag.c_str(), k);
         const PathState& s = d.path->states[k];
         std::ostringstream title;
-        title << w.name << " (" << d.tag << "): displacement " << s.displacement << ", energy " << s.energy.total()
-              << (s.stable ? "" : "  [unstable]");
+        title << w.name << " (" << d.tag << "): " << run.axis.short_label() << " " << run.axis.at(s)
+              << ", energy " << s.energy.total() << (s.stable ? "" : "  [unstable]");
         so.title = title.str();
         render::render_snapshot(frames[k], so, dir + name);
         out.add(dir + name);

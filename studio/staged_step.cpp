@@ -26,7 +26,7 @@ void stage_finished(RunContext& c, const StageResult& r, std::chrono::steady_clo
       throw NonFiniteResult("stage " + std::to_string(r.stage) + ", the " +
                             (ev == &rec.unoptimized ? "unoptimized" : "optimized") + " design: " + bad);
   }
-  c.summary["stages"].push_back(stage_json(w, rec));
+  c.summary["stages"].push_back(stage_json(w, rec, c.results.axis));
   c.results.stages.push_back(std::move(rec));
   for (auto& writer : c.writers)
     c.guarded_output(writer->name(), [&] { writer->write_stage(c.results, c.results.stages.back(), c.out); });
@@ -85,7 +85,7 @@ void staged_summary(RunContext& c, const StagedSummary& ss) {
     if (!w.constraints.empty()) s["constraint_residuals"] = residuals_json(w.constraints, last.optimization.constraint_residuals);
     c.results.optimal = last.evaluation;
     c.results.have_optimal = last.evaluation.ok;
-    s["analysis"]["optimal"] = path_json(last.evaluation.path);
+    s["analysis"]["optimal"] = path_json(last.evaluation.path, last.evaluation.scene, c.results.axis);
   } else if (ss.stages.size() >= 2) {
     const StageResult& last = ss.stages[ss.stages.size() - 2];
     s["design"] = design_json(w.design, last.optimization.design);

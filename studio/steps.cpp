@@ -118,7 +118,9 @@ void analyse_initial(RunContext& c) {
                  "no energy; hold more dofs under supports");
     }
   }
-  c.summary["analysis"]["initial"] = path_json(initial.path);
+  c.results.axis = DisplacementAxis(c.w, initial.scene, initial.path);
+  c.summary["controls"] = c.results.axis.json();
+  c.summary["analysis"]["initial"] = path_json(initial.path, initial.scene, c.results.axis);
   if (!c.objectives.empty() && initial.ok) c.summary["objective"]["initial"] = initial.objective;
   c.summary["initial_design"] = design_json(c.w.design, c.p0);
   c.status = initial.ok ? "converged" : to_string(initial.path.summary.termination);
@@ -190,7 +192,7 @@ void optimise(RunContext& c) {
   DesignEvaluation& optimal = c.results.optimal;
   analyse(c, "optimal", os.design, optimal);
   c.results.have_optimal = optimal.ok;
-  s["analysis"]["optimal"] = path_json(optimal.path);
+  s["analysis"]["optimal"] = path_json(optimal.path, optimal.scene, c.results.axis);
   if (optimal.ok) {
     const BistabilityVerdict b = assess_bistability(optimal.scene, optimal.path);
     s["bistable"] = b.bistable;

@@ -4,7 +4,7 @@ namespace oristudio::studio {
 
 using json = nlohmann::json;
 
-json path_json(const PathResult& p) {
+json path_json(const PathResult& p, const SceneInstance& scene, const DisplacementAxis& axis) {
   json j;
   j["status"] = to_string(p.summary.termination);
   j["message"] = p.summary.message;
@@ -12,13 +12,13 @@ json path_json(const PathResult& p) {
   j["newton_iterations"] = p.summary.iterations;
   if (!p.states.empty()) {
     const auto& s = p.states.back();
-    j["final"] = {{"displacement", s.displacement}, {"reaction", s.reaction}, {"E_total", s.energy.total()},
+    j["final"] = {{"displacement", axis.at(s)}, {"reaction", s.reaction}, {"E_total", s.energy.total()},
                   {"E_bar", s.energy.bar}, {"E_spring", s.energy.spring}, {"E_fold", s.energy.fold},
                   {"E_bend", s.energy.bend}, {"stable", s.stable}};
   }
   json ev = json::array();
   for (const auto& e : p.events) {
-    json x = {{"step", e.step}, {"kind", e.kind}, {"displacement", e.displacement}, {"energy_before", e.energy_before},
+    json x = {{"step", e.step}, {"kind", e.kind}, {"displacement", axis.at(e, scene)}, {"energy_before", e.energy_before},
               {"energy_after", e.energy_after}, {"message", e.message}};
     if (e.kind == "critical-point") {
       x["load_factor"] = e.load_factor;
@@ -61,7 +61,7 @@ int count_switches(const PathResult& p) {
   return n;
 }
 
-json stage_json(const Workflow& w, const StageRecord& s) {
+json stage_json(const Workflow& w, const StageRecord& s, const DisplacementAxis& axis) {
   const StageResult& r = s.result;
   const DesignEvaluation& un = s.unoptimized;
   json js;
@@ -81,7 +81,7 @@ json stage_json(const Workflow& w, const StageRecord& s) {
   js["evaluations"] = r.optimization.evaluations;
   js["branch_switches"] = count_switches(r.evaluation.path);
   js["branch_switches_unoptimized"] = un.ok ? json(count_switches(un.path)) : json(nullptr);
-  js["analysis"] = path_json(r.evaluation.path);
+  js["analysis"] = path_json(r.evaluation.path, r.evaluation.scene, axis);
   return js;
 }
 

@@ -10,8 +10,9 @@
 
 namespace oristudio::studio {
 
-/// A path solve: status, message, increments, Newton iterations, the final state, the events.
-nlohmann::json path_json(const PathResult& p);
+/// A path solve of `scene`: status, message, increments, Newton iterations, the final state, the
+/// events (displacements on `axis`).
+nlohmann::json path_json(const PathResult& p, const SceneInstance& scene, const DisplacementAxis& axis);
 /// Design variable name -> value.
 nlohmann::json design_json(const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p);
 /// Constraint label -> residual.
@@ -19,7 +20,7 @@ nlohmann::json residuals_json(const std::vector<ConstraintSpec>& constraints, co
 /// The settings in force (after the fidelity preset and explicit keys): summary.json `settings`.
 nlohmann::json settings_json(const Workflow& w);
 /// One entry of summary.json `stages`.
-nlohmann::json stage_json(const Workflow& w, const StageRecord& s);
+nlohmann::json stage_json(const Workflow& w, const StageRecord& s, const DisplacementAxis& axis);
 /// Branch switches recorded along a path.
 int count_switches(const PathResult& p);
 

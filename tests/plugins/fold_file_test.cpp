@@ -519,7 +519,8 @@ TEST_CASE("fold-file: workflows/fold-square-twist.yaml runs end to end (CLI, fro
   const nlohmann::json s = nlohmann::json::parse(in);
   CHECK(s.at("status") == "converged");
   const auto& fin = s.at("analysis").at("initial").at("final");
-  CHECK(fin.at("displacement").get<double>() == Approx(0.4));
+  // The prescribed displacement as written (vertex 0, z: -0.4), signed; it was the norm 0.4.
+  CHECK(fin.at("displacement").get<double>() == Approx(-0.4));
   CHECK(fin.at("E_total").get<double>() > 0);
   CHECK(fin.at("E_fold").get<double>() > 0);
   in.close();
