@@ -14,7 +14,8 @@ add_library(oristudio_studio STATIC
   interrupt.cpp
   output_folder.cpp
   finite.cpp
-  controls.cpp)
+  controls.cpp
+  checkpoint.cpp)
 target_include_directories(oristudio_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(oristudio_studio PUBLIC oristudio_core yaml-cpp nlohmann_json::nlohmann_json)
 if(TARGET oristudio_render)

@@ -76,6 +76,10 @@ int main(int argc, char** argv) {
                                      "output folder (overrides output.dir; relative to the current folder)");
   add_edits(run);
   run->add_flag("-q,--quiet", quiet, "only warnings and errors");
+  bool resume = false;
+  run->add_flag("--resume", resume,
+                "a staged run continues after the stages that an interrupted or killed run of the same workflow "
+                "and edits into the same output folder finished");
   auto* validate = app.add_subcommand("validate", "Check a workflow against the plugins' declarations; write nothing");
   validate->add_option("FILE", file, "workflow YAML file")->required();
   add_edits(validate);
@@ -118,6 +122,8 @@ int main(int argc, char** argv) {
     RunOptions ro;
     ro.output_dir = outdir;
     ro.quiet = quiet;
+    ro.overrides = sets;
+    ro.resume = resume;
     return run_workflow(w, loader, ro);
   } catch (const std::exception& e) {
     std::cerr << "oristudio: internal error: " << e.what() << "\n";

@@ -67,6 +67,8 @@ class OutputFiles {
   /// Lists a file written by other means (a render call): an absolute path inside dir, or rel.
   void add(const std::string& file);
   const std::vector<std::string>& files() const { return files_; }
+  /// Removes dir/rel and its entry in the list (a file that is not part of the result).
+  void remove(const std::string& rel);
   /// A warning for the person (logged now) and for summary.json's `warnings`.
   void warn(const std::string& m);
   const std::vector<std::string>& warnings() const { return warnings_; }

@@ -22,6 +22,12 @@ enum ExitCode {
 struct RunOptions {
   std::string output_dir;  ///< overrides the workflow's output.dir when not empty
   bool quiet = false;
+  /// The --set / --unset edits applied to the workflow, in order (they identify the run for
+  /// --resume: checkpoint.h).
+  std::vector<std::string> overrides;
+  /// --resume: a staged run continues after the stages an interrupted or killed run into the
+  /// same output folder finished (checkpoint.h).
+  bool resume = false;
 };
 
 /// Runs `w` and returns the exit code. Messages go to stderr. SIGINT and SIGTERM stop the run at

@@ -5,6 +5,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
+#include "checkpoint.h"
 #include "log.h"
 #include "outputs.h"
 #include "run.h"
@@ -25,6 +26,9 @@ struct RunContext {
   PathOptions path;                           ///< every solve's path options, with the ticker
   Eigen::VectorXd p0;                         ///< the initial design
   RunResults results;
+  /// The staged run's checkpoint (checkpoint.h): loaded by --resume, extended after every stage.
+  Checkpoint checkpoint;
+  size_t resumed_stages = 0;  ///< stages taken from a checkpoint, not optimized again
 
   nlohmann::json summary;
   std::string status, message;

@@ -5,6 +5,7 @@
 
 #include "finite.h"
 #include "interrupt.h"
+#include "output_folder.h"
 #include "steps.h"
 #include "summary_json.h"
 
@@ -26,10 +27,17 @@ void stage_finished(RunContext& c, const StageResult& r, std::chrono::steady_clo
       throw NonFiniteResult("stage " + std::to_string(r.stage) + ", the " +
                             (ev == &rec.unoptimized ? "unoptimized" : "optimized") + " design: " + bad);
   }
+  if (static_cast<size_t>(r.stage) < c.resumed_stages)  // its iterations were not seen in this run
+    for (const IterationRecord& it : r.optimization.history) c.record_iteration(r.stage, it);
   c.summary["stages"].push_back(stage_json(w, rec, c.results.axis));
   c.results.stages.push_back(std::move(rec));
   for (auto& writer : c.writers)
     c.guarded_output(writer->name(), [&] { writer->write_stage(c.results, c.results.stages.back(), c.out); });
+  // The checkpoint, after the stage's files: what --resume continues from (checkpoint.h).
+  if (c.checkpoint.stages.size() == static_cast<size_t>(r.stage)) {
+    c.checkpoint.stages.push_back(r.optimization);
+    c.guarded_output("checkpoint", [&] { c.out.write(kCheckpointFile, checkpoint_text(c.checkpoint)); });
+  }
   std::ostringstream m;
   m << "stage " << r.stage << "/" << w.stages.M << " done: objective " << r.optimization.objective
     << (r.bistability.bistable ? " (bistable)" : "") << ", elapsed " << static_cast<int>(seconds_since(to)) << " s";
@@ -102,9 +110,10 @@ void run_staged(RunContext& c) {
              " design variable(s), " + w.optimizer.algorithm);
   StagedSummary ss;
   try {
+    const std::vector<OptimizationSummary> finished = c.checkpoint.stages;  // a copy: the checkpoint grows
     ss = run_stages(
         c.scene, c.problem(), w.stages, [&](const StageResult& r) { stage_finished(c, r, to); },
-        [&](int stage, const IterationRecord& r) { stage_iteration(c, stage, r, to); });
+        [&](int stage, const IterationRecord& r) { stage_iteration(c, stage, r, to); }, finished);
   } catch (const std::exception& e) {
     // Interrupted, or a non-finite result: the finished stages are in the summary already; the
     // last one's design is the run's so far.

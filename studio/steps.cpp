@@ -1,6 +1,7 @@
 // The steps of a run (steps.h), except the staged continuation (staged_step.cpp).
 #include "steps.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -10,6 +11,7 @@
 
 #include "finite.h"
 #include "interrupt.h"
+#include "output_folder.h"
 #include "summary_json.h"
 
 namespace oristudio::studio {
@@ -222,6 +224,11 @@ void write_outputs(RunContext& c) {
 // summary.json, written last.
 void summarise(RunContext& c) {
   json& s = c.summary;
+  // A checkpoint is part of an interrupted run only: a run that ended has nothing to resume.
+  if (!c.interrupted) {
+    const auto& f = c.out.files();
+    if (std::find(f.begin(), f.end(), kCheckpointFile) != f.end()) c.out.remove(kCheckpointFile);
+  }
   // The last guard (finite.h): a number that escaped the checks of the results is not written.
   const std::vector<std::string> bad = null_nonfinite(s);
   if (!bad.empty()) {

@@ -1,4 +1,7 @@
 // The registry of output writers, and the output folder as the writers see it.
+#include <algorithm>
+#include <cstdio>
+
 #include <oristudio/atomic_file.h>
 
 #include "outputs.h"
@@ -24,6 +27,11 @@ void OutputFiles::add(const std::string& file) {
   for (const auto& f : files_)
     if (f == rel) return;  // a file rewritten during the run (stages.csv) is listed once
   files_.push_back(rel);
+}
+
+void OutputFiles::remove(const std::string& rel) {
+  std::remove(path(rel).c_str());
+  files_.erase(std::remove(files_.begin(), files_.end(), rel), files_.end());
 }
 
 void OutputFiles::warn(const std::string& m) {

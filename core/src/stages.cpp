@@ -136,7 +136,8 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
 }
 
 StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, const StageSchedule& schedule,
-                         StageCallback on_stage, StageIterationCallback on_iteration) {
+                         StageCallback on_stage, StageIterationCallback on_iteration,
+                         const std::vector<OptimizationSummary>& finished) {
   StagedSummary out;
   const auto t0 = std::chrono::steady_clock::now();
   std::string err;
@@ -169,9 +170,12 @@ StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, cons
         }
       }
     }
-    r.optimization = optimize_design(scene, P, [&](const IterationRecord& it) {
-      if (on_iteration) on_iteration(k, it);
-    });
+    if (static_cast<size_t>(k) < finished.size())
+      r.optimization = finished[k];  // resumed: optimized by an earlier run
+    else
+      r.optimization = optimize_design(scene, P, [&](const IterationRecord& it) {
+        if (on_iteration) on_iteration(k, it);
+      });
     const Termination t = r.optimization.termination;
     if (t != Termination::Converged && t != Termination::StepLimit) {
       out.termination = t;

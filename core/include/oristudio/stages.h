@@ -82,7 +82,13 @@ using StageIterationCallback = std::function<void(int stage, const IterationReco
 /// and `on_stage` has already been called for every stage that finished. An exception thrown by a
 /// callback (on_stage, on_iteration, problem.path.progress) ends the run and propagates, after
 /// on_stage was called for the stages that finished before it.
+/// Resuming a run: `finished` holds the optimizations of stages 0 .. n-1 from an earlier run of
+/// the same problem and schedule (e.g. read back from a checkpoint). They are not optimized
+/// again: each is re-analysed at its stage's parameters (its evaluation, bistability verdict and
+/// barrier are recomputed, bitwise as the first time) and passed to on_stage; the run goes on at
+/// stage n, warm-started from stage n-1's optimum, and gives what an uninterrupted run gives.
 StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, const StageSchedule& schedule,
-                         StageCallback on_stage = nullptr, StageIterationCallback on_iteration = nullptr);
+                         StageCallback on_stage = nullptr, StageIterationCallback on_iteration = nullptr,
+                         const std::vector<OptimizationSummary>& finished = {});
 
 }  // namespace oristudio
