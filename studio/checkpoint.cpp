@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 
 #include <oristudio/version.h>
@@ -21,7 +22,13 @@ json hex(double v) {
   std::snprintf(buf, sizeof(buf), "%a", v);
   return buf;
 }
-double unhex(const json& j) { return std::strtod(j.get<std::string>().c_str(), nullptr); }
+double unhex(const json& j) {
+  const std::string s = j.get<std::string>();
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (s.empty() || *end != '\0') throw std::invalid_argument("'" + s + "' is not a number");
+  return v;
+}
 
 json hex(const Eigen::VectorXd& v) {
   json a = json::array();

@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -102,5 +103,32 @@ inline int run(const std::vector<std::string>& args, const fs::path& cwd, const 
 }
 
 inline fs::path workflow(const std::string& name) { return fs::path(ORISTUDIO_SOURCE_DIR) / "workflows" / name; }
+
+// Every regular file below `dir`, relative, with its content.
+inline std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  return m;
+}
+
+// Hidden run folders (.NAME.run-*) beside `target`.
+inline std::vector<fs::path> run_folders(const fs::path& target) {
+  std::vector<fs::path> r;
+  const std::string prefix = "." + target.filename().string() + ".run-";
+  for (const auto& e : fs::directory_iterator(target.parent_path()))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) r.push_back(e.path());
+  return r;
+}
+
+// Edits that leave out the slow outputs (PNG frames, VTU, plots), and quiet.
+inline const std::vector<std::string> kQuick = {"--set", "output.png=false", "--set", "output.vtu=false", "--set",
+                                                "output.plots=false", "-q"};
+
+// `a` followed by `more`.
+inline std::vector<std::string> args(std::vector<std::string> a, const std::vector<std::string>& more = kQuick) {
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
 
 }  // namespace clitest

@@ -26,14 +26,6 @@ namespace {
 
 using namespace clitest;
 
-// Every regular file below `dir`, relative, with its content.
-std::map<std::string, std::string> contents(const fs::path& dir) {
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
-  return m;
-}
-
 // The folder holds exactly the files its summary lists (summary.json included).
 void check_consistent(const fs::path& dir) {
   const json s = json::parse(slurp(dir / "summary.json"));
@@ -41,23 +33,6 @@ void check_consistent(const fs::path& dir) {
   for (const auto& f : s["files"]) listed.insert(f.get<std::string>());
   for (const auto& kv : contents(dir)) present.insert(kv.first);
   CHECK(listed == present);
-}
-
-// Hidden run folders (.NAME.run-*) beside `target`.
-std::vector<fs::path> run_folders(const fs::path& target) {
-  std::vector<fs::path> r;
-  const std::string prefix = "." + target.filename().string() + ".run-";
-  for (const auto& e : fs::directory_iterator(target.parent_path()))
-    if (e.path().filename().string().rfind(prefix, 0) == 0) r.push_back(e.path());
-  return r;
-}
-
-const std::vector<std::string> kQuick = {"--set", "output.png=false", "--set", "output.vtu=false", "--set",
-                                         "output.plots=false", "-q"};
-
-std::vector<std::string> args(std::vector<std::string> a, const std::vector<std::string>& more = kQuick) {
-  a.insert(a.end(), more.begin(), more.end());
-  return a;
 }
 
 // A finished one-crease analysis in `out`: a short run whose files differ from the staged ones.

@@ -16,20 +16,6 @@ using Catch::Matchers::Contains;
 
 namespace {
 
-std::map<std::string, std::string> contents(const fs::path& dir) {
-  std::map<std::string, std::string> m;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
-  return m;
-}
-
-std::vector<fs::path> run_folders(const fs::path& target) {
-  std::vector<fs::path> r;
-  for (const auto& e : fs::directory_iterator(target.parent_path()))
-    if (e.path().filename().string().rfind("." + target.filename().string() + ".run-", 0) == 0) r.push_back(e.path());
-  return r;
-}
-
 // summary.json without what differs between two runs of one computation by design.
 json comparable(const std::string& text) {
   json s = json::parse(text);
@@ -87,14 +73,9 @@ TEST_CASE("resume: a staged run stopped after stage 4 resumes to the uninterrupt
 TEST_CASE("resume: a checkpoint of another computation is not used", "[cli][resume]") {
   const fs::path dir = scratch("resume-other");
   const fs::path out = dir / "out";
-  const std::vector<std::string> quick = {"--set", "output.png=false", "--set", "output.vtu=false", "--set",
-                                          "output.plots=false"};
-  std::vector<std::string> first = {"run", kWorkflow, "-o", out.string(), "-q"};
-  first.insert(first.end(), quick.begin(), quick.end());
-  CHECK(run(first, dir, "after-stage=1:SIGINT") == 130);
+  CHECK(run(args({"run", kWorkflow, "-o", out.string()}), dir, "after-stage=1:SIGINT") == 130);
   // Other edits: another computation, run from the start.
-  std::vector<std::string> second = {"run", kWorkflow, "-o", out.string(), "--resume", "--set", "stages.count=3"};
-  second.insert(second.end(), quick.begin(), quick.end());
+  const auto second = args({"run", kWorkflow, "-o", out.string(), "--resume", "--set", "stages.count=3"});
   const Child r = spawn(second, dir);
   CHECK(wait_for(r) == 0);
   CHECK_THAT(r.err(), Contains("is of another workflow, other --set/--unset edits"));
