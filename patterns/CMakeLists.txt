@@ -6,7 +6,11 @@ set(_patterns
   three-crease-3d three_crease_3d.cpp
   miura miura.cpp
   miura-unit miura_unit.cpp
-  fold-file fold_file.cpp)
+  fold-file fold_file.cpp
+  kresling kresling.cpp
+  yoshimura yoshimura.cpp
+  waterbomb waterbomb.cpp
+  square-twist square_twist.cpp)
 list(LENGTH _patterns _n)
 math(EXPR _last "${_n} - 1")
 foreach(i RANGE 0 ${_last} 2)

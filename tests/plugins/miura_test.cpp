@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "../reference_csv.h"
+#include "pattern_test_util.h"
 
 #include <cmath>
 #include <fstream>
@@ -30,81 +31,16 @@ namespace {
 
 using oristudio::test::read_csv;
 
-const oristudio::PluginEntry& find_pattern(const std::string& name) {
-  for (const auto& e : oristudio::detail::local_plugin_registry())
-    if (name == e.name && e.kind == oristudio::PluginKind::Pattern) return e;
-  FAIL("pattern " << name << " is not registered");
-  throw std::logic_error("unreachable");
-}
+using oristudio::test::check_mountain_valley;
+using oristudio::test::find_pattern;
+using oristudio::test::Params;
 
-std::unique_ptr<oristudio::PatternGenerator> make(const std::string& name,
-                                                  const std::map<std::string, oristudio::ParamValue>& v) {
-  const auto& e = find_pattern(name);
-  oristudio::ParamSet p;
-  for (const auto& kv : v) p.set(kv.first, kv.second);
-  std::string err;
-  const bool ok = p.complete(e.params(), &err);
-  INFO(err);
-  REQUIRE(ok);
-  return reinterpret_cast<oristudio::PatternFactory>(e.factory)(p);
-}
-
-using Params = std::map<std::string, oristudio::ParamValue>;
-
-// Every interior crease of a generated Miura: M must read theta > pi and V theta < pi under
-// the hinge orientation of triangulate(), and the rest angles must pair up M/V consistently.
-void check_mountain_valley(const oristudio::Pattern& pat) {
-  std::map<std::pair<int, int>, char> asg;
-  for (const auto& e : pat.edges) asg[{std::min(e.a, e.b), std::max(e.a, e.b)}] = e.assignment;
-  const auto tr = oristudio::triangulate(pat, oristudio::PanelScheme::N4B5);
-  int m = 0, v = 0;
-  for (const auto& h : tr.hinges) {
-    if (h.family != "fold") continue;
-    const auto key = std::make_pair(std::min(h.j, h.k), std::max(h.j, h.k));
-    REQUIRE(asg.count(key));
-    const double th = oristudio::dihedral_angle(tr.nodes.row(h.j).transpose(), tr.nodes.row(h.k).transpose(),
-                                                tr.nodes.row(h.i).transpose(), tr.nodes.row(h.l).transpose(),
-                                                nullptr, nullptr);
-    INFO("crease " << key.first << "-" << key.second << " '" << asg[key] << "' theta " << th);
-    if (asg[key] == 'M') { CHECK(th > M_PI + 1e-6); ++m; }
-    else { CHECK(asg[key] == 'V'); CHECK(th < M_PI - 1e-6); ++v; }
-  }
-  CHECK(m > 0);
-  CHECK(v > 0);
-  // Boundary edges are 'B' and carry no hinge; every edge of the faces is listed once.
-  for (const auto& e : pat.edges)
-    if (e.assignment == 'B')
-      for (const auto& h : tr.hinges)
-        CHECK_FALSE((std::min(h.j, h.k) == std::min(e.a, e.b) && std::max(h.j, h.k) == std::max(e.a, e.b)));
-}
-
-// Central differences of generate() in one real parameter.
-Eigen::MatrixXd fd_jacobian(const std::string& name, Params p, const std::string& param, double h) {
-  const double x = std::get<double>(p.at(param));
-  p[param] = x + h;
-  const Eigen::MatrixXd Xp = make(name, p)->generate().nodes;
-  p[param] = x - h;
-  const Eigen::MatrixXd Xm = make(name, p)->generate().nodes;
-  return (Xp - Xm) / (2 * h);
+std::unique_ptr<oristudio::PatternGenerator> make(const std::string& name, const Params& v) {
+  return oristudio::test::make_pattern(name, v);
 }
 
 void check_jacobian(const std::string& name, const Params& p) {
-  const auto gen = make(name, p);
-  const std::vector<std::string> names = {"theta", "a", "b", "gamma"};
-  oristudio::PatternJacobian J;
-  REQUIRE(gen->jacobian(names, &J));
-  const int n = gen->generate().num_nodes();
-  for (const auto& q : names) {
-    INFO(name << " d/d" << q);
-    REQUIRE(J.count(q));
-    REQUIRE(J[q].rows() == n);
-    REQUIRE(J[q].cols() == 3);
-    const Eigen::MatrixXd fd = fd_jacobian(name, p, q, 1e-5);
-    CHECK((J[q] - fd).cwiseAbs().maxCoeff() <= 1e-7 * std::max(1.0, fd.cwiseAbs().maxCoeff()));
-  }
-  // Integer parameters are not differentiable: no jacobian, the core differentiates numerically.
-  oristudio::PatternJacobian none;
-  CHECK_FALSE(gen->jacobian({"theta", "no_such_parameter"}, &none));
+  oristudio::test::check_jacobian(name, p, {"theta", "a", "b", "gamma"});
 }
 
 }  // namespace
