@@ -39,10 +39,6 @@ inline void add_edge(Pattern& pat, int a, int b, char assignment,
   pat.edges.push_back(e);
 }
 
-/// The value part of a placement (double or Dual).
-inline double value_of(double x) { return x; }
-inline double value_of(const Dual& x) { return x.value(); }
-
 /// Exact d(nodes)/d(parameter) for the requested parameters, by forward-mode AD.
 /// Inputs: params, the requested names; names / values, the generator's real parameters in the
 /// order place() takes them; place(const std::vector<Dual>&) -> NodeMatrix<Dual>.

@@ -41,7 +41,7 @@ class Kresling : public oristudio::PatternGenerator {
     p.real("height", 1.5, "storey height of the generated (first stable) state").greater_than(0);
     p.real("twist", kDefaultTwist,
            "relative rotation phi of a storey's top polygon, degrees, in [0, 180 - 360/n); "
-           "ignored when second_height is given")
+           "leave it at its default when second_height is given")
         .at_least(0).less_than(180);
     p.real("second_height", 0.0,
            "second stable storey height h2 (> 0): sets the twist that makes a storey compatible at "

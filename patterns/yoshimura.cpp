@@ -75,8 +75,6 @@ class Yoshimura : public oristudio::PatternGenerator {
  private:
   template <class T>
   NodeMatrix<T> place(const std::vector<T>& p) const {
-    using std::cos;
-    using std::sin;
     using std::tan;
     const int n = static_cast<int>(n_), S = static_cast<int>(storeys_);
     const T h = p[0] * (1 - std::cos(M_PI / n)) * tan(p[1] * kDeg);

@@ -1,6 +1,6 @@
 #pragma once
-// Helpers shared by the pattern plugin tests (tests/plugins/*_test.cpp): create a registered
-// pattern generator from parameter values, check its crease labels against the folded geometry
+// Helpers shared by the plugin tests (tests/plugins/*_test.cpp): find a registered plugin and
+// complete its parameters, create a pattern generator from parameter values, check its crease labels against the folded geometry
 // and its jacobian() against central finite differences of generate().
 #include <catch2/catch.hpp>
 
@@ -23,24 +23,31 @@ namespace test {
 
 using Params = std::map<std::string, ParamValue>;
 
-inline const PluginEntry& find_pattern(const std::string& name) {
+/// The registered plugin `name` of kind `kind` (compiled into the test); fails the test if absent.
+inline const PluginEntry& find_plugin(const std::string& name, PluginKind kind) {
   for (const auto& e : detail::local_plugin_registry())
-    if (name == e.name && e.kind == PluginKind::Pattern) return e;
-  FAIL("pattern " << name << " is not registered");
+    if (name == e.name && e.kind == kind) return e;
+  FAIL("plugin " << name << " is not registered");
   throw std::logic_error("unreachable");
 }
 
-/// The generator `name` with parameters `v` (defaults for the rest); fails the test if `v` is
-/// not admitted by the declaration.
-inline std::unique_ptr<PatternGenerator> make_pattern(const std::string& name, const Params& v) {
-  const auto& e = find_pattern(name);
+inline const PluginEntry& find_pattern(const std::string& name) { return find_plugin(name, PluginKind::Pattern); }
+
+/// Values `v` completed with the plugin's defaults; fails the test if the declaration refuses them.
+inline ParamSet completed(const PluginEntry& e, const Params& v) {
   ParamSet p;
   for (const auto& kv : v) p.set(kv.first, kv.second);
   std::string err;
   const bool ok = p.complete(e.params(), &err);
   INFO(err);
   REQUIRE(ok);
-  return reinterpret_cast<PatternFactory>(e.factory)(p);
+  return p;
+}
+
+/// The generator `name` with parameters `v` (defaults for the rest).
+inline std::unique_ptr<PatternGenerator> make_pattern(const std::string& name, const Params& v) {
+  const auto& e = find_pattern(name);
+  return reinterpret_cast<PatternFactory>(e.factory)(completed(e, v));
 }
 
 /// Dihedral angle of a hinge of a triangulation, with the hinge orientation triangulate() uses.

@@ -23,27 +23,14 @@
 #include "oristudio/bifurcation.h"
 #include "oristudio/model_builder.h"
 #include "oristudio/plugin.h"
+#include "pattern_test_util.h"
 
 using namespace oristudio;
 
 namespace {
 
-const PluginEntry& find_plugin(const std::string& name, PluginKind kind) {
-  for (const auto& e : detail::local_plugin_registry())
-    if (name == e.name && e.kind == kind) return e;
-  FAIL("plugin " << name << " is not registered");
-  throw std::logic_error("unreachable");
-}
-
-ParamSet completed(const PluginEntry& e, const std::map<std::string, ParamValue>& v) {
-  ParamSet p;
-  for (const auto& kv : v) p.set(kv.first, kv.second);
-  std::string err;
-  const bool ok = p.complete(e.params(), &err);
-  INFO(err);
-  REQUIRE(ok);
-  return p;
-}
+using oristudio::test::completed;
+using oristudio::test::find_plugin;
 
 std::unique_ptr<PatternGenerator> make_pattern(const std::map<std::string, ParamValue>& v,
                                                const std::string& plugin = "three-crease") {
