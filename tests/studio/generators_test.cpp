@@ -110,6 +110,29 @@ TEST_CASE("kresling: displacement control with stable tracking finds the second 
   check_second_state("kresling-snap.yaml", 1.3, 1.0, 0.011, 1e-3);
 }
 
+TEST_CASE("kresling: a two-storey tower snaps storey by storey into three stable states", "[generators][kresling]") {
+  Run r("kresling-snap.yaml", {"pattern.params.storeys=2", "displacements.0.value.z=-2.3", "analysis.increments=230"});
+  INFO(r.path.summary.message);
+  REQUIRE(r.path.summary.ok());
+  const auto& st = r.path.states;
+  double barrier_bars = 0;
+  for (size_t k = 0; k < 60; ++k) barrier_bars = std::max(barrier_bars, st[k].energy.bar);
+  // One storey at its second height (top travel 1.0), then both (2.0): bars relaxed, stable,
+  // each a local minimum of the energy along the path.
+  for (int k : {100, 200}) {
+    INFO("state " << k << ": travel " << st[k].load_factor * 2.3 << ", bar energy " << st[k].energy.bar);
+    REQUIRE(st[k].load_factor * 2.3 == Approx(k / 100.0));
+    CHECK(st[k].energy.bar <= 1e-3 * barrier_bars);
+    CHECK(st[k].stable);
+    CHECK(st[k].energy.total() < st[k - 5].energy.total());
+    CHECK(st[k].energy.total() < st[k + 5].energy.total());
+  }
+  // Between them the second storey snaps: stable tracking records a switch down in energy.
+  int snaps = 0;
+  for (const auto& e : r.path.events) snaps += e.kind == "branch-switch" && e.energy_after < e.energy_before;
+  CHECK(snaps >= 1);
+}
+
 TEST_CASE("kresling: load control (MGDCM) passes the limit point and finds the second stable state", "[generators][kresling][load-control]") {
   Run r("kresling-snap-load.yaml", {});
   INFO(r.path.summary.message);
