@@ -17,6 +17,7 @@
 #include <oristudio/bifurcation.h>
 
 #include "io.h"
+#include "pattern_report.h"
 #ifdef ORISTUDIO_HAVE_RENDER
 #include <oristudio/render/render.h>
 #endif
@@ -267,6 +268,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
                          {"bend_rest", w.scene.model_options.bend_rest_flat ? "flat" : "as-is"},
                          {"stability", w.path.stability},
                          {"stable_tracking", w.path.stable_tracking}};
+  if (!w.pattern_report.figures.empty()) summary["import"] = pattern_report_json(w.pattern_report);
   int code = kExitOk;
 
   // Objectives are plugins named by the workflow (already loaded by validation).

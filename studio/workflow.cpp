@@ -970,6 +970,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   try {
     SceneBuilder sb(loader, w.scene);
     SceneInstance inst = sb.build();
+    w.pattern_report = inst.pattern.report;  // an importer's summary: validate prints it, run writes it
+    for (const auto& m : inst.pattern.report.warnings) w.warnings.push_back(ck.where(root["pattern"], "pattern") + ": " + m);
     const auto fams = pattern_families(inst.pattern);
     for (const auto& f : fams) {
       bool have = false;

@@ -45,6 +45,8 @@ struct Workflow {
   /// Things validation accepted but a person should know (a key that has no effect here),
   /// each "file:line:col: key: message"; `run` logs them and lists them in summary.json.
   std::vector<std::string> warnings;
+  /// How the pattern plugin made the pattern (an importer's summary; empty for generators).
+  PatternReport pattern_report;
   SceneDescription scene;
   PathOptions path;
   std::vector<std::pair<std::string, double>> objective_names;  ///< (plugin, weight)

@@ -10,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace oristudio {
@@ -43,6 +44,17 @@ struct EdgeSpec {
   double fold_angle_deg = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// What a pattern generator wants a person to know about how it made the pattern (an importer's
+/// summary): named figures in the order given, e.g. "vertices", "edges.M", "merged_vertices"
+/// (a dot nests: summary.json writes "edges.M" as edges: {M: ...}), and warnings, each one
+/// sentence naming the element of the source it is about. The studio prints both on
+/// `validate`, lists the warnings with the workflow's and writes the figures to summary.json.
+struct PatternReport {
+  std::vector<std::pair<std::string, double>> figures;
+  std::vector<std::string> warnings;
+  bool empty() const { return figures.empty() && warnings.empty(); }
+};
+
 /// The complete output of a pattern generator.
 struct Pattern {
   int dim = 3;                  ///< 2: planar model, 3: spatial model
@@ -56,6 +68,8 @@ struct Pattern {
   std::map<std::string, std::vector<int>> node_sets;
   /// Material families this pattern uses, for validation of the workflow's `materials` block.
   std::vector<std::string> families;
+  /// Optional: how an importer read its file (empty for generators).
+  PatternReport report;
 
   int num_nodes() const { return static_cast<int>(nodes.rows()); }
 };
