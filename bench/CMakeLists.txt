@@ -12,3 +12,10 @@ endforeach()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/speed_accuracy/CMakeLists.txt")
   add_subdirectory(speed_accuracy)
 endif()
+
+# Importing ~10 000-segment SVGs with the svg-file pattern (docs/import.md, "Speed").
+add_executable(oristudio_bench_svg_import svg_import.cpp)
+target_link_libraries(oristudio_bench_svg_import PRIVATE oristudio_core)
+if(TARGET ori-svg-file)
+  add_dependencies(oristudio_bench_svg_import ori-svg-file)
+endif()

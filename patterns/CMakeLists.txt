@@ -1,4 +1,18 @@
 # Built-in pattern generators (plugins like any other).
+# What the importers share: safe file reading, the face-based sheet builder, and for svg-file the
+# SVG reader (SVG++ with its rapidxml_ns, header-only, needs Boost headers) and the crease graph
+# (CGAL's 2D arrangement, exact predicates and constructions; GMP/MPFR). A static library linked
+# into the importer plugins and into plugin_tests (tests/CMakeLists.txt), so the slow SVG++ and
+# CGAL sources are compiled once.
+find_package(Boost REQUIRED)
+find_package(CGAL REQUIRED)
+set(ORISTUDIO_IMPORT_SOURCES import_file.cpp face_sheet.cpp svg_reader.cpp crease_graph.cpp)
+add_library(oristudio_import STATIC ${ORISTUDIO_IMPORT_SOURCES})
+set_target_properties(oristudio_import PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
+target_include_directories(oristudio_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(oristudio_import PUBLIC oristudio_core PRIVATE CGAL::CGAL Boost::headers)
+find_package(tinyobjloader REQUIRED)
+
 set(_patterns
   one-crease one_crease.cpp
   one-crease-3d one_crease_3d.cpp
@@ -6,7 +20,9 @@ set(_patterns
   three-crease-3d three_crease_3d.cpp
   miura miura.cpp
   miura-unit miura_unit.cpp
-  fold-file fold_file.cpp)
+  fold-file fold_file.cpp
+  svg-file svg_file.cpp
+  obj-file obj_file.cpp)
 list(LENGTH _patterns _n)
 math(EXPR _last "${_n} - 1")
 foreach(i RANGE 0 ${_last} 2)
@@ -18,5 +34,13 @@ foreach(i RANGE 0 ${_last} 2)
   endif()
 endforeach()
 if(TARGET ori-fold-file)
-  target_link_libraries(ori-fold-file PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(ori-fold-file PRIVATE nlohmann_json::nlohmann_json oristudio_import)
+endif()
+
+if(TARGET ori-svg-file)
+  target_link_libraries(ori-svg-file PRIVATE oristudio_import)
+endif()
+# obj-file: Debian's tinyobjloader, the double-precision build.
+if(TARGET ori-obj-file)
+  target_link_libraries(ori-obj-file PRIVATE oristudio_import tinyobjloader::tinyobjloader_double)
 endif()

@@ -1,5 +1,5 @@
 // fold-file: imports a FOLD file (https://github.com/edemaine/fold, spec 1.1/1.2) as a
-// face-based 3D pattern (docs/fold-import.md).
+// face-based 3D pattern (docs/import.md).
 //
 // What is read (one frame: the key frame or one of file_frames):
 //   vertices_coords   required; [x, y] (z = 0) or [x, y, z], times `scale`
@@ -22,6 +22,9 @@
 //     turns into theta0 = pi - foldAngle (its hinge orientation, core/src/triangulate.cpp).
 // Every problem is a std::invalid_argument "<file>: <field>[index]...: what is wrong".
 #include <oristudio/plugin.h>
+
+#include "face_sheet.h"
+#include "import_file.h"
 
 #include <nlohmann/json.hpp>
 
@@ -74,21 +77,6 @@ std::string plural(size_t n, const std::string& one, const std::string& many) {
   return std::to_string(n) + " " + (n == 1 ? one : many);
 }
 
-// Line and column (1-based) of a 0-based byte offset.
-std::pair<size_t, size_t> line_column(const std::string& text, size_t offset) {
-  offset = std::min(offset, text.size());
-  size_t line = 1, col = 1;
-  for (size_t i = 0; i < offset; ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      col = 1;
-    } else {
-      ++col;
-    }
-  }
-  return {line, col};
-}
-
 // A field of the selected frame: its value (null if absent) and its name for messages
 // ("faces_vertices" for the key frame, "file_frames[0].faces_vertices" for frame 1).
 struct Field {
@@ -110,10 +98,10 @@ class FoldReader {
     read_faces();
     read_edges();
     read_faces_edges();
-    split_cuts();
-    build_edges();
     check_orientation();
-    return make_pattern();
+    std::vector<oristudio::patterns::SheetEdge> edges;
+    for (const auto& fe : file_edges_) edges.push_back({fe.a, fe.b, fe.assignment, fe.fold_angle_deg});
+    return oristudio::patterns::make_sheet(pos_, faces_, edges, fold_angle_rest_);
   }
 
  private:
@@ -124,21 +112,13 @@ class FoldReader {
   // ---- file and frame ------------------------------------------------------------------
 
   void load() {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::is_directory(file_, ec)) fail("cannot open: it is a directory, not a .fold file");
-    std::ifstream in(file_, std::ios::binary);
-    if (!in) fail(std::string("cannot open (") + std::strerror(errno) + ")");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) fail("cannot read the file");
-    const std::string text = ss.str();
+    const std::string text = oristudio::patterns::read_import_file(file_);
     try {
       root_ = json::parse(text);
     } catch (const json::parse_error& e) {
       // e.byte: 1-based index of the last byte read (where parsing stopped).
       const size_t at = e.byte > 0 ? e.byte - 1 : 0;
-      const auto lc = line_column(text, at);
+      const auto lc = oristudio::patterns::line_column(text, at);
       std::string why = e.what();
       const size_t p = why.find(": ");
       why = p == std::string::npos ? why : why.substr(p + 2);
@@ -324,62 +304,16 @@ class FoldReader {
       if (!face.is_array()) fail(where + " = " + show(face) + " is not an array of vertex ids");
       if (face.size() < 3)
         fail(where + " has " + plural(face.size(), "vertex", "vertices") + " (a face needs at least 3)");
-      std::map<int, size_t> at;
-      for (size_t k = 0; k < face.size(); ++k) {
-        const int v = vertex_id(face[k], where + "[" + std::to_string(k) + "]");
-        auto ins = at.emplace(v, k);
-        if (!ins.second)
-          fail(where + " repeats vertex " + std::to_string(v) + " (at positions " +
-               std::to_string(ins.first->second) + " and " + std::to_string(k) +
-               "): degenerate face (slit faces with repeated vertices are not supported; use 'C' edges)");
-        faces_[fi].push_back(v);
-      }
-      const auto& fv = faces_[fi];
-      const size_t n = fv.size();
-      Vec3 normal = Vec3::Zero();
-      double max_edge = 0;
-      for (size_t k = 0; k < n; ++k) {
-        const int a0 = fv[k], b0 = fv[(k + 1) % n];
-        const double len = (pos_[b0] - pos_[a0]).norm();
-        if (!(len > 0))
-          fail(where + ": its edge " + std::to_string(a0) + "-" + std::to_string(b0) +
-               " has zero length (vertices " + std::to_string(a0) + " and " + std::to_string(b0) +
-               " coincide)");
-        max_edge = std::max(max_edge, len);
-        normal += pos_[a0].cross(pos_[b0]);
-      }
-      if (!(0.5 * normal.norm() > 1e-12 * max_edge * max_edge))
-        fail(where + " has zero area (its vertices are collinear)");
+      for (size_t k = 0; k < face.size(); ++k)
+        faces_[fi].push_back(vertex_id(face[k], where + "[" + std::to_string(k) + "]"));
     }
-    // Every face edge, with the faces using it and their direction of traversal.
-    for (size_t fi = 0; fi < faces_.size(); ++fi) {
-      const auto& fv = faces_[fi];
-      for (size_t k = 0; k < fv.size(); ++k) {
-        const int a0 = fv[k], b0 = fv[(k + 1) % fv.size()];
-        auto key = std::make_pair(std::min(a0, b0), std::max(a0, b0));
-        auto it = face_edges_.find(key);
-        if (it == face_edges_.end()) {
-          face_edge_order_.push_back(key);
-          it = face_edges_.emplace(key, std::vector<Use>{}).first;
-        }
-        it->second.push_back(Use{static_cast<int>(fi), a0 == key.first});
-        if (it->second.size() > 2) {
-          std::string list;
-          for (size_t u = 0; u < it->second.size(); ++u)
-            list += (u == 0 ? "" : (u + 1 == it->second.size() ? " and " : ", ")) +
-                    std::to_string(it->second[u].face);
-          fail(faces_name_ + ": edge " + std::to_string(key.first) + "-" + std::to_string(key.second) +
-               " is shared by faces " + list + " (non-manifold: at most two faces per edge)");
-        }
-      }
-    }
-    std::vector<bool> used(pos_.size(), false);
-    for (const auto& fv : faces_)
-      for (int v : fv) used[v] = true;
-    for (size_t v = 0; v < used.size(); ++v)
-      if (!used[v])
-        fail(coords_name_ + "[" + std::to_string(v) + "] (vertex " + std::to_string(v) +
-             ") is not used by any face: a free node would make the model singular");
+    oristudio::patterns::FaceNaming naming;
+    naming.face = [this](size_t fi) { return faces_name_ + "[" + std::to_string(fi) + "]"; };
+    naming.faces = faces_name_;
+    naming.vertex = [](int v) { return std::to_string(v); };
+    naming.unused = [this](int v) { return coords_name_ + "[" + std::to_string(v) + "] (vertex " + std::to_string(v) + ")"; };
+    naming.repeat_hint = " (slit faces with repeated vertices are not supported; use 'C' edges)";
+    face_edges_ = oristudio::patterns::check_faces(pos_, faces_, naming, file_ + ": ");
   }
 
   // ---- edges ------------------------------------------------------------------------------
@@ -416,11 +350,11 @@ class FoldReader {
       auto ins = first.emplace(key, e);
       if (!ins.second)
         fail(shown + " repeats " + ev.name + "[" + std::to_string(ins.first->second) + "]");
-      if (!face_edges_.count(key)) fail(shown + " is not an edge of any face");
+      if (!face_edges_.uses.count(key)) fail(shown + " is not an edge of any face");
       FileEdge fe;
       fe.a = u;
       fe.b = v;
-      fe.faces = face_edges_.at(key).size();
+      fe.faces = face_edges_.uses.at(key).size();
       file_edges_.push_back(fe);
     }
     const size_t ne = file_edges_.size();
@@ -446,7 +380,7 @@ class FoldReader {
         if (letter[0] == 'B' && file_edges_[e].faces == 2) {
           const auto key = std::make_pair(std::min(file_edges_[e].a, file_edges_[e].b),
                                           std::max(file_edges_[e].a, file_edges_[e].b));
-          const auto& uses = face_edges_.at(key);
+          const auto& uses = face_edges_.uses.at(key);
           fail(where + " = 'B' but edge " + edge_str(e) + " is shared by faces " +
                std::to_string(uses[0].face) + " and " + std::to_string(uses[1].face) +
                " (a border edge has one face; a slit between two faces is 'C')");
@@ -520,106 +454,6 @@ class FoldReader {
     }
   }
 
-  // ---- cuts (C edges between two faces): duplicate the vertices the slits separate --------
-
-  void split_cuts() {
-    std::set<std::pair<int, int>> cuts;
-    for (const auto& fe : file_edges_)
-      if (fe.assignment == 'C' && fe.faces == 2) cuts.insert({std::min(fe.a, fe.b), std::max(fe.a, fe.b)});
-    // Per face and corner, the node the corner uses after splitting (initially the vertex).
-    corner_node_ = faces_;
-    if (cuts.empty()) return;
-    const int nv = num_file_vertices_;
-    // For every vertex, the face corners around it, grouped by union-find over the faces
-    // that share a non-cut edge at that vertex.
-    std::vector<std::vector<std::pair<int, int>>> corners(nv);  // (face, position)
-    for (size_t fi = 0; fi < faces_.size(); ++fi)
-      for (size_t k = 0; k < faces_[fi].size(); ++k)
-        corners[faces_[fi][k]].push_back({static_cast<int>(fi), static_cast<int>(k)});
-    for (int v = 0; v < nv; ++v) {
-      const auto& cs = corners[v];
-      std::vector<int> parent(cs.size());
-      std::iota(parent.begin(), parent.end(), 0);
-      std::function<int(int)> find = [&](int x) { return parent[x] == x ? x : parent[x] = find(parent[x]); };
-      for (size_t p = 0; p < cs.size(); ++p)
-        for (size_t q = p + 1; q < cs.size(); ++q) {
-          // Faces cs[p] and cs[q] share an edge v-w with w a neighbour of v in both faces?
-          const auto& f1 = faces_[cs[p].first];
-          const auto& f2 = faces_[cs[q].first];
-          const int n1 = static_cast<int>(f1.size()), n2 = static_cast<int>(f2.size());
-          const int k1 = cs[p].second, k2 = cs[q].second;
-          for (int w1 : {f1[(k1 + 1) % n1], f1[(k1 + n1 - 1) % n1]})
-            for (int w2 : {f2[(k2 + 1) % n2], f2[(k2 + n2 - 1) % n2]})
-              if (w1 == w2 && !cuts.count({std::min(v, w1), std::max(v, w1)}))
-                parent[find(static_cast<int>(p))] = find(static_cast<int>(q));
-        }
-      std::map<int, int> node_of_group;
-      for (size_t p = 0; p < cs.size(); ++p) {
-        const int g = find(static_cast<int>(p));
-        auto it = node_of_group.find(g);
-        if (it == node_of_group.end()) {
-          const int node = node_of_group.empty() ? v : static_cast<int>(pos_.size());
-          if (node != v) {
-            const Vec3 x = pos_[v];  // a copy: push_back may reallocate
-            pos_.push_back(x);
-          }
-          it = node_of_group.emplace(g, node).first;
-        }
-        corner_node_[cs[p].first][cs[p].second] = it->second;
-      }
-    }
-  }
-
-  // Node used by face f at vertex v (after splitting).
-  int node_in_face(int f, int v) const {
-    const auto& fv = faces_[f];
-    for (size_t k = 0; k < fv.size(); ++k)
-      if (fv[k] == v) return corner_node_[f][k];
-    return v;
-  }
-
-  // ---- the pattern's edge list -------------------------------------------------------------
-
-  void build_edges() {
-    std::set<std::pair<int, int>> listed;
-    for (const auto& fe : file_edges_) {
-      const auto key = std::make_pair(std::min(fe.a, fe.b), std::max(fe.a, fe.b));
-      listed.insert(key);
-      const auto& uses = face_edges_.at(key);
-      oristudio::EdgeSpec es;
-      es.assignment = fe.assignment;
-      // Only creases between two faces carry a hinge; a border edge's angle means nothing.
-      if (fold_angle_rest_ && uses.size() == 2) es.fold_angle_deg = fe.fold_angle_deg;
-      if (fe.assignment == 'C' && uses.size() == 2) {
-        // A slit: one border edge per face, with that face's copies of the vertices.
-        for (size_t u = 0; u < 2; ++u) {
-          oristudio::EdgeSpec b;
-          b.a = node_in_face(uses[u].face, fe.a);
-          b.b = node_in_face(uses[u].face, fe.b);
-          b.assignment = 'B';
-          if (u == 0) edges_.push_back(b);
-          else extra_edges_.push_back(b);
-        }
-        continue;
-      }
-      if (fe.assignment == 'C') es.assignment = 'B';  // a cut on the border is just border
-      es.a = node_in_face(uses[0].face, fe.a);
-      es.b = node_in_face(uses[0].face, fe.b);
-      edges_.push_back(es);
-    }
-    edges_.insert(edges_.end(), extra_edges_.begin(), extra_edges_.end());
-    // Face edges the file does not list (or every face edge, without edges_vertices).
-    for (const auto& key : face_edge_order_) {
-      if (listed.count(key)) continue;
-      const auto& uses = face_edges_.at(key);
-      oristudio::EdgeSpec es;
-      es.a = node_in_face(uses[0].face, key.first);
-      es.b = node_in_face(uses[0].face, key.second);
-      es.assignment = uses.size() == 1 ? 'B' : 'U';
-      edges_.push_back(es);
-    }
-  }
-
   // rest_angles = fold-angle: the sign of a fold angle is relative to the faces' normals,
   // so both faces of a crease with a fold angle must be oriented alike (counter-clockwise).
   void check_orientation() const {
@@ -627,7 +461,7 @@ class FoldReader {
     for (size_t e = 0; e < file_edges_.size(); ++e) {
       const auto& fe = file_edges_[e];
       if (fe.faces != 2 || std::isnan(fe.fold_angle_deg) || fe.assignment == 'C') continue;
-      const auto& uses = face_edges_.at({std::min(fe.a, fe.b), std::max(fe.a, fe.b)});
+      const auto& uses = face_edges_.uses.at({std::min(fe.a, fe.b), std::max(fe.a, fe.b)});
       if (uses[0].forward == uses[1].forward)
         fail(faces_name_ + "[" + std::to_string(uses[0].face) + "] and " + faces_name_ + "[" +
              std::to_string(uses[1].face) + "] run along edge " + edge_str(e) + " (" + edges_name_ + "[" +
@@ -637,62 +471,6 @@ class FoldReader {
     }
   }
 
-  // ---- output -----------------------------------------------------------------------------
-
-  oristudio::Pattern make_pattern() const {
-    oristudio::Pattern p;
-    p.dim = 3;
-    const int nn = static_cast<int>(pos_.size());
-    p.nodes.resize(nn, 3);
-    for (int v = 0; v < nn; ++v) p.nodes.row(v) = pos_[v].transpose();
-    p.faces = corner_node_;
-    p.edges = edges_;
-    p.families = {"bar", "fold", "bend"};
-
-    // Boundary: nodes on 'B' edges or on edges of one face (after splitting cuts).
-    std::map<std::pair<int, int>, int> count;
-    for (const auto& f : p.faces)
-      for (size_t k = 0; k < f.size(); ++k) {
-        const int a = f[k], b = f[(k + 1) % f.size()];
-        count[{std::min(a, b), std::max(a, b)}]++;
-      }
-    std::vector<std::vector<int>> boundary_nbrs(nn);
-    std::set<std::pair<int, int>> boundary_edges;
-    for (const auto& kv : count)
-      if (kv.second == 1) boundary_edges.insert(kv.first);
-    for (const auto& e : p.edges)
-      if (e.assignment == 'B') boundary_edges.insert({std::min(e.a, e.b), std::max(e.a, e.b)});
-    for (const auto& k : boundary_edges) {
-      boundary_nbrs[k.first].push_back(k.second);
-      boundary_nbrs[k.second].push_back(k.first);
-    }
-    std::vector<int> all, boundary, interior, corners;
-    for (int v = 0; v < nn; ++v) {
-      all.push_back(v);
-      const auto& nb = boundary_nbrs[v];
-      if (nb.empty()) {
-        interior.push_back(v);
-        continue;
-      }
-      boundary.push_back(v);
-      bool straight = false;
-      if (nb.size() == 2) {
-        const Vec3 e1 = pos_[nb[0]] - pos_[v], e2 = pos_[nb[1]] - pos_[v];
-        straight = e1.cross(e2).norm() <= 1e-9 * e1.norm() * e2.norm() && e1.dot(e2) < 0;
-      }
-      if (!straight) corners.push_back(v);
-    }
-    p.node_sets["all"] = all;
-    p.node_sets["boundary"] = boundary;
-    p.node_sets["interior"] = interior;
-    p.node_sets["corners"] = corners;  // may be empty (e.g. "interior" of a strip)
-    return p;
-  }
-
-  struct Use {
-    int face;
-    bool forward;  // traverses the edge from its smaller to its larger vertex id
-  };
   struct FileEdge {
     int a = 0, b = 0;
     size_t faces = 0;  // faces using the edge (1 or 2)
@@ -713,11 +491,9 @@ class FoldReader {
   std::string coords_name_, faces_name_, edges_name_, fold_angle_name_;
   int num_file_vertices_ = 0;
   std::vector<Vec3> pos_;
-  std::vector<std::vector<int>> faces_, corner_node_;
-  std::map<std::pair<int, int>, std::vector<Use>> face_edges_;
-  std::vector<std::pair<int, int>> face_edge_order_;
+  std::vector<std::vector<int>> faces_;
+  oristudio::patterns::FaceEdges face_edges_;
   std::vector<FileEdge> file_edges_;
-  std::vector<oristudio::EdgeSpec> edges_, extra_edges_;
 };
 
 class FoldFile : public oristudio::PatternGenerator {

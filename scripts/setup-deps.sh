@@ -9,6 +9,7 @@ PKGS=(
   libyaml-cpp-dev catch2
   libspectra-dev libsuitesparse-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
+  libsvgpp-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev libtinyobjloader-dev
   mpi-default-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
 )

@@ -30,8 +30,14 @@ endif()
 # plugins: built-in plugin sources compiled into the test, found through their registry.
 file(GLOB _plugin_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/plugins/*_test.cpp")
 file(GLOB_RECURSE _plugin_sources CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/plugins/*.cpp" "${CMAKE_SOURCE_DIR}/patterns/*.cpp")
+# The importers' shared sources come from their library (patterns/CMakeLists.txt).
+find_package(tinyobjloader REQUIRED)
+foreach(_src IN ITEMS import_file.cpp face_sheet.cpp svg_reader.cpp crease_graph.cpp)
+  list(REMOVE_ITEM _plugin_sources "${CMAKE_SOURCE_DIR}/patterns/${_src}")
+endforeach()
 if(_plugin_tests)
-  oristudio_test_executable(plugin_tests SOURCES ${_plugin_tests} ${_plugin_sources} LIBS oristudio_core)
+  oristudio_test_executable(plugin_tests SOURCES ${_plugin_tests} ${_plugin_sources}
+    LIBS oristudio_core oristudio_import tinyobjloader::tinyobjloader_double)
 endif()
 
 # studio: workflows end to end through the CLI and the library.

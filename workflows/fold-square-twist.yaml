@@ -1,4 +1,4 @@
-# A square twist imported from a FOLD file (patterns/fold_file.cpp, docs/fold-import.md): the flat
+# A square twist imported from a FOLD file (patterns/fold_file.cpp, docs/import.md): the flat
 # crease pattern tests/data/fold/square_twist_flat.fold (4 x 4 sheet, 0.5 x 0.5 central square
 # rotated pleats at 20 degrees). Analysis only: the four sheet corners are pinned and one corner
 # of the central square is pushed down by 0.4.
