@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "newton.h"
+
 namespace oristudio {
 
 const char* to_string(ScheduleLaw l) {
@@ -55,10 +57,6 @@ double energy_barrier(const PathResult& path, int* peak, int* valley) {
   if (peak) *peak = pk;
   if (valley) *valley = vl;
   return best;
-}
-
-namespace detail {
-Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd& u, const NewtonOptions& opt, bool descent);
 }
 
 BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResult& path) {

@@ -22,8 +22,7 @@
 // step of the deflated system is a scalar multiple of the plain Newton step (Farrell et al.,
 // eq. 3.3), so each iteration costs one factorisation of the free-dof tangent.
 //
-// Stability: a point is stable when the lowest eigenvalue of the free-dof tangent satisfies
-// lambda_min >= -stability_tolerance * max_i |K_ii| (the same rule as PathOptions).
+// Stability: the core's one stability rule (docs/solver.md), as for path states.
 //
 // A Newton run stops when an iterate wanders farther than twice the structure's size from its
 // guess. Cost grows with the number of branches times the guesses per step: meant for small
@@ -74,7 +73,7 @@ struct BifurcationOptions {
   /// (dp: the prescribed displacement step; the square root admits branches growing like
   /// sqrt(t - t_c) out of a pitchfork) jumped to another branch: the branch ends instead.
   double max_jump = 10;
-  /// Stability label threshold (relative to max |K_ii|).
+  /// Tolerance of the stability rule (docs/solver.md), relative to max |K_ii|.
   double stability_tolerance = 1e-9;
   /// Number of lowest eigenvalues stored per point (ascending).
   int num_eigenvalues = 3;

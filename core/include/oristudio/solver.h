@@ -1,6 +1,7 @@
 #pragma once
 // Equilibrium of a Model under BoundaryConditions: Newton on the free dofs (with line search and
-// step cutting), the displacement-controlled path, and stability of each converged state.
+// step cutting), the displacement-controlled and the load-controlled (MGDCM) path, and the
+// stability of each converged state. How the parts fit together: docs/solver.md.
 #include <Eigen/Dense>
 #include <cmath>
 #include <functional>
@@ -19,8 +20,9 @@ constexpr int kDenseEigenMaxDofs = 400;
 
 struct NewtonOptions {
   int max_iterations = 50;
-  /// Converged when |R_free| <= residual_tolerance * max(1, load scale) and
-  /// |du| <= correction_tolerance * max(1, |u|).
+  /// Converged when |R_free| <= residual_tolerance * force scale (the reactions at the held
+  /// dofs, or max|K_ii| * size when they vanish) and the last correction
+  /// |du| <= correction_tolerance * max(size, |u|) (size: structure_size()).
   double residual_tolerance = 1e-9;
   double correction_tolerance = 1e-9;
   /// Backtracking line search on the energy (Armijo) when a full step increases it.
@@ -43,7 +45,7 @@ struct PathState {
   EnergySplit energy;
   int newton_iterations = 0;
   std::vector<double> lowest_eigenvalues;  ///< of the free-dof tangent, ascending (if computed)
-  bool stable = true;                      ///< all lowest eigenvalues > tolerance (if computed)
+  bool stable = true;                      ///< by the stability rule (docs/solver.md), if computed
   Eigen::VectorXd u;                       ///< full displacement vector
 };
 
@@ -127,8 +129,8 @@ struct PathOptions {
   /// Compute the lowest eigenvalues of the free-dof tangent at every converged state.
   bool stability = true;
   int num_eigenvalues = 3;
-  /// Relative eigenvalue threshold below which a state is labelled unstable:
-  /// lambda_min < -stability_tolerance * max(1, |lambda_max|).
+  /// Tolerance of the stability rule (docs/solver.md: stable when
+  /// lambda_min >= -stability_tolerance * max_i |K_ii|).
   double stability_tolerance = 1e-9;
   /// Stable tracking: when a converged state is unstable, perturb along the unstable
   /// eigenvector and re-converge to the nearby stable equilibrium (a branch switch).

@@ -1,0 +1,72 @@
+// What the path solves share (solve_context.h).
+#include "solve_context.h"
+
+namespace oristudio {
+namespace detail {
+
+void SolveContext::report(PathTimings& t) const {
+  const LinearSolverStats& st = S.stats();
+  t.total_seconds = seconds_since(start);
+  t.assembly_seconds = A.seconds();
+  t.analysis_seconds = st.analysis_seconds;
+  t.factorization_seconds = st.factorization_seconds;
+  t.solve_seconds = st.solve_seconds;
+  t.eigen_seconds = eigen_seconds;
+  t.assemblies = A.evaluations();
+  t.tangent_assemblies = A.hessian_evaluations();
+  t.factorizations = st.factorizations;
+  t.fallbacks = st.fallbacks;
+  t.threads = A.threads();
+  t.free_dofs = static_cast<int>(A.free_dofs().size());
+  t.tangent_nonzeros = A.Kff().nonZeros();
+  t.linear_solver = S.backend();
+}
+
+Eval evaluate(SolveContext& c, const Eigen::VectorXd& u, bool hessian) {
+  Eval e;
+  e.E = c.A.evaluate(u, &e.g, hessian);
+  e.r = gather(e.g, c.free());
+  e.finite = std::isfinite(e.E) && e.g.allFinite();
+  return e;
+}
+
+bool factor_solve(SymmetricSolver& S, const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  bool* indefinite, bool definite_only) {
+  const bool ok = S.factorize(K, definite_only);
+  if (indefinite) *indefinite = S.indefinite();
+  if (!ok) return false;
+  return S.solve(b, x);
+}
+
+void prescribe(const BoundaryConditions& bc, double t, Eigen::VectorXd& u) {
+  for (const auto& p : bc.prescribed) u[p.dof] = p.value * t;
+}
+
+Eigen::VectorXd predictor_rhs(SolveContext& c, const BoundaryConditions& bc, const Eigen::VectorXd& from, double t0,
+                              double t1) {
+  Eigen::VectorXd dup = Eigen::VectorXd::Zero(from.size());
+  for (const auto& p : bc.prescribed) dup[p.dof] = p.value * (t1 - t0);
+  c.A.evaluate(from, nullptr, true);
+  return gather(-(c.A.K() * dup), c.free());
+}
+
+double prescribed_reaction(const BoundaryConditions& bc, const Eigen::VectorXd& g) {
+  const double nv = bc.prescribed_norm();
+  double r = 0;
+  for (const auto& p : bc.prescribed) r += g[p.dof] * p.value;
+  return nv > 0 ? r / nv : 0;
+}
+
+void fill_displacement_state(SolveContext& c, const BoundaryConditions& bc, PathState& st) {
+  Eigen::VectorXd g;
+  c.A.evaluate(st.u, &g, false, &st.energy);
+  st.reaction = prescribed_reaction(bc, g);
+  st.displacement = st.load_factor * bc.prescribed_norm();
+}
+
+void add_free(const std::vector<int>& free, const Eigen::VectorXd& x, double scale, Eigen::VectorXd& u) {
+  for (size_t k = 0; k < free.size(); ++k) u[free[k]] += scale * x[k];
+}
+
+}  // namespace detail
+}  // namespace oristudio
