@@ -1,18 +1,20 @@
-// Deflated continuation for bifurcation diagrams (see bifurcation.h). Only the public core API
-// is used: energies, tangents, free dofs, restrict_to and lowest_eigenpairs; the Newton and
-// deflated Newton iterations are this file's own.
+// Deflated continuation for bifurcation diagrams (see bifurcation.h). The Newton iteration is
+// the core's shared one (newton.h) with a deflated step, and the stability labels follow the
+// core's one rule (stability.h).
 #include "oristudio/bifurcation.h"
 
 #include <Eigen/SparseLU>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <deque>
 #include <limits>
+#include <optional>
 #include <sstream>
-#include <stdexcept>
 
+#include "newton.h"
 #include "oristudio/solver.h"
+#include "solve_context.h"
+#include "stability.h"
 
 namespace oristudio {
 
@@ -47,18 +49,11 @@ int Branch::num_unstable() const { return static_cast<int>(points.size()) - num_
 
 namespace {
 
-double max_diagonal(const Eigen::SparseMatrix<double>& K) {
-  double kmax = 0;
-  for (int k = 0; k < K.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, k); it; ++it)
-      if (it.row() == it.col()) kmax = std::max(kmax, std::abs(it.value()));
-  return kmax;
-}
-
-// Solves K x = b for the (possibly indefinite, possibly nearly singular) free-dof tangent.
-bool solve_tangent(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+// Solves K x = b for the (possibly indefinite, possibly nearly singular) free-dof tangent with
+// max |K_ii| = kdiag: pivoted LU, regularised at a singular point (a bifurcation point).
+bool solve_tangent(const Eigen::SparseMatrix<double>& K, double kdiag, const Eigen::VectorXd& b, Eigen::VectorXd& x) {
   const int n = static_cast<int>(K.rows());
-  const double kmax = std::max(max_diagonal(K), 1e-300);
+  const double kmax = std::max(kdiag, 1e-300);
   if (n <= 400) {
     const Eigen::MatrixXd D(K);
     Eigen::FullPivLU<Eigen::MatrixXd> lu(D);
@@ -91,6 +86,59 @@ struct Solution {
   Eigen::VectorXd xf;  // free dofs
 };
 
+// The tracer's Newton step: K_ff du = -R by pivoted LU, deflated against known solutions
+// (Farrell et al. 2015, eq. 3.3), with the line search on the deflated residual |M(u) R(u)|.
+class DeflatedStep : public detail::NewtonStep {
+ public:
+  DeflatedStep(const BifurcationOptions& opt, const std::vector<const Eigen::VectorXd*>& deflate,
+               const std::vector<int>& free, double size)
+      : p_(opt.deflation_power), sigma_(opt.deflation_shift), deflate_(deflate), free_(free), size_(size) {}
+
+  bool solve(detail::SolveContext& c, const Eigen::VectorXd& u, const detail::NewtonIterate& at, Eigen::VectorXd& du,
+             std::string* why) override {
+    *why = "no Newton step";
+    if (!solve_tangent(c.A.Kff(), at.kdiag, -at.r, du)) return false;
+    const Eigen::VectorXd xf = gather(u, c.free());
+    if (!deflate_.empty()) {
+      // The deflated step is tau times the Newton step, tau = 1 / (1 - grad(log M) . du).
+      Eigen::VectorXd w = Eigen::VectorXd::Zero(xf.size());
+      for (const auto* s : deflate_) {
+        const Eigen::VectorXd e = xf - *s;
+        const double dist2 = e.squaredNorm();
+        if (!(dist2 > 0)) return false;
+        const double dn = std::pow(std::sqrt(dist2) / size_, -p_);
+        w += (-p_ * dn / dist2 / (dn + sigma_)) * e;
+      }
+      const double denom = 1 - w.dot(du);
+      if (!(std::abs(denom) > 1e-14)) return false;
+      du /= denom;
+    }
+    m0_ = deflated_norm(xf, at.rn);
+    return true;
+  }
+
+  double merit(const detail::Eval& trial, const Eigen::VectorXd& x) override {
+    return deflated_norm(gather(x, free_), trial.r.norm());
+  }
+  bool accept(const detail::NewtonIterate&, double merit, double alpha, const Eigen::VectorXd&) override {
+    return merit <= (1 - 1e-4 * alpha) * m0_;
+  }
+
+ private:
+  // |M(u) R(u)| from the free dofs xf and |R(u)| (|R(u)| without deflation).
+  double deflated_norm(const Eigen::VectorXd& xf, double rn) const {
+    double m = 1;
+    for (const auto* s : deflate_) m *= std::pow((xf - *s).norm() / size_, -p_) + sigma_;
+    return m * rn;
+  }
+
+  double p_, sigma_;
+  const std::vector<const Eigen::VectorXd*>& deflate_;
+  const std::vector<int>& free_;
+  double size_;
+  double m0_ = 0;
+};
+
 class Tracer {
  public:
   Tracer(const Model& m, const BoundaryConditions& bc, const BifurcationOptions& o)
@@ -105,6 +153,9 @@ class Tracer {
   const BifurcationOptions& opt_;
   std::vector<int> free_;
   double size_, pnorm_;
+  // Assembly and labels; serial, so that sums run in element order. Made once the inputs are
+  // checked.
+  std::optional<detail::SolveContext> c_;
   BifurcationDiagram d_;
   std::vector<std::vector<Solution>> at_step_;          // claimed solutions per step
   std::vector<std::vector<Eigen::MatrixXd>> vecs_step_; // lowest eigenvectors, same order
@@ -113,7 +164,7 @@ class Tracer {
 
   // u with the prescribed dofs at t and the fixed dofs at zero (free dofs kept).
   Eigen::VectorXd with_t(Eigen::VectorXd u, double t) const {
-    for (const auto& p : bc_.prescribed) u[p.dof] = p.value * t;
+    detail::prescribe(bc_, t, u);
     for (int f : bc_.fixed) u[f] = 0;
     return u;
   }
@@ -126,9 +177,9 @@ class Tracer {
   bool newton(Eigen::VectorXd& u, const std::vector<const Eigen::VectorXd*>& deflate, int* iterations);
 
   // Tangent predictor from u (converged at t0) to t1: K_ff du_f = -K_fp du_p.
-  Eigen::VectorXd predict(const Eigen::VectorXd& u, double t0, double t1) const;
+  Eigen::VectorXd predict(const Eigen::VectorXd& u, double t0, double t1);
 
-  BifurcationPoint make_point(int step, const Eigen::VectorXd& u, int iters, Eigen::MatrixXd* vecs) const;
+  BifurcationPoint make_point(int step, const Eigen::VectorXd& u, int iters, Eigen::MatrixXd* vecs);
 
   // Claimed solution at `step` within tolerance of xf, or -1.
   int find_same(int step, const Eigen::VectorXd& xf) const {
@@ -157,136 +208,54 @@ class Tracer {
 };
 
 bool Tracer::newton(Eigen::VectorXd& u, const std::vector<const Eigen::VectorXd*>& deflate, int* iterations) {
-  const double p = opt_.deflation_power, sigma = opt_.deflation_shift;
-  double last_step = std::numeric_limits<double>::infinity();
   ++d_.newton_solves;
   if (free_.empty()) return true;
-  // Merit of the damping: |M(u) R(u)| (|R(u)| without deflation).
-  auto deflated_norm = [&](const Eigen::VectorXd& xf, double rn) {
-    double m = 1;
-    for (const auto* s : deflate) m *= std::pow((xf - *s).norm() / size_, -p) + sigma;
-    return m * rn;
-  };
-  auto merit_of = [&](const Eigen::VectorXd& uu) -> double {
-    Eigen::VectorXd g;
-    const double E = model_.energy_gradient_hessian(uu, &g, nullptr);
-    if (!std::isfinite(E) || !g.allFinite()) return std::numeric_limits<double>::infinity();
-    return deflated_norm(gather(uu, free_), gather(g, free_).norm());
-  };
-  const Eigen::VectorXd x_start = gather(u, free_);
-  for (int it = 0; it <= opt_.max_iterations; ++it) {
-    if (iterations) *iterations = it;
-    Eigen::VectorXd g;
-    Eigen::SparseMatrix<double> K;
-    const double E = model_.energy_gradient_hessian(u, &g, &K);
-    if (!std::isfinite(E) || !g.allFinite()) return false;
-    const Eigen::SparseMatrix<double> Kff = restrict_to(K, free_);
-    const Eigen::VectorXd r = gather(g, free_);
-    // Force scale: reactions at constrained dofs, or stiffness x size when unloaded.
-    double react = 0;
-    {
-      std::vector<char> isfree(g.size(), 0);
-      for (int f : free_) isfree[f] = 1;
-      for (int q = 0; q < g.size(); ++q)
-        if (!isfree[q]) react += g[q] * g[q];
-      react = std::sqrt(react);
-    }
-    const double scale = std::max({react, max_diagonal(Kff) * size_, 1e-300});
-    const double rn = r.norm();
-    const Eigen::VectorXd xf = gather(u, free_);
-    if (rn <= opt_.residual_tolerance * scale && (it == 0 || last_step <= opt_.correction_tolerance * size_)) {
-      for (const auto* s : deflate)
-        if ((xf - *s).norm() <= opt_.same_solution_tolerance * size_) return false;
-      return true;
-    }
-    if (it == opt_.max_iterations) break;
-    Eigen::VectorXd du;
-    if (!solve_tangent(Kff, -r, du)) return false;
-    if (!deflate.empty()) {
-      // Farrell et al. (2015), eq. (3.3): the deflated step is tau times the Newton step, with
-      // tau = 1 / (1 - grad(log M) . du).
-      Eigen::VectorXd w = Eigen::VectorXd::Zero(xf.size());
-      for (const auto* s : deflate) {
-        const Eigen::VectorXd e = xf - *s;
-        const double dist2 = e.squaredNorm();
-        if (!(dist2 > 0)) return false;
-        const double dn = std::pow(std::sqrt(dist2) / size_, -p);
-        w += (-p * dn / dist2 / (dn + sigma)) * e;
-      }
-      const double denom = 1 - w.dot(du);
-      if (!(std::abs(denom) > 1e-14)) return false;
-      du /= denom;
-    }
-    // Damping: halve until the state is finite and the (deflated) residual merit decreases.
-    const double m0 = deflated_norm(xf, rn);
-    double alpha = 1;
-    Eigen::VectorXd trial = u;
-    bool accepted = false;
-    Eigen::VectorXd fallback;
-    for (int ls = 0; ls < 12; ++ls, alpha *= 0.5) {
-      trial = u;
-      for (size_t q = 0; q < free_.size(); ++q) trial[free_[q]] += alpha * du[q];
-      const double m1 = merit_of(trial);
-      if (!std::isfinite(m1)) continue;
-      if (fallback.size() == 0) fallback = trial;
-      if (m1 <= (1 - 1e-4 * alpha) * m0) { accepted = true; break; }
-    }
-    if (!accepted) {
-      if (fallback.size() == 0) return false;
-      trial = fallback;  // the longest finite step: Newton's basin is not monotone in the merit
-    }
-    const Eigen::VectorXd xt = gather(trial, free_);
-    last_step = (xt - xf).norm();
-    u = trial;
-    // An iterate that wandered farther than twice the structure's size has lost its way.
-    if ((xt - x_start).norm() > 2 * size_) return false;
-  }
-  return false;
+  detail::NewtonSettings set;
+  set.max_iterations = opt_.max_iterations;
+  set.residual_tolerance = opt_.residual_tolerance;
+  set.correction_tolerance = opt_.correction_tolerance;
+  set.line_search_trials = 12;
+  set.correction_relative_to_state = false;
+  // An iterate that wandered farther than twice the structure's size has lost its way.
+  set.max_distance = 2 * size_;
+  DeflatedStep step(opt_, deflate, free_, size_);
+  const Summary s = detail::newton_iterate(*c_, u, set, step);
+  if (iterations) *iterations = s.iterations;
+  if (!s.ok()) return false;
+  const Eigen::VectorXd xf = gather(u, free_);
+  for (const auto* x : deflate)
+    if ((xf - *x).norm() <= opt_.same_solution_tolerance * size_) return false;
+  return true;
 }
 
-Eigen::VectorXd Tracer::predict(const Eigen::VectorXd& u, double t0, double t1) const {
+Eigen::VectorXd Tracer::predict(const Eigen::VectorXd& u, double t0, double t1) {
   Eigen::VectorXd trial = with_t(u, t1);
   if (free_.empty()) return trial;
-  Eigen::VectorXd dup = Eigen::VectorXd::Zero(model_.num_dofs());
-  for (const auto& p : bc_.prescribed) dup[p.dof] = p.value * (t1 - t0);
-  Eigen::SparseMatrix<double> K;
-  model_.energy_gradient_hessian(u, nullptr, &K);
-  const Eigen::VectorXd rhs = gather(-(K * dup), free_);
+  const Eigen::VectorXd rhs = detail::predictor_rhs(*c_, bc_, u, t0, t1);
   Eigen::VectorXd duf;
-  if (solve_tangent(restrict_to(K, free_), rhs, duf) && duf.norm() <= opt_.max_jump * std::abs(t1 - t0) * pnorm_)
-    for (size_t k = 0; k < free_.size(); ++k) trial[free_[k]] += duf[k];
+  if (solve_tangent(c_->A.Kff(), c_->A.max_abs_diagonal(), rhs, duf) &&
+      duf.norm() <= opt_.max_jump * std::abs(t1 - t0) * pnorm_)
+    detail::add_free(free_, duf, 1.0, trial);
   return trial;
 }
 
-BifurcationPoint Tracer::make_point(int step, const Eigen::VectorXd& u, int iters, Eigen::MatrixXd* vecs) const {
+BifurcationPoint Tracer::make_point(int step, const Eigen::VectorXd& u, int iters, Eigen::MatrixXd* vecs) {
   BifurcationPoint pt;
   pt.step = step;
   pt.load_factor = t_of(step);
   pt.displacement = pt.load_factor * pnorm_;
   pt.u = u;
   pt.newton_iterations = iters;
-  pt.energy = model_.energy(u);
   Eigen::VectorXd g;
-  Eigen::SparseMatrix<double> K;
-  model_.energy_gradient_hessian(u, &g, &K);
-  double r = 0;
-  for (const auto& p : bc_.prescribed) r += g[p.dof] * p.value;
-  pt.reaction = pnorm_ > 0 ? r / pnorm_ : 0;
-  if (free_.empty()) {
-    pt.min_eigenvalue = 0;
-    pt.stable = true;
-    if (vecs) vecs->resize(0, 0);
-    return pt;
-  }
+  c_->A.evaluate(u, &g, true, &pt.energy);
+  pt.reaction = detail::prescribed_reaction(bc_, g);
   Eigen::VectorXd vals;
   const int count = std::max(opt_.num_eigenvalues, opt_.eigenvectors);
-  lowest_eigenpairs(model_, free_, u, count, &vals, vecs);
+  pt.stable = detail::label_state(*c_, u, count, opt_.stability_tolerance, detail::Modes::Always, &vals, vecs);
   if (vecs && vecs->cols() > opt_.eigenvectors) *vecs = vecs->leftCols(opt_.eigenvectors).eval();
   const int keep = std::min<int>(opt_.num_eigenvalues, static_cast<int>(vals.size()));
   pt.lowest_eigenvalues.assign(vals.data(), vals.data() + keep);
   pt.min_eigenvalue = vals.size() > 0 ? vals[0] : 0;
-  const double kmax = std::max(max_diagonal(restrict_to(K, free_)), 1e-300);
-  pt.stable = vals.size() == 0 || vals[0] >= -opt_.stability_tolerance * kmax;
   return pt;
 }
 
@@ -499,6 +468,7 @@ BifurcationDiagram Tracer::run() {
     d_.summary.message = err;
     return d_;
   }
+  c_.emplace(model_, free_, LinearSolverKind::Auto, 1, kDenseEigenMaxDofs);
   at_step_.assign(opt_.steps + 1, {});
   vecs_step_.assign(opt_.steps + 1, {});
   // The undeformed state: Newton from zero (it is an equilibrium of a stress-free pattern).
@@ -553,79 +523,6 @@ BifurcationDiagram trace_bifurcation(const Model& model, const BoundaryCondition
                                      const BifurcationOptions& options) {
   Tracer t(model, bc, options);
   return t.run();
-}
-
-std::string to_csv(const BifurcationDiagram& d, bool include_state) {
-  std::ostringstream o;
-  o << "branch,parent,point,step,load_factor,displacement,energy,E_bar,E_spring,E_fold,E_bend,reaction,"
-       "min_eigenvalue,stable";
-  int n = 0;
-  for (const auto& b : d.branches)
-    if (!b.points.empty()) { n = static_cast<int>(b.points.front().u.size()); break; }
-  if (include_state)
-    for (int i = 0; i < n; ++i) o << ",u" << i;
-  o << "\n";
-  char buf[64];
-  auto num = [&](double v) {
-    std::snprintf(buf, sizeof(buf), "%.17g", v);
-    o << buf;
-  };
-  for (const auto& b : d.branches)
-    for (size_t k = 0; k < b.points.size(); ++k) {
-      const auto& p = b.points[k];
-      o << b.id << "," << b.parent << "," << k << "," << p.step << ",";
-      num(p.load_factor); o << ",";
-      num(p.displacement); o << ",";
-      num(p.energy.total()); o << ",";
-      num(p.energy.bar); o << ",";
-      num(p.energy.spring); o << ",";
-      num(p.energy.fold); o << ",";
-      num(p.energy.bend); o << ",";
-      num(p.reaction); o << ",";
-      num(p.min_eigenvalue); o << "," << (p.stable ? 1 : 0);
-      if (include_state)
-        for (int i = 0; i < n; ++i) { o << ","; num(i < p.u.size() ? p.u[i] : std::nan("")); }
-      o << "\n";
-    }
-  return o.str();
-}
-
-std::vector<DiagramSegment> stability_segments(const BifurcationDiagram& d, const std::string& quantity) {
-  if (quantity != "energy" && quantity != "reaction")
-    throw std::invalid_argument("stability_segments: quantity must be 'energy' or 'reaction', not '" + quantity + "'");
-  const bool energy = quantity == "energy";
-  std::vector<DiagramSegment> out;
-  for (const auto& b : d.branches) {
-    for (size_t k = 0; k < b.points.size(); ++k) {
-      const auto& p = b.points[k];
-      const double y = energy ? p.energy.total() : p.reaction;
-      if (out.empty() || out.back().branch != b.id || out.back().stable != p.stable) {
-        DiagramSegment s;
-        s.branch = b.id;
-        s.stable = p.stable;
-        // Share the boundary point with the previous segment of this branch.
-        if (k > 0) {
-          const auto& q = b.points[k - 1];
-          s.x.push_back(q.displacement);
-          s.y.push_back(energy ? q.energy.total() : q.reaction);
-        }
-        out.push_back(s);
-      }
-      out.back().x.push_back(p.displacement);
-      out.back().y.push_back(y);
-    }
-  }
-  return out;
-}
-
-std::vector<std::pair<int, int>> points_at_step(const BifurcationDiagram& d, int step) {
-  std::vector<std::pair<int, int>> r;
-  for (const auto& b : d.branches) {
-    if (b.points.empty()) continue;
-    const int i = step - b.points.front().step;
-    if (i >= 0 && i < static_cast<int>(b.points.size()) && b.points[i].step == step) r.emplace_back(b.id, i);
-  }
-  return r;
 }
 
 }  // namespace oristudio
