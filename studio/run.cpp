@@ -259,7 +259,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   summary["name"] = w.name;
   // The settings actually used (after the fidelity preset and explicit overrides).
   summary["settings"] = {{"fidelity", w.fidelity.empty() ? "none" : w.fidelity},
-                         {"control", w.path.control == PathControl::Load ? "load" : "displacement"},
+                         {"control", w.path.control.name},
                          {"increments", w.path.increments},
                          {"residual_tolerance", w.path.newton.residual_tolerance},
                          {"correction_tolerance", w.path.newton.correction_tolerance},

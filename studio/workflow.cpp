@@ -613,9 +613,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   if (const YAML::Node a = root["analysis"]) {
     if (ck.keys(a, "analysis", {"control", "increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "refine_critical_points", "newton", "load"})) {
       if (a["control"]) if (auto v = ck.string(a["control"], "analysis.control")) {
-        if (*v == "displacement") w.path.control = PathControl::Displacement;
-        else if (*v == "load") w.path.control = PathControl::Load;
-        else ck.error(a["control"], "analysis.control", "expected displacement or load" + did_you_mean(*v, {"displacement", "load"}));
+        if (find_path_method(*v)) w.path.control = PathControl{*v};
+        else ck.error(a["control"], "analysis.control", "expected a path method: " + Checker::list(path_method_names()) + did_you_mean(*v, path_method_names()));
       }
       if (const YAML::Node l = a["load"]) {
         if (ck.keys(l, "analysis.load", {"initial_load_factor", "increments", "max_load_factor", "max_displacement", "monitor",
@@ -907,7 +906,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
     }
   }
   w.optimize = !w.design.empty();
-  if (w.path.control == PathControl::Displacement && root["loads"] && !w.scene.loads.empty())
+  if (find_path_method(w.path.control.name)->drive == PathDrive::Displacements && root["loads"] && !w.scene.loads.empty())
     w.warnings.push_back(ck.where(root["loads"], "loads") +
                          ": loads have no effect under displacement control (analysis.control: load uses them)");
   if (w.optimize && w.scene.model_options.bar_areas.enabled)
@@ -996,7 +995,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
         ck.raw(e.what());
       }
     }
-    if (w.path.control == PathControl::Displacement) {
+    if (find_path_method(w.path.control.name)->drive == PathDrive::Displacements) {
       if (!root["displacements"]) ck.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");
       else if (inst.bc.prescribed.empty()) ck.error(root["displacements"], "displacements", "no degree of freedom is prescribed");
     } else {

@@ -7,6 +7,7 @@
 
 #include "critical_point.h"
 #include "newton.h"
+#include "oristudio/path_method.h"
 #include "oristudio/solver.h"
 #include "solve_context.h"
 #include "stability.h"
@@ -257,6 +258,18 @@ int DisplacementPath::refine_critical(const PathState& lo_state, const PathState
   }
   return z.solves;
 }
+
+// "displacement": the path method of solve_displacement_path.
+class DisplacementControl : public PathMethod {
+ public:
+  PathResult solve(const Model& model, const BoundaryConditions& bc, const PathOptions& options) const override {
+    return solve_displacement_path(model, bc, options);
+  }
+};
+
+ORISTUDIO_REGISTER_PATH_METHOD(DisplacementControl, PathControl::Displacement.name, Displacements,
+                               "prescribed displacements stepped from 0 to their values in equal increments, "
+                               "cut on failure, with stable tracking past folds");
 
 }  // namespace
 }  // namespace detail

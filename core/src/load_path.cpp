@@ -6,6 +6,7 @@
 #include <string>
 
 #include "critical_point.h"
+#include "oristudio/path_method.h"
 #include "oristudio/solver.h"
 #include "solve_context.h"
 #include "stability.h"
@@ -238,6 +239,29 @@ PathResult LoadPath::run() {
             "load path completed: " + std::to_string(res_.states.size() - 1) + " increments", total_);
   return std::move(res_);
 }
+
+// "load": solve_load_path with the path's load settings (options.load); the stability settings
+// and the progress callback are the path's, and so are the linear solver, the threads and the
+// dense eigen threshold unless the load options set their own.
+class LoadControl : public PathMethod {
+ public:
+  PathResult solve(const Model& model, const BoundaryConditions& bc, const PathOptions& options) const override {
+    LoadPathOptions lo = options.load;
+    lo.stability = options.stability;
+    lo.num_eigenvalues = options.num_eigenvalues;
+    lo.stability_tolerance = options.stability_tolerance;
+    lo.refine_critical_points = options.refine_critical_points;
+    if (lo.linear_solver == LinearSolverKind::Auto) lo.linear_solver = options.newton.linear_solver;
+    if (lo.threads == 0) lo.threads = options.newton.threads;
+    if (lo.dense_eigen_max_dofs == kDenseEigenMaxDofs) lo.dense_eigen_max_dofs = options.dense_eigen_max_dofs;
+    if (!lo.progress) lo.progress = options.progress;
+    return solve_load_path(model, bc, lo);
+  }
+};
+
+ORISTUDIO_REGISTER_PATH_METHOD(LoadControl, PathControl::Load.name, Loads,
+                               "nodal loads scaled by a load factor found by MGDCM (passes limit points, "
+                               "snap-through and snap-back)");
 
 }  // namespace
 }  // namespace detail

@@ -1,7 +1,7 @@
-// The solver's options, small helpers of solver.h and the path dispatch. The parts live in their
-// own units (docs/solver.md): newton.cpp (the Newton iteration), stability.cpp (eigenpairs and
-// the stability rule), displacement_path.cpp, load_path.cpp (MGDCM), stable_tracking.cpp and
-// critical_point.cpp.
+// The solver's options and small helpers of solver.h. The parts live in their own units
+// (docs/solver.md): newton.cpp (the Newton iteration), stability.cpp (eigenpairs and the
+// stability rule), path_method.cpp (the registry of path methods, solve_path),
+// displacement_path.cpp, load_path.cpp (MGDCM), stable_tracking.cpp and critical_point.cpp.
 #include "oristudio/solver.h"
 
 #include <algorithm>
@@ -76,21 +76,6 @@ double structure_size(const Model& m) {
     s = std::max(s, hi - lo);
   }
   return s > 0 ? s : 1.0;
-}
-
-PathResult solve_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options) {
-  if (options.control == PathControl::Displacement) return solve_displacement_path(model, bc, options);
-  LoadPathOptions lo = options.load;
-  lo.stability = options.stability;
-  lo.num_eigenvalues = options.num_eigenvalues;
-  lo.stability_tolerance = options.stability_tolerance;
-  lo.refine_critical_points = options.refine_critical_points;
-  // Performance settings follow the path's unless the load options set their own.
-  if (lo.linear_solver == LinearSolverKind::Auto) lo.linear_solver = options.newton.linear_solver;
-  if (lo.threads == 0) lo.threads = options.newton.threads;
-  if (lo.dense_eigen_max_dofs == kDenseEigenMaxDofs) lo.dense_eigen_max_dofs = options.dense_eigen_max_dofs;
-  if (!lo.progress) lo.progress = options.progress;
-  return solve_load_path(model, bc, lo);
 }
 
 }  // namespace oristudio

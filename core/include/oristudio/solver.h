@@ -11,6 +11,7 @@
 #include "oristudio/boundary.h"
 #include "oristudio/linear_solver.h"
 #include "oristudio/model.h"
+#include "oristudio/path_method.h"
 #include "oristudio/summary.h"
 
 namespace oristudio {
@@ -113,12 +114,6 @@ struct LoadPathOptions {
   PathProgressCallback progress;
 };
 
-/// How a path is driven.
-enum class PathControl {
-  Displacement,  ///< prescribed displacements stepped from 0 to their values (default)
-  Load           ///< nodal loads scaled by a load factor found by MGDCM (snap-through, snap-back)
-};
-
 struct PathOptions {
   PathControl control = PathControl::Displacement;
   LoadPathOptions load;  ///< used when control == Load
@@ -196,8 +191,10 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
 /// States record load_factor = lambda, displacement = u[monitored dof], reaction = lambda |F|.
 PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, const LoadPathOptions& options);
 
-/// Dispatches on options.control: solve_displacement_path or solve_load_path (with
-/// options.load, whose stability settings follow options.stability / num_eigenvalues).
+/// Runs the path method registered under options.control (path_method.h): "displacement" is
+/// solve_displacement_path; "load" is solve_load_path with options.load, whose stability
+/// settings, linear solver, threads and progress callback follow the path's. An unknown name:
+/// summary Failed, naming the registered methods.
 PathResult solve_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options);
 
 /// Lowest `count` eigenvalues (ascending) and their eigenvectors (columns, free dofs) of the
