@@ -1,6 +1,7 @@
 #pragma once
 // Equilibrium of a Model under BoundaryConditions: Newton on the free dofs (with line search and
-// step cutting), the displacement-controlled path, and stability of each converged state.
+// step cutting), the displacement-controlled and the load-controlled (MGDCM) path, and the
+// stability of each converged state. How the parts fit together: docs/solver.md.
 #include <Eigen/Dense>
 #include <cmath>
 #include <functional>
@@ -10,6 +11,7 @@
 #include "oristudio/boundary.h"
 #include "oristudio/linear_solver.h"
 #include "oristudio/model.h"
+#include "oristudio/path_method.h"
 #include "oristudio/summary.h"
 
 namespace oristudio {
@@ -19,8 +21,9 @@ constexpr int kDenseEigenMaxDofs = 400;
 
 struct NewtonOptions {
   int max_iterations = 50;
-  /// Converged when |R_free| <= residual_tolerance * max(1, load scale) and
-  /// |du| <= correction_tolerance * max(1, |u|).
+  /// Converged when |R_free| <= residual_tolerance * force scale (the reactions at the held
+  /// dofs, or max|K_ii| * size when they vanish) and the last correction
+  /// |du| <= correction_tolerance * max(size, |u|) (size: structure_size()).
   double residual_tolerance = 1e-9;
   double correction_tolerance = 1e-9;
   /// Backtracking line search on the energy (Armijo) when a full step increases it.
@@ -43,7 +46,7 @@ struct PathState {
   EnergySplit energy;
   int newton_iterations = 0;
   std::vector<double> lowest_eigenvalues;  ///< of the free-dof tangent, ascending (if computed)
-  bool stable = true;                      ///< all lowest eigenvalues > tolerance (if computed)
+  bool stable = true;                      ///< by the stability rule (docs/solver.md), if computed
   Eigen::VectorXd u;                       ///< full displacement vector
 };
 
@@ -111,12 +114,6 @@ struct LoadPathOptions {
   PathProgressCallback progress;
 };
 
-/// How a path is driven.
-enum class PathControl {
-  Displacement,  ///< prescribed displacements stepped from 0 to their values (default)
-  Load           ///< nodal loads scaled by a load factor found by MGDCM (snap-through, snap-back)
-};
-
 struct PathOptions {
   PathControl control = PathControl::Displacement;
   LoadPathOptions load;  ///< used when control == Load
@@ -127,8 +124,8 @@ struct PathOptions {
   /// Compute the lowest eigenvalues of the free-dof tangent at every converged state.
   bool stability = true;
   int num_eigenvalues = 3;
-  /// Relative eigenvalue threshold below which a state is labelled unstable:
-  /// lambda_min < -stability_tolerance * max(1, |lambda_max|).
+  /// Tolerance of the stability rule (docs/solver.md: stable when
+  /// lambda_min >= -stability_tolerance * max_i |K_ii|).
   double stability_tolerance = 1e-9;
   /// Stable tracking: when a converged state is unstable, perturb along the unstable
   /// eigenvector and re-converge to the nearby stable equilibrium (a branch switch).
@@ -194,8 +191,10 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
 /// States record load_factor = lambda, displacement = u[monitored dof], reaction = lambda |F|.
 PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, const LoadPathOptions& options);
 
-/// Dispatches on options.control: solve_displacement_path or solve_load_path (with
-/// options.load, whose stability settings follow options.stability / num_eigenvalues).
+/// Runs the path method registered under options.control (path_method.h): "displacement" is
+/// solve_displacement_path; "load" is solve_load_path with options.load, whose stability
+/// settings, linear solver, threads and progress callback follow the path's. An unknown name:
+/// summary Failed, naming the registered methods.
 PathResult solve_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options);
 
 /// Lowest `count` eigenvalues (ascending) and their eigenvectors (columns, free dofs) of the
