@@ -7,6 +7,7 @@
 #include <oristudio/version.h>
 
 #include "output_folder.h"
+#include "pattern_report.h"
 #include "run.h"
 #include "workflow.h"
 
@@ -114,6 +115,8 @@ int main(int argc, char** argv) {
       return kExitBadInput;
     }
     if (*validate) {
+      if (!w.pattern_report.figures.empty())
+        std::cout << file << ": pattern " << w.scene.pattern << ": " << pattern_report_text(w.pattern_report) << "\n";
       for (const auto& m : w.warnings) std::cerr << "oristudio: warning: " << m << "\n";
       std::cout << file << ": valid (" << (w.optimize ? "optimization of " + std::to_string(w.design.size()) + " variable(s)" : "analysis only")
                 << ")\n";

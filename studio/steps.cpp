@@ -12,6 +12,7 @@
 #include "finite.h"
 #include "interrupt.h"
 #include "output_folder.h"
+#include "pattern_report.h"
 #include "summary_json.h"
 
 namespace oristudio::studio {
@@ -45,6 +46,7 @@ RunContext::RunContext(const Workflow& workflow, PluginLoader& loader, Log& l, O
   summary["name"] = w.name;
   // The settings actually used (after the fidelity preset and explicit overrides).
   summary["settings"] = settings_json(w);
+  if (!w.pattern_report.figures.empty()) summary["import"] = pattern_report_json(w.pattern_report);
 }
 
 void RunContext::raise_code(int c) {

@@ -45,7 +45,7 @@ json residuals_json(const std::vector<ConstraintSpec>& constraints, const Eigen:
 
 json settings_json(const Workflow& w) {
   return {{"fidelity", w.fidelity.empty() ? "none" : w.fidelity},
-          {"control", w.path.control == PathControl::Load ? "load" : "displacement"},
+          {"control", w.path.control.name},
           {"increments", w.path.increments},
           {"residual_tolerance", w.path.newton.residual_tolerance},
           {"correction_tolerance", w.path.newton.correction_tolerance},

@@ -615,9 +615,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   if (const YAML::Node a = root["analysis"]) {
     if (ck.keys(a, "analysis", {"control", "increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "refine_critical_points", "newton", "load"})) {
       if (a["control"]) if (auto v = ck.string(a["control"], "analysis.control")) {
-        if (*v == "displacement") w.path.control = PathControl::Displacement;
-        else if (*v == "load") w.path.control = PathControl::Load;
-        else ck.error(a["control"], "analysis.control", "expected displacement or load" + did_you_mean(*v, {"displacement", "load"}));
+        if (find_path_method(*v)) w.path.control = PathControl{*v};
+        else ck.error(a["control"], "analysis.control", "expected a path method: " + Checker::list(path_method_names()) + did_you_mean(*v, path_method_names()));
       }
       if (const YAML::Node l = a["load"]) {
         if (ck.keys(l, "analysis.load", {"initial_load_factor", "increments", "max_load_factor", "max_displacement", "monitor",
@@ -909,7 +908,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
     }
   }
   w.optimize = !w.design.empty();
-  if (w.path.control == PathControl::Displacement && root["loads"] && !w.scene.loads.empty())
+  if (find_path_method(w.path.control.name)->drive == PathDrive::Displacements && root["loads"] && !w.scene.loads.empty())
     w.warnings.push_back(ck.where(root["loads"], "loads") +
                          ": loads have no effect under displacement control (analysis.control: load uses them)");
   if (w.optimize && w.scene.model_options.bar_areas.enabled)
@@ -977,6 +976,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   try {
     SceneBuilder sb(loader, w.scene);
     SceneInstance inst = sb.build();
+    w.pattern_report = inst.pattern.report;  // an importer's summary: validate prints it, run writes it
+    for (const auto& m : inst.pattern.report.warnings) w.warnings.push_back(ck.where(root["pattern"], "pattern") + ": " + m);
     const auto fams = pattern_families(inst.pattern);
     for (const auto& f : fams) {
       bool have = false;
@@ -1003,7 +1004,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
         ck.raw(e.what());
       }
     }
-    if (w.path.control == PathControl::Displacement) {
+    if (find_path_method(w.path.control.name)->drive == PathDrive::Displacements) {
       if (!root["displacements"]) ck.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");
       else if (inst.bc.prescribed.empty()) ck.error(root["displacements"], "displacements", "no degree of freedom is prescribed");
     } else {
