@@ -120,14 +120,43 @@ struct Reader {
 
 }  // namespace
 
-std::string run_fingerprint(const std::string& workflow_file, const std::vector<std::string>& overrides) {
-  std::ifstream in(workflow_file, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string all = std::string(ORISTUDIO_VERSION_STRING) + '\0' + text.str();
-  for (const auto& o : overrides) all += '\0' + o;
+std::vector<std::string> run_inputs(const Workflow& w, PluginLoader& loader) {
+  std::vector<std::string> files = {"/proc/self/exe", w.file};
+  // A plugin's library, and the files its parameters name.
+  auto add = [&](const LoadedPlugin& lp, const ParamSet& values) {
+    files.push_back(lp.library);
+    for (const ParamSpec& spec : lp.params.specs())
+      if (spec.is_path && values.has(spec.name)) files.push_back(values.string(spec.name));
+  };
+  add(loader.get(PluginKind::Pattern, w.scene.pattern), w.scene.pattern_params);
+  for (const MaterialSpec& m : w.scene.materials) {
+    const LoadedPlugin* law = nullptr;
+    try {
+      law = &loader.get(PluginKind::BarLaw, m.law);
+    } catch (const PluginError&) {  // not a bar law: a spring law (validation checked it is one)
+      law = &loader.get(PluginKind::SpringLaw, m.law);
+    }
+    add(*law, m.params);
+  }
+  for (size_t k = 0; k < w.objective_names.size(); ++k)
+    add(loader.get(PluginKind::Objective, w.objective_names[k].first), w.objective_params[k]);
+  return files;
+}
+
+std::string run_fingerprint(const std::vector<std::string>& inputs, const std::vector<std::string>& overrides) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a
-  for (unsigned char ch : all) h = (h ^ ch) * 1099511628211ull;
+  auto mix = [&h](const std::string& bytes) {
+    for (unsigned char ch : bytes) h = (h ^ ch) * 1099511628211ull;
+    h = (h ^ 0xffu) * 1099511628211ull;  // a separator no UTF-8 text holds
+  };
+  mix(ORISTUDIO_VERSION_STRING);
+  for (const auto& f : inputs) {
+    std::ifstream in(f, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    mix(text.str());
+  }
+  for (const auto& o : overrides) mix(o);
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
   return buf;

@@ -10,6 +10,9 @@
 #include <vector>
 
 #include <oristudio/design.h>
+#include <oristudio/plugin_loader.h>
+
+#include "workflow.h"
 
 namespace oristudio::studio {
 
@@ -20,9 +23,16 @@ struct Checkpoint {
   std::vector<OptimizationSummary> stages;
 };
 
-/// What makes two runs the same computation: the program version, the workflow file's bytes
-/// and the --set / --unset edits, in order (FNV-1a, 64 bits, as hex).
-std::string run_fingerprint(const std::string& workflow_file, const std::vector<std::string>& overrides);
+/// The files whose bytes decide a run's results: the running program, the workflow file, the
+/// library of every plugin the workflow names (pattern, laws, objectives) and every file a
+/// plugin parameter names (declared a path, e.g. fold-file's `file`). Plugins are loaded
+/// already (the workflow was validated).
+std::vector<std::string> run_inputs(const Workflow& w, PluginLoader& loader);
+
+/// What makes two runs the same computation: the program version, the bytes of `inputs`
+/// (run_inputs()), in order, and the --set / --unset edits, in order (FNV-1a, 64 bits, as hex).
+/// A file that cannot be read counts as empty.
+std::string run_fingerprint(const std::vector<std::string>& inputs, const std::vector<std::string>& overrides);
 
 /// The checkpoint as JSON text.
 std::string checkpoint_text(const Checkpoint& c);

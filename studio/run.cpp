@@ -30,8 +30,8 @@ std::optional<Checkpoint> find_checkpoint(const OutputFolder& folder, const std:
       notes->push_back("--resume: " + dir + "/" + kCheckpointFile + " is not readable (" + why + "); not resumed from it");
     } else if (c->fingerprint != fingerprint) {
       notes->push_back("--resume: the checkpoint in " + dir +
-                       " is of another workflow, other --set/--unset edits or another oristudio version; not resumed "
-                       "from it");
+                       " is of another computation (another workflow, other --set/--unset edits, or a changed input "
+                       "file, plugin or program); not resumed from it");
     } else {
       *from = dir;
       return c;
@@ -54,7 +54,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   }
   // The folder is checked, locked and proven writable before the first solve.
   std::unique_ptr<OutputFolder> folder;
-  const std::string fingerprint = run_fingerprint(w.file, ro.overrides);
+  const std::string fingerprint = w.staged ? run_fingerprint(run_inputs(w, loader), ro.overrides) : "";
   std::optional<Checkpoint> resume;
   std::string resumed_from;
   std::vector<std::string> notes;

@@ -113,15 +113,38 @@ TEST_CASE("checkpoint: what is not a checkpoint is refused, with the reason", "[
   CHECK(parse_checkpoint(good, &why));
 }
 
-TEST_CASE("checkpoint: the fingerprint is the workflow's bytes and the edits in order", "[resume]") {
+TEST_CASE("checkpoint: the fingerprint is the bytes of the inputs and the edits in order", "[resume]") {
   const auto dir = clitest::scratch("fingerprint");
-  const auto a = dir / "a.yaml", b = dir / "b.yaml";
+  const std::string a = (dir / "a.yaml").string(), b = (dir / "b.yaml").string(), c = (dir / "c.fold").string();
   clitest::spit(a, "name: x\n");
   clitest::spit(b, "name: x\n");
-  CHECK(run_fingerprint(a.string(), {}) == run_fingerprint(b.string(), {}));  // bytes, not the name
-  CHECK(run_fingerprint(a.string(), {"k=1", "j=2"}) != run_fingerprint(a.string(), {"j=2", "k=1"}));
-  CHECK(run_fingerprint(a.string(), {"k=1"}) != run_fingerprint(a.string(), {}));
-  const std::string before = run_fingerprint(a.string(), {});
-  clitest::spit(a, "name: y\n");
-  CHECK(run_fingerprint(a.string(), {}) != before);
+  clitest::spit(c, "{}");
+  CHECK(run_fingerprint({a}, {}) == run_fingerprint({b}, {}));  // bytes, not names
+  CHECK(run_fingerprint({a, c}, {}) != run_fingerprint({a}, {}));
+  CHECK(run_fingerprint({a}, {"k=1", "j=2"}) != run_fingerprint({a}, {"j=2", "k=1"}));
+  CHECK(run_fingerprint({a}, {"k=1"}) != run_fingerprint({a}, {}));
+  CHECK(run_fingerprint({a}, {"k=1"}) != run_fingerprint({a}, {"k=", "1"}));
+  const std::string before = run_fingerprint({a, c}, {});
+  clitest::spit(c, "{ }");
+  CHECK(run_fingerprint({a, c}, {}) != before);
+}
+
+TEST_CASE("checkpoint: a run's inputs are the program, the workflow, its plugins and the files they read",
+          "[resume]") {
+  PluginLoader loader;
+  const std::string file = std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/fold-square-twist.yaml";
+  const Workflow w = load_workflow(file, {}, loader);
+  const std::vector<std::string> in = run_inputs(w, loader);
+  REQUIRE(in.size() >= 5);
+  CHECK(in[0] == "/proc/self/exe");
+  CHECK(in[1] == file);
+  auto has = [&](const std::string& tail) {
+    for (const auto& f : in)
+      if (f.size() >= tail.size() && f.compare(f.size() - tail.size(), tail.size(), tail) == 0) return true;
+    return false;
+  };
+  CHECK(has("ori-fold-file.so"));
+  CHECK(has("tests/data/fold/square_twist_flat.fold"));  // the pattern's `file`
+  CHECK(has("ori-ogden-bar.so"));
+  CHECK(has("ori-enhanced-linear-spring.so"));
 }

@@ -78,7 +78,7 @@ TEST_CASE("resume: a checkpoint of another computation is not used", "[cli][resu
   const auto second = args({"run", kWorkflow, "-o", out.string(), "--resume", "--set", "stages.count=3"});
   const Child r = spawn(second, dir);
   CHECK(wait_for(r) == 0);
-  CHECK_THAT(r.err(), Contains("is of another workflow, other --set/--unset edits"));
+  CHECK_THAT(r.err(), Contains("is of another computation"));
   CHECK_THAT(r.err(), Contains("no checkpoint of this run"));
   const json s = json::parse(slurp(out / "summary.json"));
   CHECK_FALSE(s.contains("resumed"));
