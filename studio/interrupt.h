@@ -38,9 +38,10 @@ std::string signal_name(int signal);
 
 /// Test hook (docs/reliability.md): with ORISTUDIO_TEST_SIGNAL="<point>=<n>:<SIGNAL>" in the
 /// environment, e.g. "after-stage=4:SIGKILL", the run sends itself SIGNAL when it passes `point`
-/// for the n-th time (stage n finished and written, optimizer iteration n recorded), so that
-/// tests interrupt, kill or stop a run at a given moment without timing. Points: "after-stage",
-/// "after-iteration". Signals: SIGINT, SIGTERM, SIGKILL, SIGSTOP.
+/// for the n-th time (stage n finished and written, optimizer iteration n recorded, an optimizer
+/// iteration of stage n recorded), so that tests interrupt, kill or stop a run at a given moment
+/// without timing. Points: "after-stage", "after-iteration", "in-stage". Signals: SIGINT,
+/// SIGTERM, SIGKILL, SIGSTOP.
 void test_signal_point(const std::string& point, int n);
 
 }  // namespace oristudio::studio

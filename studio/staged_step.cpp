@@ -56,6 +56,7 @@ void stage_iteration(RunContext& c, int stage, const IterationRecord& r, std::ch
   if (stage > 0) m << "  time left ~" << static_cast<int>(el / stage * (M + 1 - stage)) << " s";
   c.log.progress(m.str());
   c.log.set_phase(m.str());
+  test_signal_point("in-stage", stage);
   check_interrupt();
 }
 

@@ -1,6 +1,7 @@
 // Resume (issue 10; studio/checkpoint.h, docs/reliability.md "Resume"): a staged run killed or
-// interrupted after its stage 4 continues with `oristudio run FILE --resume` and ends with the
-// files of an uninterrupted run, bitwise (the three-crease staged workflow, 11 stages).
+// interrupted after its stage 4, or killed during stage 5, continues with `oristudio run FILE
+// --resume` and ends with the files of an uninterrupted run, bitwise (the three-crease staged
+// workflow, 11 stages).
 #include <catch2/catch.hpp>
 
 #include <signal.h>
@@ -41,6 +42,14 @@ TEST_CASE("resume: a staged run stopped after stage 4 resumes to the uninterrupt
     REQUIRE(left.size() == 1);
     const json cp = json::parse(slurp(left[0] / "checkpoint.json"));
     CHECK(cp["stages"].size() == 5);
+  }
+  SECTION("killed (SIGKILL) in the middle of stage 5's optimization") {
+    CHECK(run({"run", kWorkflow, "-o", out.string(), "-q"}, dir, "in-stage=5:SIGKILL") == 128 + SIGKILL);
+    CHECK_FALSE(fs::exists(out));
+    const auto left = run_folders(out);
+    REQUIRE(left.size() == 1);
+    const json cp = json::parse(slurp(left[0] / "checkpoint.json"));
+    CHECK(cp["stages"].size() == 5);  // stages 0-4; stage 5 is optimized again
   }
   SECTION("interrupted (SIGINT) after stage 4") {
     CHECK(run({"run", kWorkflow, "-o", out.string(), "-q"}, dir, "after-stage=4:SIGINT") == 130);
