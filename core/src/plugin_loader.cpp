@@ -122,30 +122,50 @@ std::vector<std::string> PluginLoader::available_names() const {
   return {names.begin(), names.end()};
 }
 
-void PluginLoader::load_library(const std::string& file) {
+namespace {
+std::string declared_list(const PluginManifest& m) {
+  std::string s;
+  for (const auto& p : m.plugins) s += (s.empty() ? "" : ", ") + p.second + " (" + to_string(p.first) + ")";
+  return s;
+}
+PluginError wrong_kind(const std::string& name, const std::string& library, PluginKind is, PluginKind needed) {
+  return PluginError("plugin '" + name + "' (" + library + ") is a " + to_string(is) + " plugin, but a " +
+                     to_string(needed) + " is needed here");
+}
+}  // namespace
+
+// Everything that can be checked without running the library's code: its manifest, its API
+// version, and that none of its plugin names is taken by a library already loaded.
+PluginManifest PluginLoader::checked_manifest(const std::string& file) const {
+  PluginManifest m = read_plugin_manifest(file);
+  if (m.api_version != ORISTUDIO_API_VERSION)
+    throw PluginError("plugin library " + file + " was built against OriStudio plugin API version " +
+                      std::to_string(m.api_version) + ", but this oristudio has API version " +
+                      std::to_string(ORISTUDIO_API_VERSION) +
+                      "; it was not loaded (none of its code ran): rebuild the plugin against this OriStudio "
+                      "(find_package(OriStudio)) or remove it from the plugin path");
+  for (const auto& p : m.plugins) {
+    auto clash = plugins_.find(p.second);
+    if (clash != plugins_.end() && real_path(clash->second.library) != real_path(file))
+      throw PluginError("duplicate plugin name '" + p.second + "': registered by " + clash->second.library +
+                        " and by " + file + " (which was not loaded). Rename one of them or remove one library "
+                        "from the plugin path.");
+  }
+  return m;
+}
+
+void PluginLoader::load_library(const std::string& file, const PluginManifest& manifest) {
   const std::string rp = real_path(file);
   if (loaded_files_.count(rp)) return;
+  // From here on the library's code runs: its static constructors and those of the libraries
+  // it needs (docs/plugins.md, "What loading a plugin executes").
   void* h = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!h) {
     const char* e = dlerror();
     throw PluginError("cannot load plugin library " + file + ": " + (e ? e : "unknown error") +
                       ". Check its dependencies with `ldd " + file + "` or rebuild it against this OriStudio.");
   }
-  using VersionFn = int (*)();
   using EntriesFn = const PluginEntry* (*)(int*);
-  auto version = reinterpret_cast<VersionFn>(dlsym(h, "oristudio_plugin_api_version"));
-  if (!version) {
-    dlclose(h);
-    throw PluginError("library " + file + " is not an OriStudio plugin (no oristudio_plugin_api_version entry); "
-                      "build plugins with the CMake function oristudio_add_plugin()");
-  }
-  const int v = version();
-  if (v != ORISTUDIO_API_VERSION) {
-    dlclose(h);
-    throw PluginError("plugin library " + file + " was built against OriStudio plugin API version " + std::to_string(v) +
-                      ", but this oristudio has API version " + std::to_string(ORISTUDIO_API_VERSION) +
-                      ": rebuild the plugin against this OriStudio (find_package(OriStudio)) or remove it from the plugin path");
-  }
   auto entries = reinterpret_cast<EntriesFn>(dlsym(h, "oristudio_plugin_entries"));
   if (!entries) {
     dlclose(h);
@@ -153,17 +173,19 @@ void PluginLoader::load_library(const std::string& file) {
   }
   int count = 0;
   const PluginEntry* list = entries(&count);
+  std::set<std::pair<PluginKind, std::string>> declared(manifest.plugins.begin(), manifest.plugins.end()), registered;
+  for (int k = 0; k < count; ++k) registered.emplace(list[k].kind, list[k].name);
+  if (registered != declared || count != static_cast<int>(manifest.plugins.size())) {
+    dlclose(h);
+    std::string reg;
+    for (const auto& p : registered) reg += (reg.empty() ? "" : ", ") + p.second + " (" + to_string(p.first) + ")";
+    throw PluginError("plugin library " + file + " registers " + (reg.empty() ? "no plugin" : reg) +
+                      " but its manifest declares " + declared_list(manifest) +
+                      "; rebuild it with oristudio_add_plugin() and ORISTUDIO_REGISTER_*");
+  }
   std::map<std::string, LoadedPlugin> mine;
   for (int k = 0; k < count; ++k) {
     const PluginEntry& e = list[k];
-    const std::string name = e.name;
-    auto clash = plugins_.find(name);
-    if (clash != plugins_.end() || mine.count(name)) {
-      const std::string other = clash != plugins_.end() ? clash->second.library : file;
-      dlclose(h);
-      throw PluginError("duplicate plugin name '" + name + "': registered by " + other + " and by " + file +
-                        ". Rename one of them or remove one library from the plugin path.");
-    }
     LoadedPlugin lp;
     lp.entry = e;
     lp.library = file;
@@ -171,9 +193,9 @@ void PluginLoader::load_library(const std::string& file) {
       lp.params = e.params();
     } catch (const std::exception& ex) {
       dlclose(h);
-      throw PluginError("plugin '" + name + "' in " + file + " has an invalid parameter declaration: " + ex.what());
+      throw PluginError("plugin '" + std::string(e.name) + "' in " + file + " has an invalid parameter declaration: " + ex.what());
     }
-    mine.emplace(name, std::move(lp));
+    mine.emplace(e.name, std::move(lp));
   }
   for (auto& kv : mine) plugins_.emplace(kv.first, std::move(kv.second));
   handles_.push_back(h);
@@ -190,7 +212,16 @@ const LoadedPlugin& PluginLoader::get(PluginKind kind, const std::string& name) 
       throw PluginError("plugin '" + name + "' is found twice on the plugin path:" + list +
                         "\nremove one of them or drop its folder from ORISTUDIO_PLUGIN_PATH / plugin_paths");
     }
-    if (files.size() == 1) load_library(files[0]);
+    if (files.size() == 1) {
+      const PluginManifest m = checked_manifest(files[0]);
+      auto declared = std::find_if(m.plugins.begin(), m.plugins.end(), [&](const auto& p) { return p.second == name; });
+      if (declared == m.plugins.end())
+        throw PluginError("library " + files[0] + " is named for plugin '" + name + "' but does not declare it (it declares " +
+                          declared_list(m) + "); it was not loaded. Rename the file or rebuild it with "
+                          "oristudio_add_plugin(" + name + " ...)");
+      if (declared->first != kind) throw wrong_kind(name, files[0] + ", not loaded", declared->first, kind);
+      load_library(files[0], m);
+    }
     it = plugins_.find(name);
   }
   if (it == plugins_.end()) {
@@ -201,9 +232,7 @@ const LoadedPlugin& PluginLoader::get(PluginKind kind, const std::string& name) 
                       (dirs.empty() ? "<empty path>" : dirs) +
                       "); run `oristudio plugins` to list them, or add its folder to ORISTUDIO_PLUGIN_PATH");
   }
-  if (it->second.entry.kind != kind)
-    throw PluginError("plugin '" + name + "' (" + it->second.library + ") is a " + to_string(it->second.entry.kind) +
-                      " plugin, but a " + to_string(kind) + " is needed here");
+  if (it->second.entry.kind != kind) throw wrong_kind(name, it->second.library, it->second.entry.kind, kind);
   return it->second;
 }
 
@@ -215,7 +244,7 @@ std::vector<const LoadedPlugin*> PluginLoader::load_all(std::vector<std::string>
     }
     for (const auto& f : files) {
       try {
-        load_library(f);
+        load_library(f, checked_manifest(f));
       } catch (const PluginError& e) {
         if (errors) errors->push_back(e.what());
       }

@@ -21,10 +21,19 @@ add_custom_command(TARGET ori-test-same POST_BUILD
   VERBATIM)
 # fragile/: a spring law that breaks above a stiffness (a diverging stage in the CLI tests).
 oristudio_add_plugin(test-fragile-spring SOURCES ${_p}/fragile.cpp OUTPUT_DIRECTORY "${_tp}/fragile")
-# noentry/: a valid shared library without the OriStudio entry points.
+# ctor/, ctor-badver/: a plugin whose static constructor writes <folder>/constructor-ran, built
+# with this API version and with API version 999 (refused before any of its code runs).
+oristudio_add_plugin(test-ctor SOURCES ${_p}/ctor.cpp OUTPUT_DIRECTORY "${_tp}/ctor")
+target_compile_definitions(ori-test-ctor PRIVATE TEST_CTOR_NAME="test-ctor" TEST_CTOR_MARKER="${_tp}/ctor/constructor-ran")
+oristudio_add_plugin(test-ctor-badver SOURCES ${_p}/ctor.cpp OUTPUT_DIRECTORY "${_tp}/ctor-badver" API_VERSION 999)
+target_compile_definitions(ori-test-ctor-badver PRIVATE TEST_CTOR_NAME="test-ctor-badver"
+  TEST_CTOR_MARKER="${_tp}/ctor-badver/constructor-ran")
+# noentry/: a valid shared library without the OriStudio manifest and entry points, whose static
+# constructor writes noentry/constructor-ran.
 add_library(ori-test-noentry MODULE ${_p}/noentry.cpp)
 set_target_properties(ori-test-noentry PROPERTIES PREFIX "" OUTPUT_NAME "ori-test-noentry"
   LIBRARY_OUTPUT_DIRECTORY "${_tp}/noentry")
+target_compile_definitions(ori-test-noentry PRIVATE TEST_CTOR_MARKER="${_tp}/noentry/constructor-ran")
 # broken/: ori-broken.so is not an ELF file at all (written at configure time).
 file(MAKE_DIRECTORY "${_tp}/broken")
 string(REPEAT "this is not a shared library, just garbage text standing in for a corrupt download\n" 8 _garbage)
@@ -32,7 +41,7 @@ file(WRITE "${_tp}/broken/ori-broken.so" "${_garbage}")
 
 oristudio_test_executable(loader_tests SOURCES loader_test.cpp LIBS oristudio_core)
 add_dependencies(loader_tests ori-test-good ori-test-other ori-test-badver ori-test-dupa ori-test-dupb
-  ori-test-same ori-test-noentry)
+  ori-test-same ori-test-noentry ori-test-ctor ori-test-ctor-badver)
 # The built-in plugins are on the default search path of the test executable (build tree).
 foreach(_builtin ori-one-crease ori-linear-bar ori-linear-spring ori-stored-energy)
   if(TARGET ${_builtin})

@@ -5,13 +5,18 @@
 //   dup-a/    ori-test-dupa.so registering "test-dupa" and "test-dup"
 //   dup-b/    ori-test-dupb.so registering "test-dupb" and "test-dup"
 //   same-a/, same-b/   the same ori-test-same.so in two folders
-//   noentry/  ori-test-noentry.so, a shared library without the plugin entry points
+//   noentry/  ori-test-noentry.so, a shared library without the manifest and entry points
 //   broken/   ori-broken.so, a text file (not ELF)
+//   ctor/, ctor-badver/  ori-test-ctor.so and ori-test-ctor-badver.so (API version 999), whose
+//             static constructors write <folder>/constructor-ran (noentry's does too)
 #include <catch2/catch.hpp>
 
 #include <stdlib.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -220,7 +225,8 @@ TEST_CASE("a file that is not a shared library: the message names it and says wh
   REQUIRE(L.exists("broken"));
   const std::string m = plugin_error([&] { L.get(PluginKind::Pattern, "broken"); });
   CHECK_THAT(m, Contains("cannot load plugin library " + file));
-  CHECK_THAT(m, Contains("rebuild") || Contains("ldd"));
+  CHECK_THAT(m, Contains("not an ELF file"));
+  CHECK_THAT(m, Contains("Rebuild") || Contains("ldd"));
   CHECK(L.libraries_loaded() == 0);
 
   std::vector<std::string> errors;
@@ -238,7 +244,79 @@ TEST_CASE("a shared library without the plugin entry points is refused", "[loade
   const std::string m = plugin_error([&] { L.get(PluginKind::Pattern, "test-noentry"); });
   CHECK_THAT(m, Contains(file));
   CHECK_THAT(m, Contains("not an OriStudio plugin"));
+  CHECK_THAT(m, Contains("no .note.oristudio section"));
   CHECK_THAT(m, Contains("oristudio_add_plugin"));
+  CHECK_THAT(m, Contains("not loaded (none of its code ran)"));
+  CHECK(L.libraries_loaded() == 0);
+}
+
+namespace {
+std::string marker(const std::string& c) { return dir(c) + "/constructor-ran"; }
+bool exists(const std::string& f) { return access(f.c_str(), F_OK) == 0; }
+std::string file_bytes(const std::string& f) {
+  std::ifstream in(f, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+}  // namespace
+
+TEST_CASE("a library refused for its API version or for having no manifest runs none of its code", "[loader]") {
+  EnvGuard env;
+  for (const char* c : {"ctor", "ctor-badver", "noentry"}) unlink(marker(c).c_str());
+  // Control: the same source at this API version loads, and loading runs its static constructor.
+  {
+    PluginLoader L;
+    L.prepend_path(dir("ctor"));
+    CHECK(L.get(PluginKind::Pattern, "test-ctor").library == dir("ctor") + "/ori-test-ctor.so");
+    CHECK(exists(marker("ctor")));
+  }
+  PluginLoader L;
+  L.prepend_path(dir("ctor-badver"));
+  L.prepend_path(dir("noentry"));
+  const std::string v = plugin_error([&] { L.get(PluginKind::Pattern, "test-ctor-badver"); });
+  CHECK_THAT(v, Contains(dir("ctor-badver") + "/ori-test-ctor-badver.so") && Contains("version 999"));
+  CHECK_THAT(v, Contains("not loaded (none of its code ran)"));
+  const std::string n = plugin_error([&] { L.get(PluginKind::Pattern, "test-noentry"); });
+  CHECK_THAT(n, Contains("not an OriStudio plugin"));
+  // `oristudio plugins` (load_all) refuses them the same way.
+  std::vector<std::string> errors;
+  L.load_all(&errors);
+  for (const char* f : {"ctor-badver/ori-test-ctor-badver.so", "noentry/ori-test-noentry.so"}) {
+    bool reported = false;
+    for (const auto& e : errors) reported |= e.find(dir(f)) != std::string::npos && e.find("not loaded") != std::string::npos;
+    CHECK(reported);
+  }
+  CHECK_FALSE(exists(marker("ctor-badver")));
+  CHECK_FALSE(exists(marker("noentry")));
+}
+
+TEST_CASE("the manifest is read from the file: API version and every plugin with its kind", "[loader]") {
+  const PluginManifest good = read_plugin_manifest(dir("good") + "/ori-test-good.so");
+  CHECK(good.api_version == ORISTUDIO_API_VERSION);
+  REQUIRE(good.plugins.size() == 1);
+  CHECK(good.plugins[0] == std::make_pair(PluginKind::Pattern, std::string("test-good")));
+  const PluginManifest other = read_plugin_manifest(dir("good") + "/ori-test-other.so");
+  REQUIRE(other.plugins.size() == 1);
+  CHECK(other.plugins[0] == std::make_pair(PluginKind::BarLaw, std::string("test-other")));
+  const PluginManifest dup = read_plugin_manifest(dir("dup-a") + "/ori-test-dupa.so");
+  CHECK(dup.plugins.size() == 2);
+  CHECK(read_plugin_manifest(dir("badver") + "/ori-test-badver.so").api_version == 999);
+  // The same from the bytes; cut short anywhere, it is refused with the file's name, never read past its end.
+  const std::string bytes = file_bytes(dir("good") + "/ori-test-good.so");
+  CHECK(parse_plugin_manifest(bytes, "x.so").plugins == good.plugins);
+  for (size_t cut : {size_t(0), size_t(3), size_t(63), size_t(64), bytes.size() / 2, bytes.size() - 1}) {
+    INFO("cut at " << cut);
+    const std::string m = plugin_error([&] { parse_plugin_manifest(bytes.substr(0, cut), "cut.so"); });
+    CHECK_THAT(m, Contains("cut.so") && Contains("not loaded"));
+  }
+}
+
+TEST_CASE("a library is checked against the plugin asked for before it is opened", "[loader]") {
+  EnvGuard env;
+  PluginLoader L;
+  L.prepend_path(dir("good"));
+  // Wrong kind: refused from the manifest, the library stays closed.
+  const std::string m = plugin_error([&] { L.get(PluginKind::Objective, "test-good"); });
+  CHECK_THAT(m, Contains("is a pattern plugin") && Contains("not loaded"));
   CHECK(L.libraries_loaded() == 0);
 }
 

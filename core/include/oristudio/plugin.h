@@ -11,7 +11,16 @@
 //   ORISTUDIO_REGISTER_PATTERN(OneCrease, "one-crease", "The paper's Section 2 truss.");
 //
 // A plugin library is built with the CMake function oristudio_add_plugin(<name> SOURCES ...),
-// which names it ori-<name>.so and adds the entry points the loader checks (API version first).
+// which names it ori-<name>.so and adds the entry point the loader calls.
+//
+// The plugin manifest: every library carries, in its ELF note section ".note.oristudio", the
+// API version it was built against (written by oristudio_add_plugin's generated entry file) and
+// one note per registered plugin, its kind and name (written by ORISTUDIO_REGISTER_*). The
+// loader reads these notes from the file before it opens the library (dlopen), so a library of
+// another API version, or one that is not an OriStudio plugin, is refused before any of its
+// code runs (docs/plugins.md, "What loading a plugin executes"). Hence NAME must be a string
+// literal.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -72,13 +81,39 @@ template <class T, class Base>
 std::unique_ptr<Base> make_plugin(const ParamSet& p) {
   return std::make_unique<T>(p);
 }
+
+/// The ELF note records of the plugin manifest (owner "OriStudio"), laid out as the ELF
+/// specification lays out a note: namesz, descsz, type, the owner name and the descriptor, each
+/// padded to 4 bytes. core/src/plugin_manifest.cpp reads them.
+constexpr std::uint32_t kNoteApiVersion = 1;  ///< descriptor: uint32 API version
+constexpr std::uint32_t kNotePlugin = 2;      ///< descriptor: uint32 PluginKind, then the name (NUL-terminated)
+struct ApiVersionNote {
+  std::uint32_t namesz, descsz, type;
+  char owner[12];
+  std::uint32_t version;
+};
+template <std::size_t N>  // N = sizeof the name literal, NUL included
+struct PluginNote {
+  std::uint32_t namesz, descsz, type;
+  char owner[12];
+  std::uint32_t kind;
+  char name[(N + 3) / 4 * 4];
+};
 }  // namespace detail
 
 }  // namespace oristudio
 
 #define ORISTUDIO_CONCAT_(a, b) a##b
 #define ORISTUDIO_CONCAT(a, b) ORISTUDIO_CONCAT_(a, b)
+// The section is allocated and of type SHT_NOTE (its name starts with ".note"), so
+// `readelf -n ori-<name>.so` lists the manifest.
+#define ORISTUDIO_PLUGIN_NOTE_SECTION __attribute__((used, section(".note.oristudio"), aligned(4)))
 #define ORISTUDIO_REGISTER_(KIND, BASE, CLASS, NAME, DOC)                                   \
+  ORISTUDIO_PLUGIN_NOTE_SECTION static const ::oristudio::detail::PluginNote<sizeof(NAME)>  \
+      ORISTUDIO_CONCAT(ori_plugin_note_, __LINE__) = {                                      \
+          10, static_cast<std::uint32_t>(4 + (sizeof(NAME) + 3) / 4 * 4),                   \
+          ::oristudio::detail::kNotePlugin, "OriStudio",                                    \
+          static_cast<std::uint32_t>(::oristudio::PluginKind::KIND), NAME};                 \
   static ::oristudio::detail::Registrar ORISTUDIO_CONCAT(ori_registrar_, __LINE__)(          \
       ::oristudio::PluginKind::KIND, NAME, DOC, &CLASS::Params,                             \
       reinterpret_cast<void*>(&::oristudio::detail::make_plugin<CLASS, ::oristudio::BASE>))

@@ -3,11 +3,13 @@
 //
 // Search path, in order: folders a workflow lists, $ORISTUDIO_PLUGIN_PATH (colon-separated),
 // the build tree's plugin folder, the installed plugin folder. A plugin named N lives in a
-// library ori-N.so; only the libraries a workflow names are opened.
+// library ori-N.so; only the libraries a workflow names are opened, and each only after its
+// manifest (read from the file, before dlopen) shows this API version and the plugin asked for.
 #include <map>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "oristudio/plugin.h"
@@ -19,6 +21,21 @@ class PluginError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// What a plugin library declares about itself in its ELF notes (oristudio/plugin.h): the API
+/// version it was built against and each plugin it registers, read from the file's bytes
+/// without loading it.
+struct PluginManifest {
+  int api_version = -1;
+  std::vector<std::pair<PluginKind, std::string>> plugins;  ///< (kind, name), in link order
+};
+
+/// Reads the manifest of the library `file`; nothing of the library runs.
+/// Throws PluginError naming the file when it is not a regular file, not a 64-bit ELF shared
+/// library for this machine, or has no valid manifest (not built with oristudio_add_plugin()).
+PluginManifest read_plugin_manifest(const std::string& file);
+/// The same from the library's bytes; `file` names it in messages.
+PluginManifest parse_plugin_manifest(const std::string& bytes, const std::string& file);
 
 struct LoadedPlugin {
   PluginEntry entry;
@@ -38,7 +55,9 @@ class PluginLoader {
   const std::vector<std::string>& search_path() const { return path_; }
 
   /// Finds and loads plugin `name` of `kind`. Throws PluginError when it is missing, found
-  /// twice, of another kind, or its library fails to load or has another API version.
+  /// twice, of another kind, or its library fails to load or has another API version. The
+  /// library's manifest is checked before it is opened: a library of another API version, one
+  /// without a manifest, or one that does not declare `name` (of `kind`) runs no code.
   const LoadedPlugin& get(PluginKind kind, const std::string& name);
   /// True if a library for `name` exists on the search path (does not load it).
   bool exists(const std::string& name) const;
@@ -58,7 +77,8 @@ class PluginLoader {
   int libraries_loaded() const { return static_cast<int>(handles_.size()); }
 
  private:
-  void load_library(const std::string& file);
+  PluginManifest checked_manifest(const std::string& file) const;
+  void load_library(const std::string& file, const PluginManifest& manifest);
   std::vector<std::string> find_files(const std::string& name) const;
   std::vector<std::string> path_;
   std::vector<void*> handles_;
