@@ -85,6 +85,53 @@ struct Field {
   bool present() const { return value != nullptr; }
 };
 
+// Where the JSON parser is, as a field path such as "vertices_coords[3][1]", kept up to date by
+// the parser's callback, so that an error the parser reports without a position names its field.
+// It also refuses nesting deeper than kMaxDepth (a FOLD file nests four levels: file_frames[k].
+// faces_vertices[i][j]), which later recursive steps (printing a value) could not handle.
+class JsonPath {
+ public:
+  static constexpr int kMaxDepth = 64;
+  explicit JsonPath(std::string file) : file_(std::move(file)) {}
+  json::parser_callback_t callback() {
+    return [this](int depth, json::parse_event_t event, json& parsed) {
+      if (depth > kMaxDepth)
+        throw std::invalid_argument(file_ + ": " + str() + ": the JSON nests deeper than " + std::to_string(kMaxDepth) +
+                                    " levels; a FOLD file nests at most four");
+      switch (event) {
+        case json::parse_event_t::object_start: stack_.push_back({false, 0, ""}); break;
+        case json::parse_event_t::array_start: stack_.push_back({true, 0, ""}); break;
+        case json::parse_event_t::key: stack_.back().key = parsed.is_string() ? parsed.get<std::string>() : ""; break;
+        case json::parse_event_t::object_end:
+        case json::parse_event_t::array_end:
+          if (!stack_.empty()) stack_.pop_back();
+          next();
+          break;
+        case json::parse_event_t::value: next(); break;
+      }
+      return true;
+    };
+  }
+  std::string str() const {
+    std::string s;
+    for (const auto& l : stack_)
+      s += l.array ? "[" + std::to_string(l.index) + "]" : (s.empty() ? "" : ".") + l.key;
+    return s.empty() ? "the top level" : s;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    size_t index;  // arrays: elements completed so far = the index of the current one
+    std::string key;
+  };
+  void next() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+  }
+  std::string file_;
+  std::vector<Level> stack_;
+};
+
 class FoldReader {
  public:
   FoldReader(std::string file, long frame, bool fold_angle_rest, double scale)
@@ -113,8 +160,15 @@ class FoldReader {
 
   void load() {
     const std::string text = oristudio::patterns::read_import_file(file_);
+    JsonPath where(file_);
     try {
-      root_ = json::parse(text);
+      root_ = json::parse(text, where.callback());
+    } catch (const json::out_of_range& e) {
+      // A number too large for a double (1e999): the parser gives no position, the path does.
+      std::string why = e.what();
+      const size_t q = why.find('\'');
+      const std::string token = q == std::string::npos ? "" : why.substr(q + 1, why.find('\'', q + 1) - q - 1);
+      fail(where.str() + ": the number " + token + " is too large for a double (the largest is about 1.8e308)");
     } catch (const json::parse_error& e) {
       // e.byte: 1-based index of the last byte read (where parsing stopped).
       const size_t at = e.byte > 0 ? e.byte - 1 : 0;

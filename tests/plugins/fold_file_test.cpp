@@ -465,12 +465,20 @@ TEST_CASE("fold-file: every problem names the file, the field and the index", "[
       {"bad_faces_edges.fold",
        {"faces_edges[1][2] = 1 is edge 1-2, but side 2 of faces_vertices[1] joins 5-2"}, {}},
       {"does_not_exist.fold", {"cannot open"}, {}},
+      // Issue 10, item 11: a number too large for a double names its field (no bare
+      // "[json.exception.out_of_range.406]"); a bow-tie face is called self-intersecting.
+      {"number_overflow.fold", {"vertices_coords[2][1]: the number 1e999 is too large for a double"}, {}},
+      {"bowtie_face.fold", {"faces_vertices[0] is self-intersecting", "bow-tie"}, {}},
+      {"crossing_face.fold", {"faces_vertices[0] is self-intersecting: its edges 0-1 and 2-3 cross"}, {}},
+      {"collinear_face.fold", {"faces_vertices[0] has zero area (its vertices are collinear)"}, {}},
+      {"deep_nesting.fold", {"vertices_coords", "nests deeper than 64 levels"}, {}},
   };
   for (const auto& c : cases) {
     const std::string msg = load_error(c.file, c.extra);
     INFO(c.file << ": " << msg);
     CHECK(msg.rfind(fold_path(c.file) + ": ", 0) == 0);  // starts with the file's path
     for (const auto& s : c.expect) CHECK_THAT(msg, Catch::Contains(s));
+    CHECK_THAT(msg, !Catch::Contains("json.exception"));
   }
   // No path at all.
   {
