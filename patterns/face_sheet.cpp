@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -183,6 +184,45 @@ class SheetBuilder {
   std::vector<EdgeSpec> edges_;
 };
 
+// All vertices of face `fv` on one line: every vertex within the area tolerance of the line
+// through the first vertex and the one farthest from it.
+bool collinear(const std::vector<Vec3>& pos, const std::vector<int>& fv, double tol) {
+  const Vec3& o = pos[fv[0]];
+  Vec3 far = o;
+  for (int v : fv)
+    if ((pos[v] - o).squaredNorm() > (far - o).squaredNorm()) far = pos[v];
+  for (int v : fv)
+    if (0.5 * (pos[v] - o).cross(far - o).norm() > tol) return false;
+  return true;
+}
+
+// Two sides of face `fv` (positions k, l: side k joins fv[k] and fv[k+1]) that cross properly,
+// in the plane normal to the face's Newell normal; none for a simple polygon. O(m^2) in the
+// number of sides, which is small for a panel.
+std::optional<std::pair<size_t, size_t>> crossing_edges(const std::vector<Vec3>& pos, const std::vector<int>& fv,
+                                                        const Vec3& normal, double tol) {
+  const size_t m = fv.size();
+  if (m < 4) return std::nullopt;
+  const Vec3 w = normal.normalized();
+  const Vec3 u = (std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(w).normalized();
+  const Vec3 v = w.cross(u);
+  std::vector<Eigen::Vector2d> q(m);
+  for (size_t k = 0; k < m; ++k) q[k] = {pos[fv[k]].dot(u), pos[fv[k]].dot(v)};
+  // Twice the signed area of triangle (a, b, c); |.| <= tol counts as on the line.
+  auto side = [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const double s = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    return s > 2 * tol ? 1 : (s < -2 * tol ? -1 : 0);
+  };
+  for (size_t k = 0; k < m; ++k)
+    for (size_t l = k + 2; l < m; ++l) {
+      if (k == 0 && l == m - 1) continue;  // adjacent through the last vertex
+      const auto &a = q[k], &b = q[(k + 1) % m], &c = q[l], &d = q[(l + 1) % m];
+      const int s1 = side(a, b, c), s2 = side(a, b, d), s3 = side(c, d, a), s4 = side(c, d, b);
+      if (s1 * s2 < 0 && s3 * s4 < 0) return std::make_pair(k, l);
+    }
+  return std::nullopt;
+}
+
 }  // namespace
 
 FaceEdges face_edges(const std::vector<std::vector<int>>& faces) {
@@ -227,7 +267,16 @@ FaceEdges check_faces(const std::vector<Vec3>& pos, const std::vector<std::vecto
       max_edge = std::max(max_edge, len);
       normal += pos[a].cross(pos[b]);
     }
-    if (!(0.5 * normal.norm() > 1e-12 * max_edge * max_edge)) fail(n.face(fi) + " has zero area (its vertices are collinear)");
+    const double tol = 1e-12 * max_edge * max_edge;
+    if (!(0.5 * normal.norm() > tol)) {
+      if (collinear(pos, fv, tol)) fail(n.face(fi) + " has zero area (its vertices are collinear)");
+      fail(n.face(fi) + " is self-intersecting: its edges cross (a bow-tie), so its signed area cancels to zero; "
+           "list its vertices in order around the face");
+    }
+    if (const auto cross = crossing_edges(pos, fv, normal, tol))
+      fail(n.face(fi) + " is self-intersecting: its edges " + n.vertex(fv[cross->first]) + "-" +
+           n.vertex(fv[(cross->first + 1) % m]) + " and " + n.vertex(fv[cross->second]) + "-" +
+           n.vertex(fv[(cross->second + 1) % m]) + " cross; list its vertices in order around the face");
   }
   FaceEdges fe = face_edges(faces);
   for (const auto& k : fe.order) {

@@ -38,7 +38,8 @@ struct FaceNaming {
 };
 
 /// Checks the faces every importer needs: distinct vertices, edges of non-zero length, non-zero
-/// area, at most two faces per edge, every vertex used by a face (a free node would make the
+/// area, no two sides crossing (a self-intersecting face, such as a bow-tie, is named as such),
+/// at most two faces per edge, every vertex used by a face (a free node would make the
 /// model singular). Returns face_edges(faces). Throws std::invalid_argument(prefix + message).
 FaceEdges check_faces(const std::vector<Eigen::Vector3d>& pos, const std::vector<std::vector<int>>& faces,
                       const FaceNaming& naming, const std::string& prefix);

@@ -262,7 +262,8 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme) {
       max_edge = std::max(max_edge, (pos[face[(v + 1) % n]] - p[v]).norm());
     }
     const Vec3 normal = newell_normal(p);
-    if (!(0.5 * normal.norm() > 1e-12 * max_edge * max_edge)) fail_face(f, "has zero area");
+    if (!(0.5 * normal.norm() > 1e-12 * max_edge * max_edge))
+      fail_face(f, "has zero area (its vertices are collinear, or its sides cross, a bow-tie, so that its signed area cancels)");
 
     for (int v = 0; v < n; ++v) note_edge(face[v], face[(v + 1) % n], false);
 
