@@ -15,6 +15,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <map>
 #include <set>
 #include <sstream>
@@ -97,7 +99,37 @@ class ObjReader {
            (vertex_lines_.size() == pos_.size() ? " (line " + std::to_string(vertex_lines_[v]) + ")" : "");
   }
 
+  // tinyobjloader reads face ids with atoi, which wraps (f 4294967297 ... would be vertex 1):
+  // every id of an f line is checked here first, as a 64-bit integer, against the vertices.
+  void check_face_ids(const std::string& text) const {
+    std::istringstream in(text);
+    std::string line;
+    const long total = static_cast<long>(vertex_lines_.size());
+    long so_far = 0, faces = 0;
+    for (size_t n = 1; std::getline(in, line); ++n) {
+      std::istringstream ls(line);
+      std::string tag;
+      if (!(ls >> tag)) continue;
+      if (tag == "v") ++so_far;
+      if (tag != "f") continue;
+      const std::string face = "face " + std::to_string(++faces) + " (line " + std::to_string(n) + ")";
+      for (std::string tok; ls >> tok;) {
+        const std::string id = tok.substr(0, tok.find('/'));
+        errno = 0;
+        char* end = nullptr;
+        const long long v = std::strtoll(id.c_str(), &end, 10);
+        if (id.empty() || *end != '\0' || errno == ERANGE)
+          fail(face + ": '" + tok + "' is not a vertex id (an integer, from 1; negative: counted back)");
+        if (v == 0 || v > total)
+          fail(face + " uses vertex " + id + ", but the file has " + std::to_string(total) + " vertices");
+        if (v < -so_far)
+          fail(face + " uses vertex " + id + ", but only " + std::to_string(so_far) + " vertices come before it");
+      }
+    }
+  }
+
   void load(const std::string& text) {
+    check_face_ids(text);
     std::istringstream in(text);
     std::string warn, err;
     // No material reader: an mtllib is not opened (materials mean nothing to the model).
@@ -133,11 +165,13 @@ class ObjReader {
   // Edge (a, b) gets an assignment from `from` (origin 0: a line group, 1: the assignments file,
   // which overrides the groups); 'B' only on the border; no edge twice with two assignments from
   // the same origin.
-  void assign(const oristudio::patterns::FaceEdges& fe, int a, int b, char asg, const std::string& from, int origin) {
-    const int nv = static_cast<int>(pos_.size());
-    if (a < 0 || a >= nv || b < 0 || b >= nv)
-      fail(from + ": vertex " + std::to_string((a < 0 || a >= nv ? a : b) + 1) + " does not exist (the file has " +
+  // a and b are 0-based ids as read (64-bit, so a huge id is refused rather than wrapped).
+  void assign(const oristudio::patterns::FaceEdges& fe, long la, long lb, char asg, const std::string& from, int origin) {
+    const long nv = static_cast<long>(pos_.size());
+    if (la < 0 || la >= nv || lb < 0 || lb >= nv)
+      fail(from + ": vertex " + std::to_string((la < 0 || la >= nv ? la : lb) + 1) + " does not exist (the file has " +
            std::to_string(nv) + " vertices)");
+    const int a = static_cast<int>(la), b = static_cast<int>(lb);
     auto it = fe.uses.find(key(a, b));
     if (a == b || it == fe.uses.end())
       fail(from + ": " + std::to_string(a + 1) + "-" + std::to_string(b + 1) + " is not an edge of any face");
@@ -179,7 +213,7 @@ class ObjReader {
                               "or join (or M, V, F, B, U, C, J) assigns its edges");
         continue;
       }
-      std::vector<int> ids;
+      std::vector<long> ids;
       for (std::string tok; ls >> tok;) {
         long v = 0;
         try {
@@ -187,7 +221,7 @@ class ObjReader {
         } catch (const std::exception&) {
           fail("line " + std::to_string(n) + ": '" + tok + "' is not a vertex id");
         }
-        ids.push_back(static_cast<int>(v < 0 ? vertices + v : v - 1));
+        ids.push_back(v < 0 ? vertices + v : v - 1);
       }
       const std::string from = "line " + std::to_string(n) + " (group '" + group + "')";
       for (size_t k = 0; k + 1 < ids.size(); ++k) assign(fe, ids[k], ids[k + 1], asg, from, 0);
@@ -212,7 +246,7 @@ class ObjReader {
       }
       if (!(ls >> b >> asg) || (ls >> extra) || asg.size() != 1 || std::string("MVFBUCJ").find(asg[0]) == std::string::npos)
         throw std::invalid_argument(where + ": expected \"i j A\" with A one of M, V, F, B, U, C, J, got \"" + line + "\"");
-      assign(fe, static_cast<int>(a - 1), static_cast<int>(b - 1), asg[0], where, 1);
+      assign(fe, a - 1, b - 1, asg[0], where, 1);
     }
   }
 

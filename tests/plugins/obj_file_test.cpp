@@ -100,6 +100,13 @@ TEST_CASE("obj-file: every problem names the file, the line and the element", "[
   CHECK_THAT(import_error("obj-file", "obj/square_groups.obj", {{"assignments", data_path("obj/boundary_inside.assign")}}),
              Contains("boundary_inside.assign:1: edge 4-5 is 'B' but is shared by face 1 (line 16) and face 3 (line 18)"));
   CHECK_THAT(import_error("obj-file", "obj/missing.obj"), Contains("missing.obj: cannot open"));
+  // Ids beyond 32 bits are refused, not wrapped (tinyobjloader's atoi made 4294967299 vertex 3).
+  CHECK_THAT(import_error("obj-file", "obj/huge_index.obj"),
+             Contains("huge_index.obj: face 1 (line 4) uses vertex 4294967299, but the file has 3 vertices"));
+  CHECK_THAT(import_error("obj-file", "obj/huge_line_index.obj"),
+             Contains("huge_line_index.obj: line 7 (group 'mountain'): vertex 4294967300 does not exist (the file has 4 vertices)"));
+  CHECK_THAT(import_error("obj-file", "obj/fractional_index.obj"),
+             Contains("fractional_index.obj: face 1 (line 4): '3.5' is not a vertex id"));
 }
 
 TEST_CASE("importers read regular files only, up to a stated size", "[obj-file][svg-file][fold-file]") {
