@@ -283,6 +283,39 @@ void survey(XmlNode n, const std::string& container, Document& doc, std::map<std
   }
 }
 
+// Elements may nest at most kMaxDepth levels: the XML parser, SVG++ and survey() each recurse
+// once per level, so a deeper file (a few MiB of "<g>") would overflow the stack. Real drawings
+// nest a dozen levels. Scans the text the way XML tags go ("<name ...>" opens unless it ends in
+// "/>", "</" closes; comments, CDATA, declarations and processing instructions are skipped) and
+// returns the offset of the first element nested too deep, or npos; malformed text is left to
+// the parser.
+constexpr int kMaxDepth = 256;
+size_t too_deep(const std::string& t) {
+  const size_t npos = std::string::npos, n = t.size();
+  int depth = 0;
+  for (size_t i = t.find('<'); i != npos; i = t.find('<', i)) {
+    const char* skip_to = t.compare(i, 4, "<!--") == 0 ? "-->" : t.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : nullptr;
+    if (skip_to || (i + 1 < n && (t[i + 1] == '?' || t[i + 1] == '!'))) {
+      const size_t end = t.find(skip_to ? skip_to : ">", i + 2);
+      if (end == npos) return npos;
+      i = end + 1;
+      continue;
+    }
+    if (i + 1 < n && t[i + 1] == '/') {
+      --depth;
+      i += 2;
+      continue;
+    }
+    size_t j = i + 1;
+    for (char quote = 0; j < n && (quote || t[j] != '>'); ++j)
+      if (quote ? t[j] == quote : (t[j] == '"' || t[j] == '\'')) quote = quote ? 0 : t[j];
+    if (j >= n) return npos;
+    if (t[j - 1] != '/' && ++depth > kMaxDepth) return i;
+    i = j + 1;
+  }
+  return npos;
+}
+
 }  // namespace
 
 SvgDrawing read_svg(const std::string& file, const std::string& text, double curve_tolerance) {
@@ -293,6 +326,12 @@ SvgDrawing read_svg(const std::string& file, const std::string& text, double cur
   doc.line_starts.push_back(0);
   for (size_t i = 0; i < text.size(); ++i)
     if (text[i] == '\n') doc.line_starts.push_back(i + 1);
+  if (const size_t at = too_deep(text); at != std::string::npos) {
+    const auto lc = line_column(text, at);
+    throw std::invalid_argument(file + ": line " + std::to_string(lc.first) + " column " + std::to_string(lc.second) +
+                                ": elements nest deeper than " + std::to_string(kMaxDepth) +
+                                " levels; a drawing needs a dozen at most (flatten its groups)");
+  }
   std::vector<char> buffer(text.begin(), text.end());
   buffer.push_back('\0');
   doc.base = buffer.data();

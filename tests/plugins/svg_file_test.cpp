@@ -227,6 +227,9 @@ TEST_CASE("svg-file: every problem names the file and the element", "[svg-file]"
   CHECK_THAT(svg_error("no_namespace.svg"), Contains("not in the SVG namespace") && Contains("xmlns="));
   CHECK_THAT(svg_error("bad_path.svg"), Contains("bad_path.svg: <path id=\"bad\"> (line 4)"));
   CHECK_THAT(svg_error("missing.svg"), Contains("missing.svg: cannot open"));
+  // Nesting deep enough to overflow the recursive XML and SVG readers is refused first, naming where.
+  CHECK_THAT(svg_error("deep_nesting.svg"),
+             Contains("deep_nesting.svg: line 3 column 766: elements nest deeper than 256 levels"));
 
   const Pattern d = svg("dangling.svg");
   CHECK(any_warning(d, "dangling.svg: <line id=\"stub\"> (line 6): 1 piece(s) dropped", "ends inside a face"));
