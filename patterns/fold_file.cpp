@@ -114,8 +114,14 @@ class JsonPath {
   }
   std::string str() const {
     std::string s;
-    for (const auto& l : stack_)
+    for (size_t k = 0; k < stack_.size(); ++k) {
+      if (k == 8 && stack_.size() > 10) {  // a path of dozens of levels: the first and the last
+        s += "...";
+        k = stack_.size() - 2;
+      }
+      const Level& l = stack_[k];
       s += l.array ? "[" + std::to_string(l.index) + "]" : (s.empty() ? "" : ".") + l.key;
+    }
     return s.empty() ? "the top level" : s;
   }
 
