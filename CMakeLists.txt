@@ -12,6 +12,17 @@ endif()
 option(ORISTUDIO_BUILD_TESTS "Build the test suite" ON)
 option(ORISTUDIO_BUILD_RENDER "Build the VTK render layer" ON)
 option(ORISTUDIO_BUILD_BENCH "Build the benchmarks" ON)
+# Sanitizers for every target of the build, a comma-separated -fsanitize= list such as
+# "address,undefined" (scripts/sanitize.sh; docs/reliability.md). Any report stops the program
+# (-fno-sanitize-recover=all), so a test that triggers one fails.
+set(ORISTUDIO_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+# libFuzzer harnesses in fuzz/ (clang only; scripts/fuzz.sh). The file readers they drive are
+# instrumented for coverage (fuzz/CMakeLists.txt).
+option(ORISTUDIO_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
+if(ORISTUDIO_SANITIZE)
+  add_compile_options(-fsanitize=${ORISTUDIO_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${ORISTUDIO_SANITIZE})
+endif()
 
 include(GNUInstallDirs)
 set(ORISTUDIO_PLUGIN_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/oristudio/plugins")
@@ -41,6 +52,9 @@ add_subdirectory(studio)
 if(ORISTUDIO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ORISTUDIO_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 if(ORISTUDIO_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
   add_subdirectory(bench)
