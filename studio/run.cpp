@@ -276,6 +276,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
     wo.name = w.objective_names[k].first;
     wo.weight = w.objective_names[k].second;
     wo.objective = std::shared_ptr<const Objective>(loader.make_objective(wo.name, w.objective_params[k]));
+    if (k < w.objective_where.size()) wo.where = w.objective_where[k];
     objectives.push_back(wo);
   }
   for (const auto& m : w.warnings) {
@@ -305,6 +306,11 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   for (size_t k = 0; k < w.design.size(); ++k) p0[k] = w.design[k].initial;
   DesignEvaluation initial;
   analyse("initial", p0, initial);
+  if (initial.objective_error) {
+    // A parameter that cannot fit the path is bad input, found once the path is known.
+    std::cerr << initial.message << "\noristudio: nothing was written\n";
+    return kExitBadInput;
+  }
   if (initial.scene.pattern.faces.empty()) summary["settings"]["panels"] = "none";  // no panels to discretise
   if (initial.scene.model.num_dofs() > 0) {
     std::vector<std::string> motions;
@@ -321,7 +327,10 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   summary["analysis"]["initial"] = path_json(initial.path);
   if (!objectives.empty() && initial.ok) summary["objective"]["initial"] = initial.objective;
   summary["initial_design"] = design_json(w.design, p0);
-  std::string status = initial.ok ? "converged" : to_string(initial.path.summary.termination);
+  // The path converged but an objective is undefined there: the design is infeasible.
+  std::string status = initial.ok ? "converged"
+                       : initial.path.summary.ok() ? to_string(Termination::Infeasible)
+                                                   : to_string(initial.path.summary.termination);
   std::string message = initial.ok ? "analysis completed" : initial.message;
   if (!initial.ok) code = kExitSolver;
 

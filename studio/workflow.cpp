@@ -698,6 +698,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       if (!ps) continue;
       w.objective_names.push_back({name, weight});
       w.objective_params.push_back(*ps);
+      w.objective_where.push_back(ck.where(n, it.second));
     }
   }
 

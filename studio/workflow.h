@@ -49,6 +49,7 @@ struct Workflow {
   PathOptions path;
   std::vector<std::pair<std::string, double>> objective_names;  ///< (plugin, weight)
   std::vector<ParamSet> objective_params;
+  std::vector<std::string> objective_where;  ///< "file:line:col: key.path" of each objective
   std::vector<DesignVariable> design;
   std::vector<ConstraintSpec> constraints;
   bool optimize = false;

@@ -107,9 +107,11 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
   ev.objective = 0;
   for (const auto& wo : objectives) {
     ObjectiveValue v = wo.objective->evaluate(ctx, with_gradient);
-    if (!v.ok) {
+    if (!v.ok()) {
       ev.ok = false;
-      ev.message = "objective '" + wo.name + "': " + v.message;
+      ev.objective_error = v.status == ObjectiveStatus::Error;
+      ev.message = (ev.objective_error && !wo.where.empty() ? wo.where + ": " : std::string()) + "objective '" + wo.name +
+                   (ev.objective_error ? "': " : "' is undefined at this design: ") + v.message;
       return ev;
     }
     ev.objective += wo.weight * v.value;
@@ -210,6 +212,7 @@ struct Ctx {
   bool optimality_reached = false;
   int failures = 0;
   std::string last_failure;
+  std::string objective_error;  ///< an objective that cannot be evaluated at all: the run stops
   nlopt_opt opt = nullptr;
 };
 
@@ -287,6 +290,10 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
       ev.ok = false;
       ev.message = e.what();
     }
+  }
+  if (!ev.ok && ev.objective_error) {
+    c.objective_error = ev.message;
+    if (c.opt) nlopt_force_stop(c.opt);
   }
   if (!ev.ok) {
     // An infeasible or non-converging design is rejected: a penalty that grows away from the
@@ -424,7 +431,7 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
   {
     DesignEvaluation e0 = evaluate_design(scene, P.variables, P.objectives, P.path, sum.initial_design, false);
     if (!e0.ok) {
-      sum.termination = Termination::Infeasible;
+      sum.termination = e0.objective_error ? Termination::Failed : Termination::Infeasible;
       sum.message = "the initial design cannot be analysed: " + e0.message;
       sum.design = sum.initial_design;
       return sum;
@@ -443,7 +450,7 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
     // Eq. (28): a sequence of sub-problems in a shrinking box around the current iterate.
     const Eigen::VectorXd p0 = sum.initial_design;
     r = NLOPT_MAXEVAL_REACHED;
-    for (int k = 0; sum.evaluations < O.max_evaluations && !c.optimality_reached; ++k) {
+    for (int k = 0; sum.evaluations < O.max_evaluations && !c.optimality_reached && c.objective_error.empty(); ++k) {
       const Eigen::VectorXd pk = c.have_best ? c.best_x : p0;
       std::vector<double> l2(n), u2(n), xk(pk.data(), pk.data() + n);
       for (unsigned i = 0; i < n; ++i) {
@@ -479,7 +486,10 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
       "optimizer), another algorithm (optimizer.algorithm: LD_SLSQP or LN_COBYLA, or AUGLAG with another "
       "inner_algorithm) or more evaluations (optimizer.max_evaluations)";
   std::ostringstream m;
-  if (!constraint_error.empty()) {
+  if (!c.objective_error.empty()) {
+    sum.termination = Termination::Failed;
+    m << "stopped: " << c.objective_error;
+  } else if (!constraint_error.empty()) {
     sum.termination = Termination::Infeasible;
     m << "the constraints cannot be evaluated at the final design: " << constraint_error;
   } else if (bad >= 0) {
@@ -510,7 +520,7 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
     sum.termination = c.have_best ? Termination::Failed : Termination::Diverged;
     m << "NLopt stopped: " << nlopt_words(r);
   }
-  if (c.failures > 0) m << " (" << c.failures << " trial designs rejected; last: " << c.last_failure << ")";
+  if (c.failures > 0 && c.objective_error.empty()) m << " (" << c.failures << " trial designs rejected; last: " << c.last_failure << ")";
   sum.message = m.str();
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;

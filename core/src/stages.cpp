@@ -43,18 +43,15 @@ bool StageSchedule::IsValid(std::string* error) const {
 }
 
 double energy_barrier(const PathResult& path, int* peak, int* valley) {
-  const auto& st = path.states;
-  const int n = static_cast<int>(st.size());
-  int pk = -1, vl = -1, jmin = n - 1;
-  double best = 0;
-  for (int k = n - 2; k >= 1; --k) {
-    if (st[k + 1].energy.total() < st[jmin].energy.total()) jmin = k + 1;
-    const double drop = st[k].energy.total() - st[jmin].energy.total();
-    if (drop > best) { best = drop; pk = k; vl = jmin; }
+  std::vector<double> E, R;
+  for (const auto& s : path.states) {
+    E.push_back(s.energy.total());
+    R.push_back(s.reaction);
   }
-  if (peak) *peak = pk;
-  if (valley) *valley = vl;
-  return best;
+  const EnergyBarrier b = find_energy_barrier(E, R, 1);
+  if (peak) *peak = b.peak;
+  if (valley) *valley = b.valley;
+  return b.value;
 }
 
 namespace detail {

@@ -1,7 +1,10 @@
-// energy-barrier: the barrier between two stable states along the energy profile, defined as
-// the largest drop from a peak to a later valley, max_k (E_k - min_{j>k} E_j). Zero for a
-// monotone profile. Minimise it with a negative weight to design bistability on purpose.
+// energy-barrier: the barrier between two stable states along the energy profile, the largest
+// drop from a peak to a later local minimum of the energy (find_energy_barrier in objective.h;
+// docs/adjoint.md). Undefined at a design whose path has no such minimum: the optimizer treats
+// the design as infeasible. Maximise it with a negative weight to design bistability on purpose.
 #include <oristudio/plugin.h>
+
+#include <algorithm>
 
 namespace {
 
@@ -9,7 +12,7 @@ class EnergyBarrier : public oristudio::Objective {
  public:
   static oristudio::ParamSpecList Params() {
     oristudio::ParamSpecList p;
-    p.integer("skip", 1L, "ignore the first `skip` states (the undeformed state is a trivial valley)").at_least(0);
+    p.integer("skip", 1L, "ignore the first `skip` states as peaks (the undeformed state is a trivial valley)").at_least(0);
     return p;
   }
   explicit EnergyBarrier(const oristudio::ParamSet& p) : skip_(p.integer("skip")) {}
@@ -17,20 +20,27 @@ class EnergyBarrier : public oristudio::Objective {
   oristudio::ObjectiveValue evaluate(const oristudio::ObjectiveContext& ctx, bool with_gradient) const override {
     oristudio::ObjectiveValue v;
     const auto& st = ctx.path.states;
-    const int n = static_cast<int>(st.size());
-    int peak = -1, valley = -1;
-    double best = 0;
-    // Running minimum from the end: O(n).
-    int jmin = n - 1;
-    for (int k = n - 2; k >= static_cast<int>(skip_); --k) {
-      if (st[k + 1].energy.total() < st[jmin].energy.total()) jmin = k + 1;
-      const double drop = st[k].energy.total() - st[jmin].energy.total();
-      if (drop > best) { best = drop; peak = k; valley = jmin; }
+    const long n = static_cast<long>(st.size());
+    if (skip_ > n - 2) {
+      v.status = oristudio::ObjectiveStatus::Error;
+      v.message = "skip = " + std::to_string(skip_) + " leaves no peak and later state on a path of " + std::to_string(n) +
+                  " states (0.." + std::to_string(n - 1) + "): skip must be at most " + std::to_string(std::max(0L, n - 2));
+      return v;
     }
-    v.value = best;
-    if (peak < 0) return v;  // monotone: no barrier, zero gradient
+    std::vector<double> E(st.size()), R(st.size());
+    for (size_t k = 0; k < st.size(); ++k) {
+      E[k] = st[k].energy.total();
+      R[k] = st[k].reaction;
+    }
+    const oristudio::EnergyBarrier b = oristudio::find_energy_barrier(E, R, static_cast<int>(skip_));
+    if (!b.exists) {
+      v.status = oristudio::ObjectiveStatus::Undefined;
+      v.message = "no energy barrier: " + b.message;
+      return v;
+    }
+    v.value = b.value;
     for (int sgn : {1, -1}) {
-      const int k = sgn > 0 ? peak : valley;
+      const int k = sgn > 0 ? b.peak : b.valley;
       oristudio::StateSensitivity s;
       s.state = k;
       if (with_gradient) {
@@ -51,4 +61,5 @@ class EnergyBarrier : public oristudio::Objective {
 }  // namespace
 
 ORISTUDIO_REGISTER_OBJECTIVE(EnergyBarrier, "energy-barrier",
-                             "Energy barrier between two stable states along the profile: largest peak-to-later-valley drop.");
+                             "Energy barrier along the profile: largest drop from a peak to a later local minimum "
+                             "(undefined without one: the design is infeasible).");

@@ -21,12 +21,12 @@ class ReactionAtEnd : public oristudio::Objective {
     const int n = static_cast<int>(ctx.path.states.size());
     const int k = state_ < 0 ? n + static_cast<int>(state_) : static_cast<int>(state_);
     if (k < 0 || k >= n) {
-      v.ok = false;
+      v.status = oristudio::ObjectiveStatus::Error;
       v.message = "state " + std::to_string(state_) + " does not exist on a path of " + std::to_string(n) + " states";
       return v;
     }
     if (ctx.bc.prescribed.empty()) {
-      v.ok = false;
+      v.status = oristudio::ObjectiveStatus::Error;
       v.message = "reaction-at-end needs prescribed displacements (displacement control)";
       return v;
     }

@@ -526,6 +526,27 @@ TEST_CASE("cli: --unset of a required or a missing key is bad input", "[cli][err
   }
 }
 
+TEST_CASE("cli: an energy-barrier skip beyond the path is bad input naming skip and the path length", "[cli][errors]") {
+  // Found once the initial path is solved (61 states), before anything is written.
+  const std::string text = derive("objective: stored-energy", "objective: {name: energy-barrier, skip: 100}");
+  const BadRun r = run_bad("barrier-skip", text);
+  expect_message(r, locate(text, "{name: energy-barrier"), "objective", {"skip = 100", "61 states", "at most 59"});
+}
+
+TEST_CASE("cli: an analysis whose objective is undefined at its design ends infeasible, saying why", "[cli][barrier]") {
+  // h0 = 1: the profile only falls after its peak, so it has no energy barrier.
+  const fs::path dir = scratch("barrier-undefined");
+  const fs::path file = dir / "undefined.yaml";
+  spit(file, without_design(derive("objective: stored-energy", "objective: energy-barrier")));
+  const CliResult r = cli("run " + quote(file.string()) + " -o out -q --set output.png=false --set output.plots=false", dir);
+  INFO("stderr:\n" << r.err);
+  CHECK(r.rc == 3);
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  CHECK_THAT(summary, Contains("\"status\": \"infeasible\""));
+  CHECK_THAT(summary, Contains("undefined at this design: no energy barrier"));
+  CHECK(fs::exists(dir / "out" / "profile_initial.csv"));  // the analysis itself is kept
+}
+
 TEST_CASE("cli: a refused workflow leaves an existing output folder byte for byte untouched", "[cli][errors]") {
   const fs::path dir = scratch("existing-out");
   const fs::path out = dir / "existing";

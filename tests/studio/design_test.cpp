@@ -114,6 +114,18 @@ TEST_CASE("adjoint vs FD: one-crease, every objective plugin incl. the energy ba
   }
 }
 
+TEST_CASE("adjoint vs FD: the energy barrier with an interior valley and with the valley at the end", "[adjoint][fd][barrier]") {
+  // workflows/one-crease-barrier.yaml: h0 = 0.75 has its second stable state inside the stroke
+  // (state 53 of 60), h0 = 0.82 at its end (the reaction turned in the last increment).
+  for (double h0 : {0.75, 0.82}) {
+    Setup s("one-crease-barrier.yaml", kTight);
+    s.objective("energy-barrier");
+    std::vector<DesignVariable> vars = {{"h0", 0.5, 1.5, h0}, {"l0", 1.0, 3.0, 2.0}};
+    INFO("h0 = " << h0);
+    check_gradient(s, vars, Eigen::Vector2d(h0, 2.0), 1e-6);
+  }
+}
+
 TEST_CASE("the paper's eq. (33) versus the exact adjoint gradient", "[adjoint][eq33]") {
   // Eq. (33): dU/dx0 = dU/dx0|_u - u^T d2U/(dx0 du). Measured here, reported in docs/adjoint.md.
   Setup s("merlin-unitcell.yaml", with(kTight, {"analysis.increments=15", "displacements.0.value.z=-0.4"}));

@@ -6,6 +6,7 @@
 #include <oristudio/stages.h>
 
 #include "workflow.h"
+#include "workflow_problem.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;
@@ -18,13 +19,7 @@ struct Staged {
   DesignProblem P;
   explicit Staged(const std::string& file) {
     w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + file, {}, loader);
-    P.variables = w.design;
-    P.constraints = w.constraints;
-    P.path = w.path;
-    P.optimizer = w.optimizer;
-    for (size_t k = 0; k < w.objective_names.size(); ++k)
-      P.objectives.push_back({w.objective_names[k].first, w.objective_names[k].second,
-                              std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
+    P = test::workflow_problem(w, loader);
   }
 };
 

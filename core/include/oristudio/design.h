@@ -40,11 +40,17 @@ struct WeightedObjective {
   std::string name;
   double weight = 1;
   std::shared_ptr<const Objective> objective;
+  std::string where;  ///< "file:line:col: key.path" of its declaration, for messages (may be empty)
 };
 
 struct DesignEvaluation {
   bool ok = false;
   std::string message;
+  /// !ok because an objective cannot be evaluated as configured (ObjectiveStatus::Error), at
+  /// any design: the optimizer stops instead of trying another design. An objective that is
+  /// undefined at this design (ObjectiveStatus::Undefined) leaves this false: the design is
+  /// infeasible and the optimizer steps back.
+  bool objective_error = false;
   double objective = 0;
   Eigen::VectorXd gradient;   ///< dJ/dp, size #variables (when requested and ok)
   Eigen::VectorXd dJ_dX0;     ///< dJ/dX0 over the model dofs (when requested and ok)

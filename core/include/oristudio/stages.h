@@ -53,8 +53,9 @@ struct BistabilityVerdict {
 /// undeformed configuration.
 BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResult& path);
 
-/// The energy barrier of a profile: max_k (E_k - min_{j>k} E_j) over states k >= 1; 0 if the
-/// profile is monotone. `peak`/`valley` receive the state indices (or -1).
+/// The energy barrier of a profile (find_energy_barrier, objective.h) with peaks from state 1
+/// on; 0 if the profile has no local minimum after a peak. `peak`/`valley` receive the state
+/// indices (or -1).
 double energy_barrier(const PathResult& path, int* peak = nullptr, int* valley = nullptr);
 
 struct StageResult {
