@@ -647,7 +647,8 @@ class FoldReader {
     for (int v = 0; v < nn; ++v) p.nodes.row(v) = pos_[v].transpose();
     p.faces = corner_node_;
     p.edges = edges_;
-    p.families = {"bar", "fold", "bend"};
+    // No p.families: the core derives them from the faces (pattern_families: no bend family
+    // for a sheet of triangles).
 
     // Boundary: nodes on 'B' edges or on edges of one face (after splitting cuts).
     std::map<std::pair<int, int>, int> count;

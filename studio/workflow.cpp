@@ -977,6 +977,10 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       for (const auto& m : w.scene.materials) have |= m.family == f;
       if (!have) ck.error(root["materials"], "materials." + f, "missing material for element family '" + f + "' of pattern '" + w.scene.pattern + "'");
     }
+    if (const std::string note = panel_scheme_note(inst.pattern, w.scene.model_options); !note.empty()) {
+      const bool in_model = root["model"].IsMap() && root["model"]["panels"];
+      w.warnings.push_back(ck.where(in_model ? root["model"]["panels"] : root["fidelity"], in_model ? "model.panels" : "fidelity") + ": " + note);
+    }
     for (size_t k = 0; k < w.design.size(); ++k) {
       auto& v = w.design[k];
       const std::string path = "design[" + std::to_string(k) + "]";

@@ -186,7 +186,11 @@ SceneInstance SceneBuilder::build(const std::map<std::string, double>& overrides
   for (const auto& m : desc_.materials)
     if (std::find(fams.begin(), fams.end(), m.family) == fams.end())
       throw std::invalid_argument(prefix(m.where) + "pattern '" + desc_.pattern + "' has no element family '" + m.family +
-                                  "'" + did_you_mean(m.family, fams));
+                                  "'" +
+                                  (m.family == "bend" && !s.pattern.faces.empty()
+                                       ? " (its panels are triangles with no 'F' or 'J' edge between two of them: no "
+                                         "bending hinges; remove this material)"
+                                       : did_you_mean(m.family, fams)));
   s.model = build_model(s.pattern, laws_, desc_.model_options);
   const int dim = s.model.dim;
   auto comp_ok = [&](int c, const std::string& where) {

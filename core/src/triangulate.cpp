@@ -341,19 +341,51 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme) {
   return out;
 }
 
+namespace {
+
+// Whether triangulate() makes bending hinges: the diagonals or spokes of a panel with more
+// than three vertices, and 'F' / 'J' edges shared by two panels. All-triangle panels with
+// crease (or no) assignments have none.
+bool makes_bend_hinges(const Pattern& pattern) {
+  std::map<std::pair<int, int>, int> faces_at;
+  for (const auto& f : pattern.faces) {
+    if (f.size() > 3) return true;
+    for (size_t v = 0; v < f.size(); ++v) ++faces_at[key(f[v], f[(v + 1) % f.size()])];
+  }
+  for (const auto& e : pattern.edges) {
+    auto it = faces_at.find(key(e.a, e.b));
+    if ((e.assignment == 'F' || e.assignment == 'J') && it != faces_at.end() && it->second >= 2) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 std::vector<std::string> pattern_families(const Pattern& pattern) {
   if (!pattern.families.empty()) return pattern.families;
   std::vector<std::string> fams;
   auto add = [&fams](const std::string& f) {
     if (std::find(fams.begin(), fams.end(), f) == fams.end()) fams.push_back(f);
   };
-  // Face-based patterns produce these three (triangulate); explicit elements may add more.
-  if (!pattern.faces.empty())
-    for (const char* f : {"bar", "fold", "bend"}) add(f);
+  // Face-based patterns produce bars and folds, and bending hinges where triangulate() makes
+  // them; explicit elements may add more.
+  if (!pattern.faces.empty()) {
+    add("bar");
+    add("fold");
+    if (makes_bend_hinges(pattern)) add("bend");
+  }
   for (const auto& b : pattern.bars) add(b.family);
   for (const auto& s : pattern.springs) add(s.family);
   for (const auto& h : pattern.hinges) add(h.family);
   return fams;
+}
+
+std::string panel_scheme_note(const Pattern& pattern, const ModelOptions& options) {
+  if (options.panels != PanelScheme::N5B8) return "";
+  for (const auto& f : pattern.faces)
+    if (f.size() == 4) return "";
+  return "N5B8 changes nothing here: the pattern has no quadrilateral panels (N5B8 puts a centre node in quads "
+         "only; triangles and larger polygons are split as under N4B5)";
 }
 
 }  // namespace oristudio

@@ -506,3 +506,54 @@ TEST_CASE("pattern_families", "[triangulate]") {
   truss.springs = {s};
   CHECK(oristudio::pattern_families(truss) == std::vector<std::string>{"bar", "tie", "spring"});
 }
+
+TEST_CASE("pattern_families: all-triangle panels have no bend family, and N5B8 changes nothing there",
+          "[triangulate][families]") {
+  // A unit square of two triangles with a crease on the diagonal 0-2.
+  Pattern p;
+  p.dim = 3;
+  p.nodes.resize(4, 3);
+  p.nodes << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  p.faces = {{0, 1, 2}, {0, 2, 3}};
+  auto families_made = [](const Pattern& q) {
+    std::set<std::string> f = {"bar"};
+    for (const auto& h : oristudio::triangulate(q, PanelScheme::N4B5).hinges) f.insert(h.family);
+    return f;
+  };
+  auto families_listed = [](const Pattern& q) {
+    const auto v = oristudio::pattern_families(q);
+    return std::set<std::string>(v.begin(), v.end());
+  };
+  oristudio::EdgeSpec diag;
+  diag.a = 0;
+  diag.b = 2;
+  for (char a : {'V', 'M', 'U'}) {
+    diag.assignment = a;
+    p.edges = {diag};
+    INFO("diagonal " << a);
+    CHECK(oristudio::pattern_families(p) == std::vector<std::string>{"bar", "fold"});
+    CHECK(families_listed(p) == families_made(p));  // what is required is what is built
+  }
+  // A flat ('F') or join ('J') edge between two triangles is a bending hinge: bend is needed.
+  for (char a : {'F', 'J'}) {
+    diag.assignment = a;
+    p.edges = {diag};
+    INFO("diagonal " << a);
+    CHECK(families_listed(p) == std::set<std::string>{"bar", "fold", "bend"});
+    CHECK(families_made(p).count("bend") == 1);
+  }
+  // ... but not on the sheet's boundary (one panel only).
+  oristudio::EdgeSpec rim;
+  rim.a = 0;
+  rim.b = 1;
+  rim.assignment = 'F';
+  p.edges = {rim};
+  CHECK(oristudio::pattern_families(p) == std::vector<std::string>{"bar", "fold"});
+  // N5B8 puts centre nodes in quads only: a warning here, none on the Miura cell or under N4B5.
+  oristudio::ModelOptions n5b8;
+  n5b8.panels = PanelScheme::N5B8;
+  CHECK_THAT(oristudio::panel_scheme_note(p, n5b8), Catch::Contains("N5B8 changes nothing"));
+  CHECK(oristudio::panel_scheme_note(p, oristudio::ModelOptions{}).empty());
+  CHECK(oristudio::panel_scheme_note(unit_cell_from_reference(), n5b8).empty());
+  CHECK(oristudio::triangulate(p, PanelScheme::N5B8).nodes.rows() == 4);  // indeed no centre node
+}

@@ -207,7 +207,7 @@ TEST_CASE("fold-file: a flat degree-4 vertex (2D coordinates, M/V/B, faces_edges
   CHECK(p.edges[0].a == 0);
   CHECK(p.edges[0].b == 5);
   check_edges_cover_faces(p);
-  CHECK(p.families == std::vector<std::string>{"bar", "fold", "bend"});
+  CHECK(oristudio::pattern_families(p) == std::vector<std::string>{"bar", "fold", "bend"});  // derived from the quads
   CHECK(set_of(p, "all").size() == 9);
   CHECK(set_of(p, "interior") == std::vector<int>{0});
   CHECK(set_of(p, "boundary") == std::vector<int>{1, 2, 3, 4, 5, 6, 7, 8});

@@ -761,3 +761,46 @@ TEST_CASE("cli: a FOLD file path is relative to the workflow, so a workflow runs
   CHECK(bad.rc == 2);
   CHECK_THAT(bad.err, Contains("sub/../tests/data/fold/square_twist_flat.fold"));
 }
+
+TEST_CASE("cli: a pattern of triangular panels needs no bend material; N5B8 on it is a warning", "[cli][families]") {
+  // Two triangles folding about their diagonal (tests/data/fold/triangle_sheet.fold).
+  const std::string fold = (fs::path(ORISTUDIO_SOURCE_DIR) / "tests" / "data" / "fold" / "triangle_sheet.fold").string();
+  const std::string text = "name: triangles\n"
+                           "pattern: {name: fold-file, params: {file: " + fold + "}}\n"
+                           "materials:\n"
+                           "  bar:  {law: linear-bar, k: 100.0}\n"
+                           "  fold: {law: linear-spring, k: 0.1}\n"
+                           "supports:\n"
+                           "  - {nodes: [0, 1, 3], fix: [x, y, z]}\n"
+                           "displacements:\n"
+                           "  - {nodes: [2], value: {z: 0.3}}\n"
+                           "analysis: {increments: 5}\n"
+                           "output: {png: false, plots: false, vtu: false}\n";
+  const fs::path dir = scratch("triangles");
+  const fs::path file = dir / "triangles.yaml";
+  spit(file, text);
+  SECTION("bar and fold suffice, and the sheet folds") {
+    const CliResult v = cli("validate " + quote(file.string()), dir);
+    INFO("stderr:\n" << v.err);
+    CHECK(v.rc == 0);
+    CHECK_THAT(v.err, !Contains("warning"));
+    const CliResult r = cli("run " + quote(file.string()) + " -o out -q", dir);
+    INFO("stderr:\n" << r.err);
+    CHECK(r.rc == 0);
+    CHECK_THAT(slurp(dir / "out" / "summary.json"), Contains("\"E_fold\""));
+  }
+  SECTION("a bend material is refused, saying why there is no bend family") {
+    const std::string bend = derive(text, "  fold: {law", "  bend: {law: linear-spring, k: 1.0}\n  fold: {law");
+    const BadRun r = run_bad("triangles-bend", bend);
+    expect_message(r, locate(bend, "bend: {law"), "materials.bend",
+                   {"no element family 'bend'", "no bending hinges"});
+  }
+  SECTION("N5B8 validates with a warning that it changes nothing") {
+    spit(file, text + "model: {panels: N5B8}\n");
+    const CliResult v = cli("validate " + quote(file.string()), dir);
+    INFO("stderr:\n" << v.err);
+    CHECK(v.rc == 0);
+    const std::string w = file.string() + ":" + std::to_string(locate(text + "model: {panels: N5B8}\n", "N5B8").line);
+    CHECK_THAT(v.err, Contains("warning: " + w) && Contains("model.panels: N5B8 changes nothing"));
+  }
+}

@@ -73,7 +73,14 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme);
 Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws,
                   const ModelOptions& options);
 
-/// Families a pattern produces (its declared ones, or bar/fold/bend for face-based ones).
+/// Families a pattern produces: its declared ones; else, for a face-based pattern, bar and fold,
+/// and bend only where panels get bending hinges (a panel with more than three vertices, or an
+/// 'F' / 'J' edge between two panels: an all-triangle pattern has no bend family); plus the
+/// families of its explicit elements.
 std::vector<std::string> pattern_families(const Pattern& pattern);
+
+/// A warning when `options` asks for something that changes nothing on `pattern` (N5B8 on a
+/// pattern without quadrilateral panels), else "".
+std::string panel_scheme_note(const Pattern& pattern, const ModelOptions& options);
 
 }  // namespace oristudio
