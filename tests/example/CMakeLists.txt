@@ -4,7 +4,7 @@
 # and the built-in plugins the workflow needs exist and says so if they do not.
 set(_example_src "${CMAKE_SOURCE_DIR}/examples/pattern-plugin")
 set(_needs $<TARGET_FILE:oristudio_core>)
-foreach(_p ori-linear-bar ori-linear-spring ori-stored-energy)
+foreach(_p ori-linear-bar ori-linear-spring ori-stored-energy ori-energy-barrier)
   if(TARGET ${_p})
     list(APPEND _needs $<TARGET_FILE:${_p}>)
   endif()
