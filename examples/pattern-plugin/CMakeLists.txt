@@ -11,7 +11,7 @@ find_package(OriStudio REQUIRED)
 
 # One call per plugin: builds ori-<name>.so with the API-version entry points the loader checks.
 oristudio_add_plugin(zigzag SOURCES zigzag.cpp OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
-oristudio_add_plugin(kresling SOURCES kresling.cpp OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
+oristudio_add_plugin(kresling-storey SOURCES kresling_storey.cpp OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
 
 # A check of a plugin's exact node Jacobian against central differences of generate().
 add_executable(check_jacobian check_jacobian.cpp)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds examples/pattern-plugin out of tree against an OriStudio package and runs its workflows:
-# zigzag.yaml (a planar pattern, analysis) and kresling.yaml (a face-based 3D pattern, a design
+# zigzag.yaml (a planar pattern, analysis) and kresling-storey.yaml (a face-based 3D pattern, a design
 # with the plugin's exact node Jacobian, checked against central differences first).
 #
 # usage: build_and_run.sh CLI EXAMPLE_SRC ORISTUDIO_DIR WORK CMAKE GENERATOR CXX CC [NEEDED_FILE...]
@@ -30,7 +30,7 @@ rm -rf "$work"
 mkdir -p "$work"
 # The workflow's `plugin_paths: [build/plugins]` is relative to the workflow file: build next to a copy.
 cp "$src/zigzag.yaml" "$work/zigzag.yaml" || fail "cannot copy $src/zigzag.yaml"
-cp "$src/kresling.yaml" "$work/kresling.yaml" || fail "cannot copy $src/kresling.yaml"
+cp "$src/kresling-storey.yaml" "$work/kresling-storey.yaml" || fail "cannot copy $src/kresling-storey.yaml"
 
 step "configure the example against $pkg"
 "$cmake" -S "$src" -B "$work/build" -G "$gen" -DOriStudio_DIR="$pkg" -DCMAKE_BUILD_TYPE=Release \
@@ -39,7 +39,7 @@ step "build the example"
 "$cmake" --build "$work/build" -j2 || fail "building $src failed"
 plugin="$work/build/plugins/ori-zigzag.so"
 [ -f "$plugin" ] || fail "the build did not produce $plugin"
-[ -f "$work/build/plugins/ori-kresling.so" ] || fail "the build did not produce $work/build/plugins/ori-kresling.so"
+[ -f "$work/build/plugins/ori-kresling-storey.so" ] || fail "the build did not produce $work/build/plugins/ori-kresling-storey.so"
 
 step "oristudio plugins --path $work/build/plugins"
 "$cli" plugins --path "$work/build/plugins" > "$work/plugins.txt" 2> "$work/plugins.err"
@@ -52,11 +52,11 @@ for p in "- n (integer" "- span (real" "- height (real"; do
   grep -qF -- "$p" "$work/plugins.txt" || fail "oristudio plugins does not document zigzag parameter '$p'"
 done
 
-grep -q "kresling  ($work/build/plugins/ori-kresling.so)" "$work/plugins.txt" || fail "oristudio plugins does not list kresling"
+grep -q "kresling-storey  ($work/build/plugins/ori-kresling-storey.so)" "$work/plugins.txt" || fail "oristudio plugins does not list kresling-storey"
 
-step "the kresling plugin's node Jacobian against central differences"
-"$work/build/check_jacobian" "$work/build/plugins" kresling n=5 radius=1.3 height=1.1 twist=37 ||
-  fail "check_jacobian kresling failed"
+step "the kresling-storey plugin's node Jacobian against central differences"
+"$work/build/check_jacobian" "$work/build/plugins" kresling-storey n=5 radius=1.3 height=1.1 twist=37 ||
+  fail "check_jacobian kresling-storey failed"
 
 step "without the plugin folder the workflow is refused (exit 2)"
 sed '/^plugin_paths:/d' "$work/zigzag.yaml" > "$work/no-path.yaml"
@@ -76,20 +76,20 @@ rc=$?
 grep -q '"status"' "$work/out/summary.json" || fail "summary.json has no \"status\""
 grep -q 'zigzag' "$work/out/summary.json" || fail "summary.json does not mention the zigzag pattern"
 
-step "oristudio validate / run $work/kresling.yaml: triangles need no bend material; a design with the exact Jacobian"
-"$cli" validate "$work/kresling.yaml" 2> "$work/kresling-validate.err" || { cat "$work/kresling-validate.err" >&2; fail "validate kresling.yaml failed"; }
-if grep -q "warning" "$work/kresling-validate.err"; then cat "$work/kresling-validate.err" >&2; fail "validate kresling.yaml warned"; fi
-"$cli" run "$work/kresling.yaml" -o "$work/out-kresling" -q
+step "oristudio validate / run $work/kresling-storey.yaml: triangles need no bend material; a design with the exact Jacobian"
+"$cli" validate "$work/kresling-storey.yaml" 2> "$work/kresling-storey-validate.err" || { cat "$work/kresling-storey-validate.err" >&2; fail "validate kresling-storey.yaml failed"; }
+if grep -q "warning" "$work/kresling-storey-validate.err"; then cat "$work/kresling-storey-validate.err" >&2; fail "validate kresling-storey.yaml warned"; fi
+"$cli" run "$work/kresling-storey.yaml" -o "$work/out-kresling-storey" -q
 rc=$?
-[ $rc -eq 0 ] || fail "oristudio run kresling.yaml exited with $rc"
-summary="$work/out-kresling/summary.json"
+[ $rc -eq 0 ] || fail "oristudio run kresling-storey.yaml exited with $rc"
+summary="$work/out-kresling-storey/summary.json"
 for want in '"numerical_geometry_jacobian": false' '"bistable": true' '"status": "converged"'; do
-  grep -qF -- "$want" "$summary" || { cat "$summary" >&2; fail "kresling.yaml: summary.json lacks $want"; }
+  grep -qF -- "$want" "$summary" || { cat "$summary" >&2; fail "kresling-storey.yaml: summary.json lacks $want"; }
 done
 # The optimum twist (measured 23.84 degrees) lies between the lower bound and the start.
 twist=$(sed -n '/"design": {/,/}/s/.*"twist": \([0-9.]*\).*/\1/p' "$summary" | head -1)
-echo "kresling: optimal twist $twist"
-case "$twist" in 2[1-9].*) ;; *) cat "$summary" >&2; fail "kresling.yaml: optimal twist '$twist' is not in (21, 30)";; esac
+echo "kresling-storey: optimal twist $twist"
+case "$twist" in 2[1-9].*) ;; *) cat "$summary" >&2; fail "kresling-storey.yaml: optimal twist '$twist' is not in (21, 30)";; esac
 
 step "oristudio run with ORISTUDIO_PLUGIN_PATH instead of plugin_paths"
 mkdir -p "$work/env"
@@ -100,4 +100,4 @@ rc=$?
 grep -q '"status"' "$work/out-env/summary.json" || fail "no status in $work/out-env/summary.json"
 
 echo
-echo "OK: the out-of-tree zigzag and kresling plugins build against $pkg and their workflows run"
+echo "OK: the out-of-tree zigzag and kresling-storey plugins build against $pkg and their workflows run"

@@ -1,6 +1,7 @@
-// kresling: an out-of-tree example of a face-based 3D pattern plugin for OriStudio.
+// kresling-storey: an out-of-tree example of a face-based 3D pattern plugin for OriStudio.
 //
-// One storey of a Kresling tower: a bottom and a top regular n-gon of circumradius `radius`,
+// One storey of a Kresling tower (the built-in `kresling` pattern, patterns/kresling.cpp, builds
+// whole towers, with chirality and a second_height parameterisation; this is its core, by hand): a bottom and a top regular n-gon of circumradius `radius`,
 // `height` apart, the top turned by `twist` degrees, joined by 2n triangular panels. The core
 // triangulates nothing here (every panel is a triangle) and builds from the faces:
 //   bars    every panel edge (the two rings, the n "verticals" b_i-t_i, the n diagonals b_i-t_{i+1})
@@ -22,7 +23,7 @@
 
 namespace {
 
-class Kresling : public oristudio::PatternGenerator {
+class KreslingStorey : public oristudio::PatternGenerator {
  public:
   static oristudio::ParamSpecList Params() {
     oristudio::ParamSpecList p;
@@ -33,7 +34,7 @@ class Kresling : public oristudio::PatternGenerator {
     return p;
   }
 
-  explicit Kresling(const oristudio::ParamSet& p)
+  explicit KreslingStorey(const oristudio::ParamSet& p)
       : n_(static_cast<int>(p.integer("n"))), r_(p.real("radius")), h_(p.real("height")), twist_(p.real("twist")) {}
 
   oristudio::Pattern generate() const override {
@@ -94,5 +95,5 @@ class Kresling : public oristudio::PatternGenerator {
 
 }  // namespace
 
-ORISTUDIO_REGISTER_PATTERN(Kresling, "kresling",
+ORISTUDIO_REGISTER_PATTERN(KreslingStorey, "kresling-storey",
                            "One storey of a Kresling tower: two twisted n-gons joined by 2n triangular panels.");
