@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "newton.h"
+
 namespace oristudio {
 
 const char* to_string(ScheduleLaw l) {
@@ -52,10 +54,6 @@ double energy_barrier(const PathResult& path, int* peak, int* valley) {
   if (peak) *peak = b.peak;
   if (valley) *valley = b.valley;
   return b.value;
-}
-
-namespace detail {
-Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd& u, const NewtonOptions& opt, bool descent);
 }
 
 BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResult& path) {
