@@ -62,3 +62,11 @@ endif()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/extremes/CMakeLists.txt")
   add_subdirectory(extremes)
 endif()
+
+# Layers (docs/architecture.md): the include rules hold on the source tree, and the checker finds
+# the violations planted in tests/arch/bad (so it can fail).
+add_test(NAME arch:layers COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/layers.sh" "${CMAKE_SOURCE_DIR}")
+add_test(NAME arch:layers-finds-violations
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/layers.sh" "${CMAKE_CURRENT_SOURCE_DIR}/arch/bad")
+set_tests_properties(arch:layers-finds-violations PROPERTIES
+  PASS_REGULAR_EXPRESSION "core/src/bad.cpp:1:#include <vtkActor.h>: core/.*plugins/bad.cpp:1:#include \"../core/src/newton.h\": a plugin")

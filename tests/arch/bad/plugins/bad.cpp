@@ -1,0 +1,2 @@
+#include "../core/src/newton.h"
+#include <oristudio/plugin.h>
