@@ -36,6 +36,9 @@ struct RunContext {
   bool summary_written = false;
   bool interrupted = false;  ///< a signal stopped the computation (interrupt.h)
   bool stopped = false;      ///< the computation stopped early (interrupted, or a non-finite result)
+  /// The input proved bad once computed (an objective parameter that does not fit the path):
+  /// the run ends with kExitBadInput and writes nothing.
+  bool bad_input = false;
 
   /// Raises the exit code to `c` if it is graver: interrupted (128 + signal) > an output not
   /// written (4) > a solver or optimizer failure (3) > ok.

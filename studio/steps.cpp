@@ -31,6 +31,7 @@ RunContext::RunContext(const Workflow& workflow, PluginLoader& loader, Log& l, O
     wo.name = w.objective_names[k].first;
     wo.weight = w.objective_names[k].second;
     wo.objective = std::shared_ptr<const Objective>(loader.make_objective(wo.name, w.objective_params[k]));
+    if (k < w.objective_where.size()) wo.where = w.objective_where[k];
     objectives.push_back(wo);
   }
   // Every converged increment of every solve is a boundary at which a signal stops the run.
@@ -110,6 +111,13 @@ std::string nonfinite_point(const BifurcationDiagram& bd) {
 void analyse_initial(RunContext& c) {
   DesignEvaluation& initial = c.results.initial;
   analyse(c, "initial", c.p0, initial);
+  if (initial.objective_error) {
+    // A parameter that cannot fit the path is bad input, found once the path is known.
+    std::cerr << initial.message << "\noristudio: nothing was written\n";
+    c.bad_input = true;
+    c.code = kExitBadInput;
+    return;
+  }
   if (initial.scene.pattern.faces.empty()) c.summary["settings"]["panels"] = "none";  // no panels to discretise
   if (initial.scene.model.num_dofs() > 0) {
     std::vector<std::string> motions;
@@ -127,7 +135,10 @@ void analyse_initial(RunContext& c) {
   c.summary["analysis"]["initial"] = path_json(initial.path, initial.scene, c.results.axis);
   if (!c.objectives.empty() && initial.ok) c.summary["objective"]["initial"] = initial.objective;
   c.summary["initial_design"] = design_json(c.w.design, c.p0);
-  c.status = initial.ok ? "converged" : to_string(initial.path.summary.termination);
+  // The path converged but an objective is undefined there: the design is infeasible.
+  c.status = initial.ok                  ? "converged"
+             : initial.path.summary.ok() ? to_string(Termination::Infeasible)
+                                         : to_string(initial.path.summary.termination);
   c.message = initial.ok ? "analysis completed" : initial.message;
   if (!initial.ok) c.raise_code(kExitSolver);
 }
@@ -293,6 +304,7 @@ void run_pipeline(RunContext& c) {
       c.message = e.what();
       c.raise_code(kExitSolver);
     }
+    if (c.bad_input) return;
   }
 }
 

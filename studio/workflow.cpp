@@ -699,6 +699,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       if (!ps) continue;
       w.objective_names.push_back({name, weight});
       w.objective_params.push_back(*ps);
+      w.objective_where.push_back(ck.where(n, it.second));
     }
   }
 
@@ -983,6 +984,10 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       bool have = false;
       for (const auto& m : w.scene.materials) have |= m.family == f;
       if (!have) ck.error(root["materials"], "materials." + f, "missing material for element family '" + f + "' of pattern '" + w.scene.pattern + "'");
+    }
+    if (const std::string note = panel_scheme_note(inst.pattern, w.scene.model_options); !note.empty()) {
+      const bool in_model = root["model"].IsMap() && root["model"]["panels"];
+      w.warnings.push_back(ck.where(in_model ? root["model"]["panels"] : root["fidelity"], in_model ? "model.panels" : "fidelity") + ": " + note);
     }
     for (size_t k = 0; k < w.design.size(); ++k) {
       auto& v = w.design[k];

@@ -503,6 +503,27 @@ TEST_CASE("cli: --unset of a required or a missing key is bad input", "[cli][err
   }
 }
 
+TEST_CASE("cli: an energy-barrier skip beyond the path is bad input naming skip and the path length", "[cli][errors]") {
+  // Found once the initial path is solved (61 states), before anything is written.
+  const std::string text = derive("objective: stored-energy", "objective: {name: energy-barrier, skip: 100}");
+  const BadRun r = run_bad("barrier-skip", text);
+  expect_message(r, locate(text, "{name: energy-barrier"), "objective", {"skip = 100", "61 states", "at most 59"});
+}
+
+TEST_CASE("cli: an analysis whose objective is undefined at its design ends infeasible, saying why", "[cli][barrier]") {
+  // h0 = 1: the profile only falls after its peak, so it has no energy barrier.
+  const fs::path dir = scratch("barrier-undefined");
+  const fs::path file = dir / "undefined.yaml";
+  spit(file, without_design(derive("objective: stored-energy", "objective: energy-barrier")));
+  const CliResult r = cli("run " + quote(file.string()) + " -o out -q --set output.png=false --set output.plots=false", dir);
+  INFO("stderr:\n" << r.err);
+  CHECK(r.rc == 3);
+  const std::string summary = slurp(dir / "out" / "summary.json");
+  CHECK_THAT(summary, Contains("\"status\": \"infeasible\""));
+  CHECK_THAT(summary, Contains("undefined at this design: no energy barrier"));
+  CHECK(fs::exists(dir / "out" / "profile_initial.csv"));  // the analysis itself is kept
+}
+
 TEST_CASE("cli: a refused workflow leaves an existing output folder byte for byte untouched", "[cli][errors]") {
   const fs::path dir = scratch("existing-out");
   const fs::path out = dir / "existing";
@@ -716,4 +737,47 @@ TEST_CASE("cli: a FOLD file path is relative to the workflow, so a workflow runs
   const CliResult bad = cli("validate " + quote(copy.string()), dir);
   CHECK(bad.rc == 2);
   CHECK_THAT(bad.err, Contains("sub/../tests/data/fold/square_twist_flat.fold"));
+}
+
+TEST_CASE("cli: a pattern of triangular panels needs no bend material; N5B8 on it is a warning", "[cli][families]") {
+  // Two triangles folding about their diagonal (tests/data/fold/triangle_sheet.fold).
+  const std::string fold = (fs::path(ORISTUDIO_SOURCE_DIR) / "tests" / "data" / "fold" / "triangle_sheet.fold").string();
+  const std::string text = "name: triangles\n"
+                           "pattern: {name: fold-file, params: {file: " + fold + "}}\n"
+                           "materials:\n"
+                           "  bar:  {law: linear-bar, k: 100.0}\n"
+                           "  fold: {law: linear-spring, k: 0.1}\n"
+                           "supports:\n"
+                           "  - {nodes: [0, 1, 3], fix: [x, y, z]}\n"
+                           "displacements:\n"
+                           "  - {nodes: [2], value: {z: 0.3}}\n"
+                           "analysis: {increments: 5}\n"
+                           "output: {png: false, plots: false, vtu: false}\n";
+  const fs::path dir = scratch("triangles");
+  const fs::path file = dir / "triangles.yaml";
+  spit(file, text);
+  SECTION("bar and fold suffice, and the sheet folds") {
+    const CliResult v = cli("validate " + quote(file.string()), dir);
+    INFO("stderr:\n" << v.err);
+    CHECK(v.rc == 0);
+    CHECK_THAT(v.err, !Contains("warning"));
+    const CliResult r = cli("run " + quote(file.string()) + " -o out -q", dir);
+    INFO("stderr:\n" << r.err);
+    CHECK(r.rc == 0);
+    CHECK_THAT(slurp(dir / "out" / "summary.json"), Contains("\"E_fold\""));
+  }
+  SECTION("a bend material is refused, saying why there is no bend family") {
+    const std::string bend = derive(text, "  fold: {law", "  bend: {law: linear-spring, k: 1.0}\n  fold: {law");
+    const BadRun r = run_bad("triangles-bend", bend);
+    expect_message(r, locate(bend, "bend: {law"), "materials.bend",
+                   {"no element family 'bend'", "no bending hinges"});
+  }
+  SECTION("N5B8 validates with a warning that it changes nothing") {
+    spit(file, text + "model: {panels: N5B8}\n");
+    const CliResult v = cli("validate " + quote(file.string()), dir);
+    INFO("stderr:\n" << v.err);
+    CHECK(v.rc == 0);
+    const std::string w = file.string() + ":" + std::to_string(locate(text + "model: {panels: N5B8}\n", "N5B8").line);
+    CHECK_THAT(v.err, Contains("warning: " + w) && Contains("model.panels: N5B8 changes nothing"));
+  }
 }
