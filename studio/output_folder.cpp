@@ -122,10 +122,15 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& workflow_f
 }
 
 OutputFolder::~OutputFolder() {
+  std::error_code ec;
+  bool kept = committed_;
   if (!committed_ && !staging_.empty()) {
-    std::error_code ec;
-    if (!fs::exists(fs::path(staging_) / kCheckpointFile, ec)) fs::remove_all(staging_, ec);
+    if (fs::exists(fs::path(staging_) / kCheckpointFile, ec)) kept = true;
+    else fs::remove_all(staging_, ec);
   }
+  // A run that leaves nothing (bad input found once computed) leaves no lock file either; the
+  // file goes before the lock is released, so a run that starts meanwhile makes its own.
+  if (lock_fd_ >= 0 && !kept) fs::remove(parent_ + "/." + name_ + ".lock", ec);
   if (lock_fd_ >= 0) ::close(lock_fd_);  // releases the lock
 }
 
