@@ -19,3 +19,12 @@ target_link_libraries(oristudio_bench_svg_import PRIVATE oristudio_core)
 if(TARGET ori-svg-file)
   add_dependencies(oristudio_bench_svg_import ori-svg-file)
 endif()
+
+# The MERLIN comparison: MERLIN v1's Miura folding path at n x n cells (docs/performance.md).
+add_executable(oristudio_bench_merlin merlin_folding.cpp)
+target_link_libraries(oristudio_bench_merlin PRIVATE oristudio_core)
+foreach(_p ori-miura ori-ogden-bar ori-enhanced-linear-spring)
+  if(TARGET ${_p})
+    add_dependencies(oristudio_bench_merlin ${_p})
+  endif()
+endforeach()

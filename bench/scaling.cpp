@@ -27,6 +27,8 @@
 #include <oristudio/scene.h>
 #include <oristudio/solver.h>
 
+#include "miura_sheet.h"
+
 using namespace oristudio;
 
 namespace {
@@ -78,40 +80,19 @@ Args parse(int argc, char** argv) {
 }
 
 SceneDescription miura_scene(int n, double displacement) {
-  SceneDescription d;
-  d.pattern = "miura";
-  d.pattern_params.set("x_divs", static_cast<long>(n));
-  d.pattern_params.set("y_divs", static_cast<long>(n));
-  d.pattern_params.set("theta", 60.0);
-  d.pattern_params.set("a", 2.0);
-  d.pattern_params.set("b", 2.0);
-  d.pattern_params.set("gamma", 30.0);
-  auto material = [&](const char* family, const char* law, std::vector<std::pair<const char*, double>> params) {
-    MaterialSpec m;
-    m.family = family;
-    m.law = law;
-    for (const auto& p : params) m.params.set(p.first, p.second);
-    d.materials.push_back(m);
-  };
-  material("bar", "ogden-bar", {{"E0", 1.0e4}, {"A", 0.1}});
-  material("fold", "enhanced-linear-spring", {{"k", 0.1}, {"theta1", 45.0}, {"theta2", 315.0}});
-  material("bend", "enhanced-linear-spring", {{"k", 1.0}, {"theta1", 45.0}, {"theta2", 315.0}});
+  SceneDescription d = bench::miura_sheet(n, 60.0, 2.0, 2.0, 30.0);
+  bench::add_material(d, "bar", "ogden-bar", {{"E0", 1.0e4}, {"A", 0.1}});
+  bench::add_material(d, "fold", "enhanced-linear-spring", {{"k", 0.1}, {"theta1", 45.0}, {"theta2", 315.0}});
+  bench::add_material(d, "bend", "enhanced-linear-spring", {{"k", 1.0}, {"theta1", 45.0}, {"theta2", 315.0}});
   const int ny = 2 * n;
-  auto id = [&](int i, int j) { return i * (ny + 1) + j; };
-  auto support = [&](std::vector<int> ids, std::vector<int> components) {
-    SupportSpec s;
-    s.nodes.kind = NodeSelector::Kind::Ids;
-    s.nodes.ids = std::move(ids);
-    s.components = std::move(components);
-    d.supports.push_back(s);
-  };
+  auto id = [&](int i, int j) { return bench::miura_node(n, i, j); };
   std::vector<int> left, right;
   for (int j = 2; j <= ny; j += 2) left.push_back(id(0, j));
   for (int j = 2; j <= ny; j += 2) right.push_back(id(2 * n, j));
-  support({id(0, 0)}, {0, 1, 2});
-  support(left, {0, 2});
-  support({id(2 * n, 0)}, {1, 2});
-  support(right, {2});
+  bench::add_support(d, {id(0, 0)}, {0, 1, 2});
+  bench::add_support(d, left, {0, 2});
+  bench::add_support(d, {id(2 * n, 0)}, {1, 2});
+  bench::add_support(d, right, {2});
   DisplacementSpec push;
   push.nodes.kind = NodeSelector::Kind::Set;
   push.nodes.set = "centre";
@@ -129,17 +110,6 @@ struct Row {
   bool ok = false;
   std::string message;
 };
-
-// Least-squares slope of log(y) against log(x).
-double loglog_slope(const std::vector<double>& x, const std::vector<double>& y) {
-  const size_t m = x.size();
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (size_t k = 0; k < m; ++k) {
-    const double lx = std::log(x[k]), ly = std::log(y[k]);
-    sx += lx; sy += ly; sxx += lx * lx; sxy += lx * ly;
-  }
-  return (m * sxy - sx * sy) / (m * sxx - sx * sx);
-}
 
 }  // namespace
 
@@ -214,13 +184,13 @@ int main(int argc, char** argv) {
   }
   if (x.size() >= 2) {
     std::printf("\nGrowth with the number of free DOFs N (least-squares fit of log time on log N, %zu sizes):\n", x.size());
-    std::printf("  time per Newton iteration ~ N^%.2f\n", loglog_slope(x, per_it));
-    std::printf("    assembly per iteration      ~ N^%.2f\n", loglog_slope(x, asm_it));
-    std::printf("    factorization per iteration ~ N^%.2f\n", loglog_slope(x, fact_it));
-    std::printf("  total time of the path       ~ N^%.2f\n", loglog_slope(x, total));
+    std::printf("  time per Newton iteration ~ N^%.2f\n", bench::loglog_slope(x, per_it));
+    std::printf("    assembly per iteration      ~ N^%.2f\n", bench::loglog_slope(x, asm_it));
+    std::printf("    factorization per iteration ~ N^%.2f\n", bench::loglog_slope(x, fact_it));
+    std::printf("  total time of the path       ~ N^%.2f\n", bench::loglog_slope(x, total));
     if (x.size() >= 3) {
       std::vector<double> xl(x.end() - 2, x.end()), yl(per_it.end() - 2, per_it.end());
-      std::printf("  (between the two largest sizes: time per iteration ~ N^%.2f)\n", loglog_slope(xl, yl));
+      std::printf("  (between the two largest sizes: time per iteration ~ N^%.2f)\n", bench::loglog_slope(xl, yl));
     }
   }
   for (const Row& r : rows)

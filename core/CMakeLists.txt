@@ -37,6 +37,28 @@ else()
   message(STATUS "CHOLMOD disabled (ORISTUDIO_USE_CHOLMOD=OFF): large systems use Eigen's SimplicialLDLT")
 endif()
 
+# MUMPS, sequential (optional): multifrontal LDL' with the inertia, for indefinite tangents of
+# large models (Debian: libmumps-seq-dev; docs/performance.md). Without it CHOLMOD's
+# simplicial LDL' takes the indefinite matrices.
+option(ORISTUDIO_USE_MUMPS "Use sequential MUMPS for large indefinite factorizations when found" ON)
+if(ORISTUDIO_USE_MUMPS)
+  find_path(MUMPS_INCLUDE_DIR dmumps_c.h)
+  find_path(MUMPS_SEQ_INCLUDE_DIR mpi.h PATHS /usr/include/mumps_seq NO_DEFAULT_PATH)
+  find_library(DMUMPS_SEQ_LIBRARY dmumps_seq)
+  find_library(MUMPS_COMMON_SEQ_LIBRARY mumps_common_seq)
+  if(MUMPS_INCLUDE_DIR AND MUMPS_SEQ_INCLUDE_DIR AND DMUMPS_SEQ_LIBRARY AND MUMPS_COMMON_SEQ_LIBRARY)
+    message(STATUS "MUMPS (sequential) found: ${DMUMPS_SEQ_LIBRARY}")
+    # The sequential MPI stub's mpi.h must come before any MPI installation's.
+    target_include_directories(oristudio_core BEFORE PRIVATE ${MUMPS_SEQ_INCLUDE_DIR} ${MUMPS_INCLUDE_DIR})
+    target_link_libraries(oristudio_core PRIVATE ${DMUMPS_SEQ_LIBRARY} ${MUMPS_COMMON_SEQ_LIBRARY})
+    target_compile_definitions(oristudio_core PRIVATE ORISTUDIO_HAVE_MUMPS=1)
+  else()
+    message(STATUS "MUMPS not found (install libmumps-seq-dev): indefinite tangents use CHOLMOD's simplicial LDL'")
+  endif()
+else()
+  message(STATUS "MUMPS disabled (ORISTUDIO_USE_MUMPS=OFF): indefinite tangents use CHOLMOD's simplicial LDL'")
+endif()
+
 install(TARGETS oristudio_core EXPORT OriStudioTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

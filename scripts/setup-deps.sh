@@ -8,6 +8,7 @@ PKGS=(
   libvtk9-dev
   libyaml-cpp-dev catch2
   libspectra-dev libsuitesparse-dev
+  libmumps-seq-dev libopenblas-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libsvgpp-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev libtinyobjloader-dev
   mpi-default-dev

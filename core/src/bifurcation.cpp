@@ -216,6 +216,8 @@ bool Tracer::newton(Eigen::VectorXd& u, const std::vector<const Eigen::VectorXd*
   set.correction_tolerance = opt_.correction_tolerance;
   set.line_search_trials = 12;
   set.correction_relative_to_state = false;
+  // The deflated residual has its own scale: no round-off floor on |r|.
+  set.roundoff_floor = false;
   // An iterate that wandered farther than twice the structure's size has lost its way.
   set.max_distance = 2 * size_;
   DeflatedStep step(opt_, deflate, free_, size_);

@@ -2,6 +2,8 @@
 // both path methods use to locate them (critical_point.h).
 #include "critical_point.h"
 
+#include "stability.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -10,8 +12,18 @@ namespace oristudio {
 namespace detail {
 
 bool crosses_zero(const PathState& a, const PathState& b) {
-  return !a.lowest_eigenvalues.empty() && !b.lowest_eigenvalues.empty() &&
-         (a.lowest_eigenvalues[0] > 0) != (b.lowest_eigenvalues[0] > 0);
+  if (!a.lowest_eigenvalues.empty() && !b.lowest_eigenvalues.empty())
+    return (a.lowest_eigenvalues[0] > 0) != (b.lowest_eigenvalues[0] > 0);
+  // Inertia labels: the lowest eigenvalue is positive exactly when no eigenvalue is negative.
+  return a.negative_eigenvalues >= 0 && b.negative_eigenvalues >= 0 &&
+         (a.negative_eigenvalues == 0) != (b.negative_eigenvalues == 0);
+}
+
+void with_eigenvalues(SolveContext& c, int num_eigenvalues, double stability_tolerance, PathState& st) {
+  if (!st.lowest_eigenvalues.empty()) return;
+  const int negative = st.negative_eigenvalues;
+  label(c, num_eigenvalues, stability_tolerance, st, nullptr, true);
+  st.negative_eigenvalues = negative;
 }
 
 PathEvent critical_event(const PathState& a, const PathState& b, int step) {

@@ -10,8 +10,13 @@
 namespace oristudio {
 namespace detail {
 
-/// The lowest eigenvalue changed sign from a to b (both labelled).
+/// The lowest eigenvalue changed sign from a to b (both labelled: by their lowest eigenvalues,
+/// or by their inertia).
 bool crosses_zero(const PathState& a, const PathState& b);
+
+/// Gives a state labelled by its inertia its lowest eigenvalues (the ends of a critical point
+/// to be located need their numbers).
+void with_eigenvalues(SolveContext& c, int num_eigenvalues, double stability_tolerance, PathState& st);
 
 /// The critical-point event between a and b at `step`: load factor and displacement linearly
 /// interpolated on the lowest eigenvalue, energies of both ends (message left to the caller).

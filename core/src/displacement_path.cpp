@@ -26,7 +26,10 @@ class DisplacementPath {
         // Step cutting halves the step down to this and no further (a converged small step must
         // not let the next failures halve it again: the path would creep towards a fold for
         // ever), and a path gets at most max_substeps tries.
-        min_dt_(std::ldexp(nominal_, -opt.max_cuts)), max_substeps_(50L * opt.increments + 100), dt_(nominal_) {}
+        min_dt_(std::ldexp(nominal_, -opt.max_cuts)), max_substeps_(50L * opt.increments + 100), dt_(nominal_) {
+    c_.inertia_labels =
+        opt.stability && use_inertia_labels(opt.labels, static_cast<int>(c_.free().size()), opt.dense_eigen_max_dofs);
+  }
 
   PathResult run();
 
@@ -35,10 +38,11 @@ class DisplacementPath {
   enum class Try { Accepted, Cut, Failed };
 
   Try attempt(double t1, Eigen::VectorXd& trial, Summary& ns, std::string& jump_up);
-  Summary equilibrate(const Eigen::VectorXd& from, double t0, double t1, Eigen::VectorXd& trial);
+  Summary equilibrate(const Eigen::VectorXd& from, double t0, double t1, Eigen::VectorXd& trial,
+                      const PathState* before = nullptr);
   void accept(double t1, Eigen::VectorXd trial, const Summary& ns, const std::string& jump_up);
   void track_stable(PathState& st, const Eigen::MatrixXd& vecs);
-  void check_critical_point(const PathState& prev, const PathState& st);
+  void check_critical_point(PathState& prev, PathState& st);
   int refine_critical(const PathState& lo, const PathState& hi, PathState& at, std::string* note);
 
   const BoundaryConditions& bc_;
@@ -91,15 +95,25 @@ PathResult DisplacementPath::run() {
 }
 
 // Equilibrium at load factor t1 from the converged state `from` at t0: tangent predictor
-// (K_ff du_f = -K_fp du_p), Newton, and Newton again from `from` without the predictor.
-Summary DisplacementPath::equilibrate(const Eigen::VectorXd& from, double t0, double t1, Eigen::VectorXd& trial) {
+// (K_ff du_f = -K_fp du_p), Newton, and Newton again from `from` without the predictor. With
+// NewtonAcceleration::secant_predictor and the state `before` from (the previous one on the
+// same branch), Newton first starts from the secant through them; the tangent predictor follows
+// only when that fails.
+Summary DisplacementPath::equilibrate(const Eigen::VectorXd& from, double t0, double t1, Eigen::VectorXd& trial,
+                                      const PathState* before) {
   const std::vector<int>& free = c_.free();
+  if (before && opt_.newton.acceleration.secant_predictor && t0 > before->load_factor) {
+    trial = from + (from - before->u) * ((t1 - t0) / (t0 - before->load_factor));
+    prescribe(bc_, t1, trial);
+    const Summary ns = newton_solve(c_, trial, opt_.newton, false);
+    if (ns.ok()) return ns;
+  }
   trial = from;
   {
     const Eigen::VectorXd rhs = predictor_rhs(c_, bc_, from, t0, t1);
     Eigen::VectorXd duf;
     prescribe(bc_, t1, trial);
-    if (!free.empty() && factor_solve(c_.S, c_.A.Kff(), rhs, duf)) add_free(free, duf, 1.0, trial);
+    if (!free.empty() && tangent_solve(c_, rhs, duf)) add_free(free, duf, 1.0, trial);
   }
   Summary ns = newton_solve(c_, trial, opt_.newton, false);
   if (!ns.ok()) {
@@ -113,7 +127,11 @@ Summary DisplacementPath::equilibrate(const Eigen::VectorXd& from, double t0, do
 // One try at the increment t_ -> t1: the equilibrium there (trial, ns), or at the smallest step
 // the state downhill of the ended branch; Cut halves the step; Failed has set the summary.
 DisplacementPath::Try DisplacementPath::attempt(double t1, Eigen::VectorXd& trial, Summary& ns, std::string& jump_up) {
-  ns = equilibrate(u_, t_, t1, trial);
+  // The secant needs two states of one branch: none across a branch switch.
+  const size_t n = res_.states.size();
+  const bool one_branch = n >= 2 && (res_.events.empty() || res_.events.back().step < step_ ||
+                                     res_.events.back().kind != "branch-switch");
+  ns = equilibrate(u_, t_, t1, trial, one_branch ? &res_.states[n - 2] : nullptr);
   total_newton_ += ns.iterations;
   auto descend_from_last = [&](Eigen::VectorXd& down) {
     const Summary ds = descend(c_, bc_, opt_.newton, u_, t1, down);
@@ -177,7 +195,7 @@ void DisplacementPath::accept(double t1, Eigen::VectorXd trial, const Summary& n
       !res_.events.empty() && res_.events.back().step == step_ && res_.events.back().kind == "branch-switch";
   PathEvent jump;
   if (!switched && jump_event(prev, st, step_, jump_up, &jump)) res_.events.push_back(jump);
-  if (opt_.stability && crosses_zero(prev, st)) check_critical_point(prev, st);
+  if (opt_.stability && crosses_zero(prev, st)) check_critical_point(res_.states.back(), st);
   u_ = st.u;
   res_.states.push_back(std::move(st));
   cuts_ = 0;
@@ -203,7 +221,9 @@ void DisplacementPath::track_stable(PathState& st, const Eigen::MatrixXd& vecs) 
 }
 
 // The lowest eigenvalue changed sign between prev and st: a critical-point event, located.
-void DisplacementPath::check_critical_point(const PathState& prev, const PathState& st) {
+void DisplacementPath::check_critical_point(PathState& prev, PathState& st) {
+  with_eigenvalues(c_, opt_.num_eigenvalues, opt_.stability_tolerance, prev);
+  with_eigenvalues(c_, opt_.num_eigenvalues, opt_.stability_tolerance, st);
   PathEvent ev = critical_event(prev, st, step_);
   ev.message = "lowest eigenvalue of the tangent crosses zero between increments " + std::to_string(step_ - 1) +
                " and " + std::to_string(step_);
@@ -232,7 +252,7 @@ int DisplacementPath::refine_critical(const PathState& lo_state, const PathState
       return false;
     }
     fill_displacement_state(c_, bc_, *m);
-    label(c_, opt_.num_eigenvalues, opt_.stability_tolerance, *m, nullptr);
+    label(c_, opt_.num_eigenvalues, opt_.stability_tolerance, *m, nullptr, true);
     return true;
   };
   const double tol = opt_.critical_point_tolerance * nominal_;

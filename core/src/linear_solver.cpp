@@ -10,6 +10,7 @@
 #ifdef ORISTUDIO_HAVE_CHOLMOD
 #include <cholmod.h>
 #endif
+#include "mumps_ldlt.h"
 
 namespace oristudio {
 
@@ -19,6 +20,7 @@ const char* to_string(LinearSolverKind kind) {
     case LinearSolverKind::DenseLDLT: return "dense";
     case LinearSolverKind::SimplicialLDLT: return "simplicial";
     case LinearSolverKind::Cholmod: return "cholmod";
+    case LinearSolverKind::Mumps: return "mumps";
   }
   return "auto";
 }
@@ -29,6 +31,7 @@ bool parse_linear_solver(const std::string& name, LinearSolverKind* kind) {
   else if (name == "dense" || name == "dense-ldlt") k = LinearSolverKind::DenseLDLT;
   else if (name == "simplicial" || name == "simplicial-ldlt" || name == "eigen") k = LinearSolverKind::SimplicialLDLT;
   else if (name == "cholmod") k = LinearSolverKind::Cholmod;
+  else if (name == "mumps") k = LinearSolverKind::Mumps;
   else return false;
   if (kind) *kind = k;
   return true;
@@ -42,6 +45,14 @@ bool cholmod_available() {
 #endif
 }
 
+bool mumps_available() {
+#ifdef ORISTUDIO_HAVE_MUMPS
+  return true;
+#else
+  return false;
+#endif
+}
+
 LinearSolverKind resolve_linear_solver(LinearSolverKind kind, int n, const LinearSolverPolicy& policy) {
   if (kind == LinearSolverKind::Auto) {
     if (n <= policy.dense_max_dofs) return LinearSolverKind::DenseLDLT;
@@ -49,6 +60,7 @@ LinearSolverKind resolve_linear_solver(LinearSolverKind kind, int n, const Linea
     return LinearSolverKind::SimplicialLDLT;
   }
   if (kind == LinearSolverKind::Cholmod && !cholmod_available()) return LinearSolverKind::SimplicialLDLT;
+  if (kind == LinearSolverKind::Mumps && !mumps_available()) return LinearSolverKind::SimplicialLDLT;
   return kind;
 }
 
@@ -120,6 +132,7 @@ struct SymmetricSolver::Impl {
   std::string backend;
   LinearSolverStats stats;
   bool have_pattern = false, ok = false, indefinite = false;
+  int negative = -1;  // negative pivots of the last factorization (-1: unknown)
   // The last LLT attempt failed (K_ff indefinite): go straight to LDL' while that lasts, so
   // unstable stretches of a path do not pay for a failed LLT every iteration.
   bool prefer_ldl = false;
@@ -136,6 +149,13 @@ struct SymmetricSolver::Impl {
 #ifdef ORISTUDIO_HAVE_CHOLMOD
   std::unique_ptr<Cholmod> cm;
 #endif
+#ifdef ORISTUDIO_HAVE_MUMPS
+  // MUMPS: the backend of kind Mumps, or CHOLMOD's LDL' from policy.mumps_min_dofs (analysed
+  // at the first indefinite matrix).
+  std::unique_ptr<detail::MumpsLdlt> mumps;
+  bool mumps_analysed = false;
+#endif
+  bool last_mumps = false;  // the last successful factorization is MUMPS'
 
   bool same_pattern(const Eigen::SparseMatrix<double>& A) const {
     if (!have_pattern || A.rows() != n || A.cols() != n) return false;
@@ -151,6 +171,10 @@ struct SymmetricSolver::Impl {
     inner.assign(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros());
     have_pattern = true;
     kind = resolve_linear_solver(requested, n, policy);
+#ifdef ORISTUDIO_HAVE_MUMPS
+    mumps_analysed = false;
+    if (kind == LinearSolverKind::Mumps && !analyze_mumps(A)) kind = LinearSolverKind::SimplicialLDLT;
+#endif
     if (kind == LinearSolverKind::SimplicialLDLT) sldlt.analyzePattern(A);
 #ifdef ORISTUDIO_HAVE_CHOLMOD
     if (kind == LinearSolverKind::Cholmod) {
@@ -165,6 +189,33 @@ struct SymmetricSolver::Impl {
     ++stats.analyses;
     stats.analysis_seconds += since(t0);
   }
+
+#ifdef ORISTUDIO_HAVE_MUMPS
+  bool analyze_mumps(const Eigen::SparseMatrix<double>& A) {
+    if (!mumps) mumps.reset(new detail::MumpsLdlt);
+    mumps_analysed = mumps->analyze(A);
+    return mumps_analysed;
+  }
+  // MUMPS' LDL' of A, analysed on first use (timed as an analysis). Sets the inertia.
+  bool mumps_ldlt(const Eigen::SparseMatrix<double>& A) {
+    if (!mumps_analysed) {
+      const auto t0 = Clock::now();
+      const bool good = analyze_mumps(A);
+      ++stats.analyses;
+      stats.analysis_seconds += since(t0);
+      if (!good) return false;
+    }
+    ++stats.factorizations;
+    backend = "mumps-ldlt";
+    if (!mumps->factorize(A)) return false;
+    negative = mumps->negative_pivots();
+    indefinite = negative > 0;
+    last_mumps = true;
+    return true;
+  }
+#endif
+  // CHOLMOD's fallback for an indefinite matrix: MUMPS from policy.mumps_min_dofs.
+  bool use_mumps_ldlt() const { return mumps_available() && n >= policy.mumps_min_dofs; }
 
 #ifdef ORISTUDIO_HAVE_CHOLMOD
   // LDL' on the supernodal factor's ordering (no second ordering run).
@@ -195,14 +246,25 @@ struct SymmetricSolver::Impl {
     const int* Lp = static_cast<const int*>(C.ldl->p);
     const double* Lx = static_cast<const double*>(C.ldl->x);
     indefinite = false;
+    int neg = 0;
     for (size_t j = 0; j < C.ldl->n; ++j) {
       const double d = Lx[Lp[j]];
       if (!(d > 0)) indefinite = true;
+      if (d < 0) ++neg;
       if (!std::isfinite(d)) return false;
     }
+    negative = neg;
     C.last = C.ldl;
     backend = "cholmod-simplicial-ldl";
     return true;
+  }
+
+  // The LDL' of an indefinite matrix: MUMPS from policy.mumps_min_dofs, else CHOLMOD's.
+  bool indefinite_ldl(const Eigen::SparseMatrix<double>& A) {
+#ifdef ORISTUDIO_HAVE_MUMPS
+    if (use_mumps_ldlt()) return mumps_ldlt(A);
+#endif
+    return cholmod_ldl(A);
   }
 
   bool factorize_cholmod(const Eigen::SparseMatrix<double>& A, bool definite_only) {
@@ -210,7 +272,7 @@ struct SymmetricSolver::Impl {
     Cholmod& C = *cm;
     C.last = nullptr;
     if (prefer_ldl && !definite_only) {
-      if (cholmod_ldl(A)) {
+      if (indefinite_ldl(A)) {
         prefer_ldl = indefinite;
         return true;
       }
@@ -221,6 +283,7 @@ struct SymmetricSolver::Impl {
     ++stats.factorizations;
     if (good && C.llt->minor == C.llt->n) {
       indefinite = false;
+      negative = 0;
       C.last = C.llt;
       backend = "cholmod-supernodal-llt";
       return true;
@@ -231,13 +294,15 @@ struct SymmetricSolver::Impl {
     if (definite_only) return false;
     ++stats.fallbacks;
     prefer_ldl = true;
-    return cholmod_ldl(A);
+    return indefinite_ldl(A);
   }
 #endif
 
   bool factorize(const Eigen::SparseMatrix<double>& A, bool definite_only) {
     ok = false;
     indefinite = false;
+    negative = -1;
+    last_mumps = false;
     if (!same_pattern(A)) analyze(A);
     const auto t0 = Clock::now();
     switch (kind) {
@@ -249,6 +314,7 @@ struct SymmetricSolver::Impl {
           ++stats.factorizations;
           if (dllt.info() == Eigen::Success) {
             ok = true;
+            negative = 0;
             prefer_ldl = false;
             backend = "dense-llt";
             break;
@@ -260,30 +326,44 @@ struct SymmetricSolver::Impl {
         }
         dldlt.compute(M);
         ++stats.factorizations;
-        dense_ldlt = true;
+            dense_ldlt = true;
         backend = "dense-ldlt";
         if (dldlt.info() != Eigen::Success) break;
         indefinite = (dldlt.vectorD().array() <= 0).any();
+        negative = static_cast<int>((dldlt.vectorD().array() < 0).count());
         prefer_ldl = indefinite;
         ok = dldlt.vectorD().allFinite() && (dldlt.vectorD().array() != 0).all();
         break;
       }
+      case LinearSolverKind::Mumps:
+#ifdef ORISTUDIO_HAVE_MUMPS
+        ok = mumps_ldlt(A) && !(definite_only && indefinite);
+        break;
+#endif
       case LinearSolverKind::Cholmod:
 #ifdef ORISTUDIO_HAVE_CHOLMOD
-        ok = factorize_cholmod(A, definite_only);
-        break;
+        if (kind == LinearSolverKind::Cholmod) {
+          ok = factorize_cholmod(A, definite_only);
+          break;
+        }
 #endif
       case LinearSolverKind::SimplicialLDLT:
       case LinearSolverKind::Auto:
         sldlt.factorize(A);
         ++stats.factorizations;
-        backend = "simplicial-ldlt";
+            backend = "simplicial-ldlt";
         if (sldlt.info() != Eigen::Success) break;
         indefinite = (sldlt.vectorD().array() <= 0).any();
+        negative = static_cast<int>((sldlt.vectorD().array() < 0).count());
         ok = !(definite_only && indefinite);
         break;
     }
-    stats.factorization_seconds += since(t0);
+    const double seconds = since(t0);
+    stats.factorization_seconds += seconds;
+    if (indefinite) {
+      ++stats.indefinite_factorizations;
+      stats.indefinite_seconds += seconds;
+    }
     return ok;
   }
 
@@ -291,7 +371,16 @@ struct SymmetricSolver::Impl {
     if (!ok) return false;
     const auto t0 = Clock::now();
     bool good = true;
+#ifdef ORISTUDIO_HAVE_MUMPS
+    if (last_mumps) {
+      good = mumps->solve(b, x);
+      ++stats.solves;
+      stats.solve_seconds += since(t0);
+      return good && x.allFinite();
+    }
+#endif
     switch (kind) {
+      case LinearSolverKind::Mumps:
       case LinearSolverKind::DenseLDLT:
         if (dense_ldlt) x = dldlt.solve(b);
         else x = dllt.solve(b);
@@ -348,6 +437,7 @@ bool SymmetricSolver::factorize(const Eigen::SparseMatrix<double>& A, bool defin
 }
 bool SymmetricSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const { return impl_->solve(b, x); }
 bool SymmetricSolver::indefinite() const { return impl_->indefinite; }
+int SymmetricSolver::negative_pivots() const { return impl_->ok ? impl_->negative : -1; }
 LinearSolverKind SymmetricSolver::requested() const { return impl_->requested; }
 LinearSolverKind SymmetricSolver::kind() const { return impl_->kind; }
 const std::string& SymmetricSolver::backend() const { return impl_->backend; }

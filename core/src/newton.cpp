@@ -27,24 +27,32 @@ double force_scale(const Eigen::VectorXd& g, const std::vector<int>& free, doubl
 // mode shifted until positive definite, so that du lowers the energy.
 class PathStep : public NewtonStep {
  public:
-  explicit PathStep(bool descent) : descent_(descent) {}
+  PathStep(bool descent, double reuse_below) : descent_(descent), reuse_below_(descent ? 0.0 : reuse_below) {}
 
   bool solve(SolveContext& c, const Eigen::VectorXd&, const NewtonIterate& at, Eigen::VectorXd& du,
              std::string* why) override {
+    // A chord step on the factorization at hand (NewtonAcceleration::reuse_below): near
+    // convergence, taken only when it contracts the correction by half; else a full step.
+    if (chord_ok_ && at.last_step < reuse_below_ * at.length && at.last_step <= 0.5 * at.prev_step &&
+        c.holds_tangent() && c.S.solve(-at.r, du) && du.norm() <= 0.5 * at.last_step)
+      return true;
     bool indefinite = false;
-    bool ok = factor_solve(c.S, c.A.Kff(), -at.r, du, &indefinite, descent_);
+    bool ok = tangent_solve(c, -at.r, du, &indefinite, descent_);
+    chord_ok_ = ok && reuse_below_ > 0;
     if (descent_ && (indefinite || !ok || du.dot(at.r) >= 0)) {
+      chord_ok_ = false;
       // Shift until the system is positive definite: a step that lowers the energy.
       double mu = std::max(at.kdiag, 1e-300) * 1e-6;
       for (int tries = 0; tries < 60; ++tries, mu *= 4) {
-        ok = factor_solve(c.S, c.A.shifted_Kff(mu), -at.r, du, &indefinite, true);
+        ok = factor_solve(c, c.A.shifted_Kff(mu), -at.r, du, &indefinite, true);
         if (ok && !indefinite) break;
       }
     }
     if (ok) return true;
+    chord_ok_ = false;
     // Singular tangent: fall back to a regularized step rather than stop.
     const double kmax = std::max(at.kdiag, 1e-300);
-    if (factor_solve(c.S, c.A.shifted_Kff(1e-10 * kmax), -at.r, du)) return true;
+    if (factor_solve(c, c.A.shifted_Kff(1e-10 * kmax), -at.r, du)) return true;
     *why = "tangent stiffness could not be factorized (singular at a bifurcation or mechanism)";
     return false;
   }
@@ -59,6 +67,8 @@ class PathStep : public NewtonStep {
 
  private:
   bool descent_;
+  double reuse_below_;
+  bool chord_ok_ = false;  // S holds a tangent factorized in this solve
 };
 
 // The line search: step lengths 1, 1/2, ... until `step` accepts one; none accepted: the longest
@@ -93,6 +103,11 @@ bool line_search(SolveContext& c, const NewtonIterate& at, const Eigen::VectorXd
 
 }  // namespace
 
+bool correction_converged(double last, double prev, double limit, bool predicted) {
+  if (last <= limit) return true;
+  return predicted && std::isfinite(prev) && last <= 0.5 * prev && last * last / prev <= limit;
+}
+
 Summary newton_iterate(SolveContext& c, Eigen::VectorXd& u, const NewtonSettings& set, NewtonStep& step) {
   Summary s;
   const std::vector<int>& free = c.free();
@@ -104,7 +119,7 @@ Summary newton_iterate(SolveContext& c, Eigen::VectorXd& u, const NewtonSettings
   }
   const bool bounded = std::isfinite(set.max_distance);
   const Eigen::VectorXd start = bounded ? gather(u, free) : Eigen::VectorXd();
-  double last_step = std::numeric_limits<double>::infinity();
+  double last_step = std::numeric_limits<double>::infinity(), prev_step = last_step;
   for (int it = 0; it <= set.max_iterations; ++it) {
     NewtonIterate at;
     at.E = c.A.evaluate(u, &at.g, true);
@@ -121,9 +136,15 @@ Summary newton_iterate(SolveContext& c, Eigen::VectorXd& u, const NewtonSettings
     at.scale = force_scale(at.g, free, at.kdiag, size);
     at.rn = at.r.norm();
     s.residual = at.rn / at.scale;
-    at.converged_residual = at.rn <= set.residual_tolerance * at.scale;
+    const double floor = set.roundoff_floor ? residual_floor(c, u, at.kdiag) : 0.0;
+    at.converged_residual = at.rn <= std::max(set.residual_tolerance * at.scale, floor);
     const double length = set.correction_relative_to_state ? std::max(size, u.norm()) : size;
-    if (at.converged_residual && (it == 0 || last_step <= set.correction_tolerance * length)) {
+    at.length = length;
+    at.last_step = last_step;
+    at.prev_step = prev_step;
+    if (at.converged_residual &&
+        (it == 0 || at.rn <= floor ||
+         correction_converged(last_step, prev_step, set.correction_tolerance * length, set.predicted_stop))) {
       s.termination = Termination::Converged;
       s.message = "converged";
       return s;
@@ -142,6 +163,7 @@ Summary newton_iterate(SolveContext& c, Eigen::VectorXd& u, const NewtonSettings
       s.message = "Newton step leads to a non-finite state and the line search found no decrease";
       return s;
     }
+    prev_step = last_step;
     last_step = alpha * du.norm();
     if (bounded && (gather(u, free) - start).norm() > set.max_distance) {
       s.termination = Termination::Diverged;
@@ -163,7 +185,8 @@ Summary newton_solve(SolveContext& c, Eigen::VectorXd& u, const NewtonOptions& o
   set.residual_tolerance = opt.residual_tolerance;
   set.correction_tolerance = opt.correction_tolerance;
   set.line_search_trials = opt.line_search ? opt.max_line_search + 1 : 1;
-  PathStep step(descent);
+  set.predicted_stop = opt.acceleration.predicted_stop;
+  PathStep step(descent, opt.acceleration.reuse_below);
   return newton_iterate(c, u, set, step);
 }
 

@@ -30,6 +30,9 @@ struct NewtonIterate {
   double scale = 0;    ///< force scale of the relative residual
   double kdiag = 0;    ///< max |K_ii| of the free-dof tangent
   bool converged_residual = false;  ///< |r| already meets the residual tolerance
+  double length = 1;   ///< length scale of the correction test
+  double last_step = std::numeric_limits<double>::infinity();  ///< |du| of the last two steps taken
+  double prev_step = std::numeric_limits<double>::infinity();
 };
 
 /// What a kind of Newton iteration decides: its step and which trial steps it accepts.
@@ -57,7 +60,16 @@ struct NewtonSettings {
   bool correction_relative_to_state = true;
   /// The iteration fails when an iterate is farther than this from the initial guess (free dofs).
   double max_distance = std::numeric_limits<double>::infinity();
+  /// NewtonAcceleration::predicted_stop.
+  bool predicted_stop = false;
+  /// A residual at its round-off floor (residual_floor) converges whatever the last correction.
+  bool roundoff_floor = true;
 };
+
+/// The correction test of a Newton iteration: the last correction is below `limit`, or (with
+/// `predicted`) the next one predicted from the last two, last^2 / prev (the observed
+/// contraction applied once more), is, while the corrections contract at least by half.
+bool correction_converged(double last, double prev, double limit, bool predicted);
 
 /// Runs the iteration from u (prescribed and fixed entries kept); u holds the last iterate.
 Summary newton_iterate(SolveContext& c, Eigen::VectorXd& u, const NewtonSettings& settings, NewtonStep& step);

@@ -1,6 +1,8 @@
 // What the path solves share (solve_context.h).
 #include "solve_context.h"
 
+#include <limits>
+
 namespace oristudio {
 namespace detail {
 
@@ -16,6 +18,10 @@ void SolveContext::report(PathTimings& t) const {
   t.tangent_assemblies = A.hessian_evaluations();
   t.factorizations = st.factorizations;
   t.fallbacks = st.fallbacks;
+  t.indefinite_factorizations = st.indefinite_factorizations;
+  t.indefinite_seconds = st.indefinite_seconds;
+  t.reused_factorizations = reused_;
+  t.label_factorizations = S_shift.stats().factorizations;
   t.threads = A.threads();
   t.free_dofs = static_cast<int>(A.free_dofs().size());
   t.tangent_nonzeros = A.Kff().nonZeros();
@@ -30,12 +36,33 @@ Eval evaluate(SolveContext& c, const Eigen::VectorXd& u, bool hessian) {
   return e;
 }
 
-bool factor_solve(SymmetricSolver& S, const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+bool SolveContext::factorize_tangent(bool definite_only) {
+  const long serial = A.hessian_evaluations();
+  if (serial == factorized_ && (factorized_ok_ || factorized_definite_only_ == definite_only)) {
+    ++reused_;
+    // An LDL' of an indefinite tangent answers a definite-only request as a failed LLT would.
+    return factorized_ok_ && !(definite_only && S.indefinite());
+  }
+  factorized_ok_ = S.factorize(A.Kff(), definite_only);
+  factorized_ = serial;
+  factorized_definite_only_ = definite_only;
+  return factorized_ok_;
+}
+
+bool factor_solve(SolveContext& c, const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
                   bool* indefinite, bool definite_only) {
-  const bool ok = S.factorize(K, definite_only);
-  if (indefinite) *indefinite = S.indefinite();
+  c.tangent_factorization_lost();
+  const bool ok = c.S.factorize(K, definite_only);
+  if (indefinite) *indefinite = c.S.indefinite();
   if (!ok) return false;
-  return S.solve(b, x);
+  return c.S.solve(b, x);
+}
+
+bool tangent_solve(SolveContext& c, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool* indefinite, bool definite_only) {
+  const bool ok = c.factorize_tangent(definite_only);
+  if (indefinite) *indefinite = c.S.indefinite();
+  if (!ok) return false;
+  return c.S.solve(b, x);
 }
 
 void prescribe(const BoundaryConditions& bc, double t, Eigen::VectorXd& u) {
@@ -62,6 +89,13 @@ void fill_displacement_state(SolveContext& c, const BoundaryConditions& bc, Path
   c.A.evaluate(st.u, &g, false, &st.energy);
   st.reaction = prescribed_reaction(bc, g);
   st.displacement = st.load_factor * bc.prescribed_norm();
+}
+
+double residual_floor(const SolveContext& c, const Eigen::VectorXd& u, double kmax) {
+  const Eigen::VectorXd& X0 = c.A.model().X0;
+  const double x = X0.size() == u.size() ? (X0 + u).lpNorm<Eigen::Infinity>() : u.lpNorm<Eigen::Infinity>();
+  return kRoundoffFloor * std::numeric_limits<double>::epsilon() * kmax * std::max(x, c.size) *
+         std::sqrt(static_cast<double>(c.free().size()));
 }
 
 void add_free(const std::vector<int>& free, const Eigen::VectorXd& x, double scale, Eigen::VectorXd& u) {

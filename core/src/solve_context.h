@@ -24,15 +24,33 @@ inline double seconds_since(Clock::time_point t0) {
 
 struct SolveContext {
   Assembler A;
-  SymmetricSolver S;
+  SymmetricSolver S;        ///< the tangent's factorization (Newton steps, predictors, labels)
+  SymmetricSolver S_shift;  ///< shifted tangents of labels and shift-invert eigenvalues (own analysis)
   double size;           ///< structure_size() of the model: the length scale of tolerances
   int dense_eigen_max;   ///< stability labels: dense eigen-decompositions up to this many free dofs
   LinearSolverKind kind;
   double eigen_seconds = 0;
+  /// Stability labels from the inertia of the factorization (stability.h, label()) instead of
+  /// the eigenvalues of every state.
+  bool inertia_labels = false;
+  /// Inertia labels: a free-dof direction of negative curvature of the last unstable state (its
+  /// Rayleigh quotient certifies the next state unstable without a factorization; empty: none).
+  Eigen::VectorXd negative_direction;
   Clock::time_point start = Clock::now();
   SolveContext(const Model& m, const std::vector<int>& free, LinearSolverKind k, int threads, int dense_eigen)
-      : A(m, free, threads), S(k), size(structure_size(m)), dense_eigen_max(dense_eigen), kind(k) {}
+      : A(m, free, threads), S(k), S_shift(k), size(structure_size(m)), dense_eigen_max(dense_eigen), kind(k) {}
   const std::vector<int>& free() const { return A.free_dofs(); }
+  /// Factorizes the tangent of the last assembly with a Hessian (A.Kff()) into S, unless S
+  /// already holds the factorization of that very tangent (then nothing is computed: the
+  /// converged state's factorization serves its label and the next increment's predictor).
+  /// Returns as SymmetricSolver::factorize.
+  bool factorize_tangent(bool definite_only = false);
+  /// S now holds the factorization of some other matrix (a shifted tangent).
+  void tangent_factorization_lost() { factorized_ = -1; }
+  /// Factorizations skipped by factorize_tangent because S held them already.
+  int reused_factorizations() const { return reused_; }
+  /// S holds the factorization of a tangent (possibly of an earlier iterate): chord steps.
+  bool holds_tangent() const { return factorized_ >= 0 && factorized_ok_; }
   /// Where the time went so far (everything but newton_iterations).
   void report(PathTimings& t) const;
   /// Ends a path: its summary (termination, message, iterations) and timings.
@@ -43,6 +61,11 @@ struct SolveContext {
     report(res.timings);
     res.timings.newton_iterations = iterations;
   }
+
+ private:
+  long factorized_ = -1;      // A.hessian_evaluations() of the tangent S holds (-1: none)
+  bool factorized_ok_ = false, factorized_definite_only_ = false;
+  int reused_ = 0;
 };
 
 /// The checks every path method starts with: its options and the boundary conditions (Failed),
@@ -75,10 +98,14 @@ struct Eval {
 /// and the next iteration then finds it ready).
 Eval evaluate(SolveContext& c, const Eigen::VectorXd& u, bool hessian);
 
-/// Solves K x = b with the context's factorization; false if the factorization fails.
+/// Solves K x = b with the context's factorization S of the matrix K (a shifted tangent: S then
+/// no longer holds the tangent's); false if the factorization fails.
 /// definite_only: a factorization is only wanted when K is positive definite.
-bool factor_solve(SymmetricSolver& S, const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b,
+bool factor_solve(SolveContext& c, const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b,
                   Eigen::VectorXd& x, bool* indefinite = nullptr, bool definite_only = false);
+/// Same with the tangent of the last assembly, A.Kff() (factorized once: factorize_tangent).
+bool tangent_solve(SolveContext& c, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool* indefinite = nullptr,
+                   bool definite_only = false);
 
 /// u with the prescribed dofs of bc at load factor t (value * t); the other entries kept.
 void prescribe(const BoundaryConditions& bc, double t, Eigen::VectorXd& u);
@@ -95,6 +122,14 @@ double prescribed_reaction(const BoundaryConditions& bc, const Eigen::VectorXd& 
 /// A displacement-controlled state at st.u and st.load_factor: its energy, reaction and
 /// displacement (load factor * |prescribed|).
 void fill_displacement_state(SolveContext& c, const BoundaryConditions& bc, PathState& st);
+
+/// Round-off floor of the residual norm at u: kRoundoffFloor * eps * max|K_ii| * max|X0 + u| *
+/// sqrt(free dofs). A bar's force is its stiffness times a length difference of coordinates of
+/// size |X|, known to eps |X|; summed over the free dofs this is where |r| stagnates, however
+/// many iterations (measured on the Miura sheets 5x5..40x40, docs/solver.md). A residual below
+/// it is zero to round-off: the state is converged whatever its last correction.
+double residual_floor(const SolveContext& c, const Eigen::VectorXd& u, double kmax);
+constexpr double kRoundoffFloor = 4;
 
 /// Adds the free-dof vector x (c.free() order) times `scale` to the full vector u.
 void add_free(const std::vector<int>& free, const Eigen::VectorXd& x, double scale, Eigen::VectorXd& u);

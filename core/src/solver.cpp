@@ -9,14 +9,40 @@
 
 namespace oristudio {
 
+const char* to_string(StabilityLabels labels) {
+  switch (labels) {
+    case StabilityLabels::Auto: return "auto";
+    case StabilityLabels::Eigenvalues: return "eigenvalues";
+    case StabilityLabels::Inertia: return "inertia";
+  }
+  return "auto";
+}
+
+bool parse_stability_labels(const std::string& name, StabilityLabels* labels) {
+  for (StabilityLabels l : {StabilityLabels::Auto, StabilityLabels::Eigenvalues, StabilityLabels::Inertia})
+    if (name == to_string(l)) {
+      if (labels) *labels = l;
+      return true;
+    }
+  return false;
+}
+
+bool NewtonAcceleration::IsValid(std::string* error) const {
+  if (reuse_below >= 0 && reuse_below < 1) return true;
+  if (error) *error = "acceleration.reuse_below must be in [0, 1)";
+  return false;
+}
+
 bool NewtonOptions::IsValid(std::string* error) const {
   auto fail = [&](const char* m) { if (error) *error = m; return false; };
   if (max_iterations < 1) return fail("newton.max_iterations must be >= 1");
-  if (!(residual_tolerance > 0)) return fail("newton.residual_tolerance must be > 0");
-  if (!(correction_tolerance > 0)) return fail("newton.correction_tolerance must be > 0");
+  if (!(residual_tolerance > 0) || !(residual_tolerance <= kMaxNewtonTolerance))
+    return fail("newton.residual_tolerance must be in (0, 1e-3]");
+  if (!(correction_tolerance > 0) || !(correction_tolerance <= kMaxNewtonTolerance))
+    return fail("newton.correction_tolerance must be in (0, 1e-3]");
   if (max_line_search < 0) return fail("newton.max_line_search must be >= 0");
   if (threads < 0) return fail("newton.threads must be >= 0");
-  return true;
+  return acceleration.IsValid(error);
 }
 
 bool PathOptions::IsValid(std::string* error) const {
@@ -36,12 +62,14 @@ bool LoadPathOptions::IsValid(std::string* error) const {
   auto fail = [&](const char* m) { if (error) *error = m; return false; };
   if (max_increments < 1) return fail("max_increments must be >= 1");
   if (!(initial_load_factor != 0) || !std::isfinite(initial_load_factor)) return fail("initial_load_factor must be non-zero");
-  if (!(correction_tolerance > 0) || !(residual_tolerance > 0)) return fail("tolerances must be > 0");
+  if (!(correction_tolerance > 0) || !(residual_tolerance > 0) || !(correction_tolerance <= kMaxNewtonTolerance) ||
+      !(residual_tolerance <= kMaxNewtonTolerance))
+    return fail("load.correction_tolerance and load.residual_tolerance must be in (0, 1e-3]");
   if (max_iterations < 2) return fail("max_iterations must be >= 2");
   if (!(growth >= 1)) return fail("growth must be >= 1");
   if (threads < 0) return fail("threads must be >= 0");
   if (dense_eigen_max_dofs < 0) return fail("dense_eigen_max_dofs must be >= 0");
-  return true;
+  return acceleration.IsValid(error);
 }
 
 Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K,

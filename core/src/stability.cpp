@@ -17,7 +17,7 @@ namespace {
 class ShiftSolve {
  public:
   using Scalar = double;
-  ShiftSolve(const Eigen::SparseMatrix<double>& K, LinearSolverKind kind) : K_(K), S_(kind) {}
+  ShiftSolve(const Eigen::SparseMatrix<double>& K, SymmetricSolver& S) : K_(K), S_(S) {}
   Eigen::Index rows() const { return K_.rows(); }
   Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
@@ -35,7 +35,7 @@ class ShiftSolve {
 
  private:
   const Eigen::SparseMatrix<double>& K_;
-  mutable SymmetricSolver S_;
+  SymmetricSolver& S_;
 };
 
 void dense_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
@@ -62,8 +62,10 @@ bool dense_decomposition(int n, int count, int dense_max_dofs) {
 
 }  // namespace
 
+namespace detail {
+
 void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
-                       int dense_max_dofs, LinearSolverKind solver) {
+                       int dense_max_dofs, SymmetricSolver& solver) {
   const int n = static_cast<int>(Kff.rows());
   count = std::min(count, n);
   if (n == 0) {
@@ -96,6 +98,14 @@ void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen:
   dense_eigenpairs(Kff, count, values, vectors);
 }
 
+}  // namespace detail
+
+void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
+                       int dense_max_dofs, LinearSolverKind solver) {
+  SymmetricSolver S(solver);
+  detail::lowest_eigenpairs(Kff, count, values, vectors, dense_max_dofs, S);
+}
+
 void lowest_eigenpairs(const Model& model, const std::vector<int>& free, const Eigen::VectorXd& u, int count,
                        Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
   Assembler A(model, free, 0);
@@ -122,21 +132,96 @@ bool label_state(SolveContext& c, const Eigen::VectorXd& u, int count, double to
   // unstable state: with IfUnstable, compute them when the state turns out unstable (the
   // eigenvalues of the two modes are bitwise the same).
   const bool later = modes == Modes::IfUnstable && dense_decomposition(n, count, c.dense_eigen_max);
-  lowest_eigenpairs(Kff, count, values, later ? nullptr : vecs, c.dense_eigen_max, c.kind);
+  lowest_eigenpairs(Kff, count, values, later ? nullptr : vecs, c.dense_eigen_max, c.S_shift);
   const bool stable = is_stable(*values, c.A.max_abs_diagonal(), tolerance);
   if (later && vecs) {
     if (stable) vecs->resize(n, 0);
-    else lowest_eigenpairs(Kff, count, nullptr, vecs, c.dense_eigen_max, c.kind);
+    else lowest_eigenpairs(Kff, count, nullptr, vecs, c.dense_eigen_max, c.S_shift);
   }
   c.eigen_seconds += seconds_since(t0) - assembly;
   return stable;
 }
 
-void label(SolveContext& c, int num_eigenvalues, double stability_tolerance, PathState& st, Eigen::MatrixXd* vecs) {
+namespace {
+
+// v'Kv / v'v < threshold: v proves an eigenvalue of K below the threshold (Rayleigh quotient).
+bool below(const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& v, double threshold) {
+  const double vv = v.squaredNorm();
+  return vv > 0 && v.dot(K * v) < threshold * vv;
+}
+
+// A fixed start vector for inverse iteration (deterministic, no structure of the sheet).
+Eigen::VectorXd start_vector(int n) {
+  Eigen::VectorXd v(n);
+  unsigned long x = 12345;
+  for (int i = 0; i < n; ++i) {
+    x = x * 6364136223846793005UL + 1442695040888963407UL;
+    v[i] = static_cast<double>(x >> 11) / 9007199254740992.0 - 0.5;
+  }
+  return v;
+}
+
+// Has the factorized tangent an eigenvalue below `threshold` (< 0)? The last unstable state's
+// direction, then three inverse iterations on the factorization at hand: a direction found is
+// kept for the next state. None found: one LLT of K - threshold I decides (band of the rule).
+bool has_eigenvalue_below(SolveContext& c, double threshold) {
+  const Eigen::SparseMatrix<double>& K = c.A.Kff();
+  const int n = static_cast<int>(K.rows());
+  Eigen::VectorXd v = c.negative_direction.size() == n ? c.negative_direction : start_vector(n);
+  if (below(K, v, threshold)) return true;
+  for (int it = 0; it < 3; ++it) {
+    Eigen::VectorXd w;
+    if (!c.S.solve(v, w) || w.norm() == 0) break;
+    v = w.normalized();
+    if (below(K, v, threshold)) {
+      c.negative_direction = v;
+      return true;
+    }
+  }
+  return !c.S_shift.factorize(c.A.shifted_Kff(-threshold), true);
+}
+
+}  // namespace
+
+bool use_inertia_labels(StabilityLabels labels, int n, int dense_eigen_max_dofs) {
+  return labels == StabilityLabels::Inertia || (labels == StabilityLabels::Auto && n > dense_eigen_max_dofs);
+}
+
+bool inertia_label(SolveContext& c, const Eigen::VectorXd& u, double tolerance, int* negative) {
+  c.A.evaluate(u, nullptr, true);
+  *negative = -1;
+  if (c.free().empty()) return *negative = 0, true;
+  if (!c.factorize_tangent()) return false;
+  *negative = c.S.negative_pivots();
+  if (*negative == 0) return true;
+  if (*negative < 0) return false;
+  return !has_eigenvalue_below(c, -tolerance * std::max(c.A.max_abs_diagonal(), 1e-300));
+}
+
+void label(SolveContext& c, int num_eigenvalues, double stability_tolerance, PathState& st, Eigen::MatrixXd* vecs,
+           bool values) {
   Eigen::VectorXd vals;
-  st.stable = label_state(c, st.u, num_eigenvalues, stability_tolerance, vecs ? Modes::IfUnstable : Modes::None,
-                          &vals, vecs);
-  st.lowest_eigenvalues.assign(vals.data(), vals.data() + vals.size());
+  st.lowest_eigenvalues.clear();
+  st.negative_eigenvalues = -1;
+  bool by_inertia = false;
+  if (c.inertia_labels) {
+    const auto t0 = Clock::now();
+    const double a0 = c.A.seconds(), f0 = c.S.stats().factorization_seconds;
+    st.stable = inertia_label(c, st.u, stability_tolerance, &st.negative_eigenvalues);
+    // The tangent's factorization is the path's (kept for its next step): not the label's time.
+    c.eigen_seconds += seconds_since(t0) - (c.A.seconds() - a0) - (c.S.stats().factorization_seconds - f0);
+    // Eigenvalues only where a number or a mode is needed.
+    by_inertia = st.negative_eigenvalues >= 0 && !values && !(vecs && !st.stable);
+    if (by_inertia && vecs) vecs->resize(st.u.size() ? static_cast<int>(c.free().size()) : 0, 0);
+  }
+  if (!by_inertia) {
+    const bool stable = label_state(c, st.u, num_eigenvalues, stability_tolerance,
+                                    vecs ? Modes::IfUnstable : Modes::None, &vals, vecs);
+    st.stable = stable;
+    st.lowest_eigenvalues.assign(vals.data(), vals.data() + vals.size());
+    if (c.inertia_labels && st.negative_eigenvalues < 0)
+      st.negative_eigenvalues = static_cast<int>((vals.array() < 0).count());
+  }
 }
 
 }  // namespace detail

@@ -19,6 +19,43 @@ namespace oristudio {
 /// Default size (free dofs) up to which stability labels use dense eigen-decompositions.
 constexpr int kDenseEigenMaxDofs = 400;
 
+/// The loosest Newton tolerance (residual and correction, relative) the solvers accept: a
+/// state converged to 1e-3 of its force scale has reactions within about 0.1 % (looser ones
+/// report reactions far from equilibrium as converged; docs/solver.md).
+constexpr double kMaxNewtonTolerance = 1e-3;
+
+/// How stability labels are computed (the rule: docs/solver.md, "Stability").
+enum class StabilityLabels {
+  Auto,         ///< Eigenvalues up to dense_eigen_max_dofs free dofs, Inertia above
+  Eigenvalues,  ///< the lowest num_eigenvalues eigenvalues of every labelled state
+  /// The inertia of the tangent's factorization, which the path needs anyway (Sylvester's
+  /// law); eigenvalues only where a number or a mode is needed: at the two ends of a critical
+  /// point being located, and at an unstable state whose mode stable tracking follows.
+  Inertia
+};
+/// "auto", "eigenvalues", "inertia".
+const char* to_string(StabilityLabels labels);
+/// Parses the names of to_string. False if unknown.
+bool parse_stability_labels(const std::string& name, StabilityLabels* labels);
+
+/// Ways of spending fewer factorizations along a path (docs/solver.md, "Fewer
+/// factorizations"). Each falls back to full Newton where it does not pay, and each changes the
+/// converged states only within the Newton tolerances; all are off by default, so that the
+/// reference workflows (MERLIN, the paper) reproduce their figures bit for bit.
+struct NewtonAcceleration {
+  /// Stop once the residual has converged and the correction predicted for the next iteration,
+  /// |du_k|^2 / |du_(k-1)| (quadratic convergence), is below the correction tolerance: the last
+  /// factorization of an increment is not done.
+  bool predicted_stop = false;
+  /// Re-use the last factorization (chord steps) while |du| < reuse_below * length scale, as
+  /// long as each chord step contracts the correction by at least half; 0: off. Range [0, 1).
+  double reuse_below = 0;
+  /// Start each increment from the secant through the last two converged states (scaled to
+  /// the step) instead of the tangent predictor, when its residual is the smaller.
+  bool secant_predictor = false;
+  bool IsValid(std::string* error) const;
+};
+
 struct NewtonOptions {
   int max_iterations = 50;
   /// Converged when |R_free| <= residual_tolerance * force scale (the reactions at the held
@@ -35,6 +72,8 @@ struct NewtonOptions {
   /// Threads of the element loops: 0 = automatic (a second thread only for large models),
   /// 1 = serial, N = at most N.
   int threads = 0;
+  /// Fewer factorizations (off by default).
+  NewtonAcceleration acceleration;
 };
 
 /// One converged (or last attempted) equilibrium state along a path.
@@ -47,6 +86,9 @@ struct PathState {
   int newton_iterations = 0;
   std::vector<double> lowest_eigenvalues;  ///< of the free-dof tangent, ascending (if computed)
   bool stable = true;                      ///< by the stability rule (docs/solver.md), if computed
+  /// Inertia labels: the number of negative eigenvalues of the free-dof tangent, from its
+  /// factorization (-1: not known, e.g. eigenvalue labels).
+  int negative_eigenvalues = -1;
   Eigen::VectorXd u;                       ///< full displacement vector
 };
 
@@ -110,6 +152,10 @@ struct LoadPathOptions {
   /// Stability labels: all eigenvalues of the dense K_ff up to this many free dofs,
   /// shift-invert Lanczos (Spectra) on the sparse factorization above.
   int dense_eigen_max_dofs = kDenseEigenMaxDofs;
+  /// Labels by eigenvalues or by the inertia of the factorization (Auto: by size).
+  StabilityLabels labels = StabilityLabels::Auto;
+  /// Fewer factorizations (off by default).
+  NewtonAcceleration acceleration;
   /// Called after every converged increment; may be empty.
   PathProgressCallback progress;
 };
@@ -140,6 +186,9 @@ struct PathOptions {
   /// Stability labels: dense eigenvalues up to this many free dofs, shift-invert Lanczos above.
   /// (The linear solver and the threads are newton.linear_solver and newton.threads.)
   int dense_eigen_max_dofs = kDenseEigenMaxDofs;
+  /// Labels by eigenvalues or by the inertia of the factorization (Auto: by size; load control
+  /// uses this one too).
+  StabilityLabels labels = StabilityLabels::Auto;
   /// Called after every converged increment; may be empty (load control uses this one too).
   PathProgressCallback progress;
 };
@@ -152,12 +201,18 @@ struct PathTimings {
   double analysis_seconds = 0;       ///< symbolic analyses of K_ff (once per pattern)
   double factorization_seconds = 0;  ///< numeric factorizations for Newton steps and predictors
   double solve_seconds = 0;          ///< their triangular solves
-  double eigen_seconds = 0;          ///< stability labels (eigen-decompositions, shift-invert)
+  double eigen_seconds = 0;          ///< stability labels (inertia checks, eigen-decompositions, shift-invert)
   int newton_iterations = 0;         ///< tangent solves of Newton / MGDCM iterations
   long assemblies = 0;               ///< element loops run (the rest were re-used states)
   long tangent_assemblies = 0;       ///< of which with the tangent stiffness
   int factorizations = 0;            ///< numeric factorizations (incl. LDL' fallbacks, shifts)
   int fallbacks = 0;                 ///< LLT attempts redone as LDL' (indefinite K_ff)
+  int indefinite_factorizations = 0; ///< of the factorizations, those of indefinite matrices
+  double indefinite_seconds = 0;     ///< their share of factorization_seconds
+  int reused_factorizations = 0;     ///< factorizations not redone: the tangent's was at hand
+  /// Factorizations of shifted tangents for stability labels and shift-invert eigenvalues
+  /// (part of eigen_seconds, not of factorizations).
+  int label_factorizations = 0;
   int threads = 1;                   ///< element-loop threads used
   int free_dofs = 0;
   long tangent_nonzeros = 0;         ///< stored entries of K_ff
