@@ -151,7 +151,7 @@ Run run_path(const SceneInstance& scene, const Args& a, const NewtonAcceleration
   if (a.merlin_tolerance) {
     // MERLIN: |du| <= 1e-6, no residual test (the residual test here is met at its floor).
     lo.correction_tolerance = 1e-6 / structure_size(scene.model);
-    lo.residual_tolerance = kMaxNewtonTolerance;
+    lo.residual_tolerance = 1e-3;
   }
   Run r;
   const double c0 = bench::cpu_seconds();

@@ -258,12 +258,14 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   summary["oristudio_version"] = ORISTUDIO_VERSION_STRING;
   summary["workflow"] = w.file;
   summary["name"] = w.name;
-  // The settings actually used (after the fidelity preset and explicit overrides).
+  // The settings actually used (after the fidelity preset and explicit overrides); under load
+  // control the MGDCM's own increments and tolerances (analysis.load).
+  const bool load_control = w.path.control == PathControl::Load;
   summary["settings"] = {{"fidelity", w.fidelity.empty() ? "none" : w.fidelity},
                          {"control", w.path.control.name},
-                         {"increments", w.path.increments},
-                         {"residual_tolerance", w.path.newton.residual_tolerance},
-                         {"correction_tolerance", w.path.newton.correction_tolerance},
+                         {"increments", load_control ? w.path.load.max_increments : w.path.increments},
+                         {"residual_tolerance", load_control ? w.path.load.residual_tolerance : w.path.newton.residual_tolerance},
+                         {"correction_tolerance", load_control ? w.path.load.correction_tolerance : w.path.newton.correction_tolerance},
                          {"panels", w.scene.model_options.panels == PanelScheme::N5B8 ? "N5B8" : "N4B5"},
                          {"bend_rest", w.scene.model_options.bend_rest_flat ? "flat" : "as-is"},
                          {"stability", w.path.stability},
@@ -423,7 +425,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
     summary["analysis"]["optimal"] = path_json(optimal.path);
     if (optimal.ok) {
       const BistabilityVerdict b = assess_bistability(optimal.scene, optimal.path);
-      summary["bistable"] = b.decided ? json(b.bistable) : json("undecided");
+      summary["bistable"] = b.bistable;
       summary["bistability"] = b.message;
       summary["energy_barrier"] = energy_barrier(optimal.path);
     }
@@ -466,7 +468,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
           js["design"] = design_json(w.design, r.optimization.design);
           js["objective"] = r.optimization.objective;
           js["objective_unoptimized"] = un.ok ? json(un.objective) : json(nullptr);
-          js["bistable"] = r.bistability.decided ? json(r.bistability.bistable) : json("undecided");
+          js["bistable"] = r.bistability.bistable;
           js["bistability"] = r.bistability.message;
           js["energy_barrier"] = r.energy_barrier;
           js["constraint_residuals"] = residuals_json(r.optimization.constraint_residuals);
@@ -484,7 +486,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
           for (int k = 0; k < r.optimization.design.size(); ++k) row.push_back(fmt_double(r.optimization.design[k]));
           row.push_back(fmt_double(r.optimization.objective));
           row.push_back(un.ok ? fmt_double(un.objective) : "nan");
-          row.push_back(!r.bistability.decided ? "undecided" : r.bistability.bistable ? "1" : "0");
+          row.push_back(r.bistability.bistable ? "1" : "0");
           row.push_back(fmt_double(r.energy_barrier));
           row.push_back(std::to_string(count_switches(r.evaluation.path)));
           row.push_back(un.ok ? std::to_string(count_switches(un.path)) : "-1");
@@ -549,7 +551,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
       const StageResult& last = ss.stages.back();
       summary["design"] = design_json(w.design, last.optimization.design);
       summary["objective"]["optimal"] = last.optimization.objective;
-      summary["bistable"] = last.bistability.decided ? json(last.bistability.bistable) : json("undecided");
+      summary["bistable"] = last.bistability.bistable;
       summary["bistability"] = last.bistability.message;
       summary["energy_barrier"] = last.energy_barrier;
       if (!w.constraints.empty()) summary["constraint_residuals"] = residuals_json(last.optimization.constraint_residuals);

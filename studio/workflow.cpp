@@ -612,19 +612,10 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   int monitor_node = -1, monitor_comp = -1;
   if (const YAML::Node a = root["analysis"]) {
     if (ck.keys(a, "analysis", {"control", "increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "refine_critical_points", "newton", "load",
-                                "labels", "acceleration"})) {
+                                "labels"})) {
       if (a["labels"]) if (auto v = ck.string(a["labels"], "analysis.labels")) {
         if (!parse_stability_labels(*v, &w.path.labels))
           ck.error(a["labels"], "analysis.labels", "expected auto, eigenvalues or inertia" + did_you_mean(*v, {"auto", "eigenvalues", "inertia"}));
-      }
-      if (const YAML::Node ac = a["acceleration"]) {
-        if (ck.keys(ac, "analysis.acceleration", {"predicted_stop", "reuse_below", "secant_predictor"})) {
-          NewtonAcceleration& x = w.path.newton.acceleration;
-          if (ac["predicted_stop"]) if (auto v = ck.boolean(ac["predicted_stop"], "analysis.acceleration.predicted_stop")) x.predicted_stop = *v;
-          if (ac["reuse_below"]) if (auto v = ck.real(ac["reuse_below"], "analysis.acceleration.reuse_below", 0, 0.5)) x.reuse_below = *v;
-          if (ac["secant_predictor"]) if (auto v = ck.boolean(ac["secant_predictor"], "analysis.acceleration.secant_predictor")) x.secant_predictor = *v;
-          w.path.load.acceleration = x;
-        }
       }
       if (a["control"]) if (auto v = ck.string(a["control"], "analysis.control")) {
         if (find_path_method(*v)) w.path.control = PathControl{*v};
@@ -638,8 +629,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
           if (l["increments"]) if (auto v = ck.integer(l["increments"], "analysis.load.increments", 1, 10000000)) lo.max_increments = static_cast<int>(*v);
           if (l["max_load_factor"]) if (auto v = ck.real(l["max_load_factor"], "analysis.load.max_load_factor", 0)) lo.max_load_factor = *v;
           if (l["max_displacement"]) if (auto v = ck.real(l["max_displacement"], "analysis.load.max_displacement", 0)) lo.max_displacement = *v;
-          if (l["correction_tolerance"]) if (auto v = ck.real(l["correction_tolerance"], "analysis.load.correction_tolerance", 0, kMaxNewtonTolerance, true)) lo.correction_tolerance = *v;
-          if (l["residual_tolerance"]) if (auto v = ck.real(l["residual_tolerance"], "analysis.load.residual_tolerance", 0, kMaxNewtonTolerance, true)) lo.residual_tolerance = *v;
+          if (l["correction_tolerance"]) if (auto v = ck.real(l["correction_tolerance"], "analysis.load.correction_tolerance", 0, 1, true)) lo.correction_tolerance = *v;
+          if (l["residual_tolerance"]) if (auto v = ck.real(l["residual_tolerance"], "analysis.load.residual_tolerance", 0, 1, true)) lo.residual_tolerance = *v;
           if (l["max_iterations"]) if (auto v = ck.integer(l["max_iterations"], "analysis.load.max_iterations", 2, 100000)) lo.max_iterations = static_cast<int>(*v);
           if (const YAML::Node m = l["monitor"]) {
             if (ck.keys(m, "analysis.load.monitor", {"node", "component"}, {"node", "component"})) {
@@ -679,8 +670,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
             w.path.load.threads = static_cast<int>(*v);
           }
           if (n["max_iterations"]) if (auto v = ck.integer(n["max_iterations"], "analysis.newton.max_iterations", 1, 100000)) w.path.newton.max_iterations = static_cast<int>(*v);
-          if (n["residual_tolerance"]) if (auto v = ck.real(n["residual_tolerance"], "analysis.newton.residual_tolerance", 0, kMaxNewtonTolerance, true)) w.path.newton.residual_tolerance = *v;
-          if (n["correction_tolerance"]) if (auto v = ck.real(n["correction_tolerance"], "analysis.newton.correction_tolerance", 0, kMaxNewtonTolerance, true)) w.path.newton.correction_tolerance = *v;
+          if (n["residual_tolerance"]) if (auto v = ck.real(n["residual_tolerance"], "analysis.newton.residual_tolerance", 0, 1, true)) w.path.newton.residual_tolerance = *v;
+          if (n["correction_tolerance"]) if (auto v = ck.real(n["correction_tolerance"], "analysis.newton.correction_tolerance", 0, 1, true)) w.path.newton.correction_tolerance = *v;
           if (n["line_search"]) if (auto v = ck.boolean(n["line_search"], "analysis.newton.line_search")) w.path.newton.line_search = *v;
         }
       }
@@ -806,7 +797,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
           if (!c[k]["vertex"]) { ck.error(c[k], path + ".vertex", "missing required key 'vertex'"); continue; }
           if (auto v = ck.integer(c[k]["vertex"], path + ".vertex", 0)) cs.vertex = static_cast<int>(*v);
         }
-        if (c[k]["tolerance"]) if (auto v = ck.real(c[k]["tolerance"], path + ".tolerance", 0, kMaxConstraintTolerance, true)) cs.tolerance = *v;
+        if (c[k]["tolerance"]) if (auto v = ck.real(c[k]["tolerance"], path + ".tolerance", 0, 1, true)) cs.tolerance = *v;
         if (c[k]["band"]) {
           if (cs.kind == ConstraintKind::Reach) { ck.error(c[k]["band"], path + ".band", "reach is already an inequality; band is for developability and kawasaki"); continue; }
           if (auto v = ck.real(c[k]["band"], path + ".band", 0, 1, true)) cs.band = *v;

@@ -246,20 +246,10 @@ int worst_violated(const Eigen::VectorXd& c, const std::vector<ConstraintSpec>& 
   return worst;
 }
 
-// The problem's own scale of variable i: its bound range, else its initial magnitude.
-double variable_scale(const DesignVariable& v, double x0) {
-  if (std::isfinite(v.upper - v.lower) && v.upper > v.lower) return v.upper - v.lower;
-  return std::abs(x0) > 0 ? std::abs(x0) : 1.0;
-}
-
 // Inf-norm of the projected gradient of the Lagrangian, with least-squares multipliers for the
-// active constraints (bound-active variables excluded), made scale-invariant: each component
-// times its variable's scale (variable_scale, at the initial design x0), divided by the
-// objective's scale at the start (|f0|; 1 when the initial objective is 0). A problem whose
-// stiffnesses or lengths are scaled then stops at the scaled design (issue 10, item 4).
+// active constraints (bound-active variables excluded).
 double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g, const std::vector<DesignVariable>& v,
-                              const Eigen::VectorXd& c, const Eigen::MatrixXd& A, const std::vector<ConstraintSpec>& cs,
-                              const Eigen::VectorXd& x0, double f0) {
+                              const Eigen::VectorXd& c, const Eigen::MatrixXd& A, const std::vector<ConstraintSpec>& cs) {
   const int n = static_cast<int>(x.size());
   std::vector<int> freev;
   for (int i = 0; i < n; ++i) {
@@ -279,9 +269,7 @@ double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g
     const Eigen::VectorXd mu = Af.completeOrthogonalDecomposition().solve(-gf);
     gf += Af * mu;
   }
-  for (size_t i = 0; i < freev.size(); ++i) gf[i] *= variable_scale(v[freev[i]], x0[freev[i]]);
-  const double f_scale = std::abs(f0) > 0 && std::isfinite(f0) ? std::abs(f0) : 1.0;
-  return gf.size() ? gf.lpNorm<Eigen::Infinity>() / f_scale : 0.0;
+  return gf.size() ? gf.lpNorm<Eigen::Infinity>() : 0.0;
 }
 
 double objective_cb(unsigned n, const double* x, double* grad, void* data) {
@@ -326,9 +314,7 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
     r.objective = ev.objective;
     r.design = p;
     r.max_constraint_violation = viol;
-    r.first_order_optimality = grad ? first_order_optimality(p, ev.gradient, P.variables, cv, A, P.constraints,
-                                                         c.sum->initial_design, c.sum->initial_objective)
-                                : std::nan("");
+    r.first_order_optimality = grad ? first_order_optimality(p, ev.gradient, P.variables, cv, A, P.constraints) : std::nan("");
     r.step = c.have_best ? (p - c.best_x).norm() : 0.0;
     c.sum->history.push_back(r);
     if (c.cb) c.cb(r);

@@ -214,8 +214,11 @@ struct SymmetricSolver::Impl {
     return true;
   }
 #endif
-  // CHOLMOD's fallback for an indefinite matrix: MUMPS from policy.mumps_min_dofs.
-  bool use_mumps_ldlt() const { return mumps_available() && n >= policy.mumps_min_dofs; }
+  // Auto's CHOLMOD falls back to MUMPS for an indefinite matrix from policy.mumps_min_dofs; an
+  // explicit Cholmod stays CHOLMOD's throughout (the comparison of docs/performance.md).
+  bool use_mumps_ldlt() const {
+    return mumps_available() && requested == LinearSolverKind::Auto && n >= policy.mumps_min_dofs;
+  }
 
 #ifdef ORISTUDIO_HAVE_CHOLMOD
   // LDL' on the supernodal factor's ordering (no second ordering run).

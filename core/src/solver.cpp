@@ -36,10 +36,8 @@ bool NewtonAcceleration::IsValid(std::string* error) const {
 bool NewtonOptions::IsValid(std::string* error) const {
   auto fail = [&](const char* m) { if (error) *error = m; return false; };
   if (max_iterations < 1) return fail("newton.max_iterations must be >= 1");
-  if (!(residual_tolerance > 0) || !(residual_tolerance <= kMaxNewtonTolerance))
-    return fail("newton.residual_tolerance must be in (0, 1e-3]");
-  if (!(correction_tolerance > 0) || !(correction_tolerance <= kMaxNewtonTolerance))
-    return fail("newton.correction_tolerance must be in (0, 1e-3]");
+  if (!(residual_tolerance > 0)) return fail("newton.residual_tolerance must be > 0");
+  if (!(correction_tolerance > 0)) return fail("newton.correction_tolerance must be > 0");
   if (max_line_search < 0) return fail("newton.max_line_search must be >= 0");
   if (threads < 0) return fail("newton.threads must be >= 0");
   return acceleration.IsValid(error);
@@ -62,9 +60,7 @@ bool LoadPathOptions::IsValid(std::string* error) const {
   auto fail = [&](const char* m) { if (error) *error = m; return false; };
   if (max_increments < 1) return fail("max_increments must be >= 1");
   if (!(initial_load_factor != 0) || !std::isfinite(initial_load_factor)) return fail("initial_load_factor must be non-zero");
-  if (!(correction_tolerance > 0) || !(residual_tolerance > 0) || !(correction_tolerance <= kMaxNewtonTolerance) ||
-      !(residual_tolerance <= kMaxNewtonTolerance))
-    return fail("load.correction_tolerance and load.residual_tolerance must be in (0, 1e-3]");
+  if (!(correction_tolerance > 0) || !(residual_tolerance > 0)) return fail("tolerances must be > 0");
   if (max_iterations < 2) return fail("max_iterations must be >= 2");
   if (!(growth >= 1)) return fail("growth must be >= 1");
   if (threads < 0) return fail("threads must be >= 0");

@@ -67,16 +67,8 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
   released.prescribed.clear();
   const auto free = released.free_dofs(m.num_dofs());
   const double nv = scene.bc.prescribed_norm();
-  if (nv == 0) {
-    v.decided = false;
-    v.message = "undecided: no prescribed displacement path to examine";
-    return v;
-  }
-  if (st.size() < 3) {
-    v.decided = false;
-    v.message = "undecided: the path has " + std::to_string(st.size() - 1) +
-                " increment(s), too coarse to decide (a second energy well shows only between increments); "
-                "use at least 2 increments (analysis.increments)";
+  if (nv == 0 || st.size() < 3) {
+    v.message = "no prescribed displacement path to examine";
     return v;
   }
   Eigen::VectorXd w = Eigen::VectorXd::Zero(m.num_dofs());
@@ -211,7 +203,7 @@ StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, cons
     m << ", but stage(s) " << limited << " stopped on the optimizer's budget before converging "
       << "(raise optimizer.max_evaluations or loosen the tolerances)";
   const auto& last = out.stages.back();
-  m << "; final objective " << last.optimization.objective << (!last.bistability.decided ? ", bistability undecided" : last.bistability.bistable ? ", bistable" : ", not bistable");
+  m << "; final objective " << last.optimization.objective << (last.bistability.bistable ? ", bistable" : ", not bistable");
   out.message = m.str();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

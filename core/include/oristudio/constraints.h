@@ -17,11 +17,6 @@ enum class ConstraintKind {
 
 const char* to_string(ConstraintKind k);
 
-/// The loosest constraint tolerance a workflow accepts: a constraint held only to 1e-3 (a
-/// developability deficit of 0.06 degrees, 1e-3 of a length) is about as loose as "holds" can
-/// mean; a wider deviation on purpose is a `band` (docs/workflow.md).
-constexpr double kMaxConstraintTolerance = 1e-3;
-
 struct ConstraintSpec {
   ConstraintKind kind = ConstraintKind::Developability;
   int vertex = -1;            ///< Developability, Kawasaki: pattern node id

@@ -81,9 +81,7 @@ struct OptimizerOptions {
   double xtol_rel = 1e-10;            ///< step tolerance (delta_step of eq. 27)
   double ftol_rel = 1e-14;
   double ftol_abs = 0;
-  /// First-order optimality (delta_opt of eq. 27; relative, IterationRecord::first_order_optimality),
-  /// tested at feasible designs only.
-  double optimality_tolerance = 1e-8;
+  double optimality_tolerance = 1e-8; ///< first-order optimality (delta_opt of eq. 27), tested at feasible designs only
   int max_evaluations = 200;
   double max_time_seconds = 0;        ///< 0: no limit
   /// The paper's move-limit heuristic, eq. (28): each update of variable i is limited to
@@ -110,9 +108,7 @@ struct IterationRecord {
   int evaluation = 0;
   double objective = 0;
   Eigen::VectorXd design;
-  /// Inf-norm of the projected (Lagrangian) gradient, relative: each component times its
-  /// variable's scale (bound range, else initial magnitude) over |objective at the start|.
-  double first_order_optimality = 0;
+  double first_order_optimality = 0;  ///< inf-norm of the projected (Lagrangian) gradient
   double step = 0;                    ///< |p_k - p_{k-1}|
   double max_constraint_violation = 0;
 };

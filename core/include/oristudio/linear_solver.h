@@ -8,12 +8,13 @@
 //   SimplicialLDLT  Eigen's SimplicialLDLT with AMD ordering (no external dependency).
 //   Cholmod         SuiteSparse CHOLMOD: supernodal LLT with CHOLMOD's ordering (AMD/METIS);
 //                   K_ff is indefinite at unstable states, where LLT fails: the same matrix is
-//                   then factorized as LDL', by MUMPS from LinearSolverPolicy::mumps_min_dofs
-//                   (when built with MUMPS), else by CHOLMOD's simplicial LDL' on the same
-//                   ordering.
+//                   then factorized by CHOLMOD's simplicial LDL' on the same ordering.
+//                   Under Auto, the LDL' is MUMPS' instead from LinearSolverPolicy::mumps_min_dofs
+//                   (when built with MUMPS).
 //   Mumps           MUMPS (sequential): multifrontal LDL' with 1x1 and 2x2 pivots (BLAS-3
 //                   fronts) for every matrix, definite or not.
-//   Auto            SimplicialLDLT, CHOLMOD from cholmod_min_dofs (when built with CHOLMOD);
+//   Auto            SimplicialLDLT, CHOLMOD from cholmod_min_dofs (when built with CHOLMOD;
+//                   indefinite matrices by MUMPS from mumps_min_dofs, when built with MUMPS);
 //                   dense up to LinearSolverPolicy::dense_max_dofs (0 by default).
 // Every factorization gives the inertia of the matrix (Sylvester's law): negative_pivots() is
 // 0 after a successful LLT, the number of negative pivots of D after an LDL' (MUMPS counts a
@@ -42,8 +43,8 @@ bool mumps_available();
 struct LinearSolverPolicy {
   int dense_max_dofs = 0;       ///< Auto: dense at or below this size
   int cholmod_min_dofs = 6000;  ///< Auto: CHOLMOD at or above this size (if available)
-  /// CHOLMOD's LDL' for indefinite matrices: MUMPS at or above this size (if available), else
-  /// CHOLMOD's simplicial LDL'.
+  /// Auto's CHOLMOD: indefinite matrices by MUMPS at or above this size (if available), else
+  /// by CHOLMOD's simplicial LDL'.
   int mumps_min_dofs = 6000;
 };
 

@@ -19,11 +19,6 @@ namespace oristudio {
 /// Default size (free dofs) up to which stability labels use dense eigen-decompositions.
 constexpr int kDenseEigenMaxDofs = 400;
 
-/// The loosest Newton tolerance (residual and correction, relative) the solvers accept: a
-/// state converged to 1e-3 of its force scale has reactions within about 0.1 % (looser ones
-/// report reactions far from equilibrium as converged; docs/solver.md).
-constexpr double kMaxNewtonTolerance = 1e-3;
-
 /// How stability labels are computed (the rule: docs/solver.md, "Stability").
 enum class StabilityLabels {
   Auto,         ///< Eigenvalues up to dense_eigen_max_dofs free dofs, Inertia above

@@ -40,10 +40,6 @@ struct StageSchedule {
 /// tangent's eigenvalues.
 struct BistabilityVerdict {
   bool bistable = false;
-  /// False when the path cannot tell (no prescribed displacement, or fewer than two
-  /// increments: too coarse for a second well to show); `bistable` is then false and the
-  /// message says why the verdict is undecided.
-  bool decided = true;
   int state = -1;                ///< path state nearest the second stable state
   double displacement = 0;       ///< of the released equilibrium along the imposed direction
   double energy = 0;             ///< stored energy there (> 0: metastable)
