@@ -1,5 +1,7 @@
 #include "workflow.h"
 
+#include "output_folder.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -702,6 +704,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       if (!ps) continue;
       w.objective_names.push_back({name, weight});
       w.objective_params.push_back(*ps);
+      w.objective_where.push_back(ck.where(n, it.second));
     }
   }
 
@@ -951,7 +954,12 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   // output
   if (const YAML::Node o = root["output"]) {
     if (ck.keys(o, "output", {"dir", "vtu", "png", "plots", "csv"})) {
-      if (o["dir"]) if (auto v = ck.string(o["dir"], "output.dir")) w.output.dir = *v;
+      if (o["dir"])
+        if (auto v = ck.string(o["dir"], "output.dir")) {
+          const std::string bad = output_path_problem(*v);  // "" and "/" (output_folder.h)
+          if (bad.empty()) w.output.dir = *v;
+          else ck.error(o["dir"], "output.dir", bad);
+        }
       if (o["vtu"]) if (auto v = ck.boolean(o["vtu"], "output.vtu")) w.output.vtu = *v;
       if (o["plots"]) if (auto v = ck.boolean(o["plots"], "output.plots")) w.output.plots = *v;
       if (o["csv"]) if (auto v = ck.boolean(o["csv"], "output.csv")) w.output.csv = *v;
@@ -981,6 +989,10 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
       bool have = false;
       for (const auto& m : w.scene.materials) have |= m.family == f;
       if (!have) ck.error(root["materials"], "materials." + f, "missing material for element family '" + f + "' of pattern '" + w.scene.pattern + "'");
+    }
+    if (const std::string note = panel_scheme_note(inst.pattern, w.scene.model_options); !note.empty()) {
+      const bool in_model = root["model"].IsMap() && root["model"]["panels"];
+      w.warnings.push_back(ck.where(in_model ? root["model"]["panels"] : root["fidelity"], in_model ? "model.panels" : "fidelity") + ": " + note);
     }
     for (size_t k = 0; k < w.design.size(); ++k) {
       auto& v = w.design[k];

@@ -45,18 +45,15 @@ bool StageSchedule::IsValid(std::string* error) const {
 }
 
 double energy_barrier(const PathResult& path, int* peak, int* valley) {
-  const auto& st = path.states;
-  const int n = static_cast<int>(st.size());
-  int pk = -1, vl = -1, jmin = n - 1;
-  double best = 0;
-  for (int k = n - 2; k >= 1; --k) {
-    if (st[k + 1].energy.total() < st[jmin].energy.total()) jmin = k + 1;
-    const double drop = st[k].energy.total() - st[jmin].energy.total();
-    if (drop > best) { best = drop; pk = k; vl = jmin; }
+  std::vector<double> E, R;
+  for (const auto& s : path.states) {
+    E.push_back(s.energy.total());
+    R.push_back(s.reaction);
   }
-  if (peak) *peak = pk;
-  if (valley) *valley = vl;
-  return best;
+  const EnergyBarrier b = find_energy_barrier(E, R, 1);
+  if (peak) *peak = b.peak;
+  if (valley) *valley = b.valley;
+  return b.value;
 }
 
 BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResult& path) {
@@ -134,7 +131,8 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
 }
 
 StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, const StageSchedule& schedule,
-                         StageCallback on_stage, StageIterationCallback on_iteration) {
+                         StageCallback on_stage, StageIterationCallback on_iteration,
+                         const std::vector<OptimizationSummary>& finished) {
   StagedSummary out;
   const auto t0 = std::chrono::steady_clock::now();
   std::string err;
@@ -167,9 +165,12 @@ StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, cons
         }
       }
     }
-    r.optimization = optimize_design(scene, P, [&](const IterationRecord& it) {
-      if (on_iteration) on_iteration(k, it);
-    });
+    if (static_cast<size_t>(k) < finished.size())
+      r.optimization = finished[k];  // resumed: optimized by an earlier run
+    else
+      r.optimization = optimize_design(scene, P, [&](const IterationRecord& it) {
+        if (on_iteration) on_iteration(k, it);
+      });
     const Termination t = r.optimization.termination;
     if (t != Termination::Converged && t != Termination::StepLimit) {
       out.termination = t;

@@ -114,6 +114,18 @@ TEST_CASE("adjoint vs FD: one-crease, every objective plugin incl. the energy ba
   }
 }
 
+TEST_CASE("adjoint vs FD: the energy barrier with an interior valley and with the valley at the end", "[adjoint][fd][barrier]") {
+  // workflows/one-crease-barrier.yaml: h0 = 0.75 has its second stable state inside the stroke
+  // (state 53 of 60), h0 = 0.82 at its end (the reaction turned in the last increment).
+  for (double h0 : {0.75, 0.82}) {
+    Setup s("one-crease-barrier.yaml", kTight);
+    s.objective("energy-barrier");
+    std::vector<DesignVariable> vars = {{"h0", 0.5, 1.5, h0}, {"l0", 1.0, 3.0, 2.0}};
+    INFO("h0 = " << h0);
+    check_gradient(s, vars, Eigen::Vector2d(h0, 2.0), 1e-6);
+  }
+}
+
 TEST_CASE("the paper's eq. (33) versus the exact adjoint gradient", "[adjoint][eq33]") {
   // Eq. (33): dU/dx0 = dU/dx0|_u - u^T d2U/(dx0 du). Measured here, reported in docs/adjoint.md.
   Setup s("merlin-unitcell.yaml", with(kTight, {"analysis.increments=15", "displacements.0.value.z=-0.4"}));
@@ -325,4 +337,38 @@ TEST_CASE("a staged run whose stages stop on the evaluation budget does not repo
   for (const auto& st : ss.stages) CHECK(st.optimization.termination == Termination::StepLimit);
   CHECK(ss.termination == Termination::StepLimit);
   CHECK(ss.message.find("stage(s) 0, 1, 2 stopped on the optimizer's budget") != std::string::npos);
+}
+
+TEST_CASE("an exception thrown during an evaluation stops NLopt and comes out of optimize_design", "[design]") {
+  // The cancellation hook of a run (studio/interrupt.h): a progress or iteration callback throws
+  // at a boundary; the exception must cross NLopt's C code (kept and rethrown, never unwound
+  // through it), with the iterations before it recorded.
+  struct Stop {
+    int at;
+  };
+  Setup s("one-crease.yaml", {});
+  s.objective("stored-energy");
+  SceneBuilder sb(s.loader, s.w.scene);
+  SECTION("from the iteration callback") {
+    int seen = 0;
+    try {
+      optimize_design(sb, s.problem(), [&](const IterationRecord& r) {
+        seen = r.iteration;
+        if (r.iteration == 2) throw Stop{r.iteration};
+      });
+      FAIL("optimize_design returned");
+    } catch (const Stop& e) {
+      CHECK(e.at == 2);
+    }
+    CHECK(seen == 2);
+  }
+  SECTION("from a path solve's progress callback, in the middle of an evaluation") {
+    DesignProblem P = s.problem();
+    int increments = 0;
+    P.path.progress = [&](const PathProgress&) {
+      if (++increments == 100) throw std::runtime_error("stop at increment 100");
+    };
+    CHECK_THROWS_WITH(optimize_design(sb, P), "stop at increment 100");
+    CHECK(increments == 100);
+  }
 }
