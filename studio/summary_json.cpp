@@ -44,11 +44,13 @@ json residuals_json(const std::vector<ConstraintSpec>& constraints, const Eigen:
 }
 
 json settings_json(const Workflow& w) {
+  // Under load control the MGDCM's own increments and tolerances (analysis.load) are in force.
+  const bool load = w.path.control == PathControl::Load;
   return {{"fidelity", w.fidelity.empty() ? "none" : w.fidelity},
           {"control", w.path.control.name},
-          {"increments", w.path.increments},
-          {"residual_tolerance", w.path.newton.residual_tolerance},
-          {"correction_tolerance", w.path.newton.correction_tolerance},
+          {"increments", load ? w.path.load.max_increments : w.path.increments},
+          {"residual_tolerance", load ? w.path.load.residual_tolerance : w.path.newton.residual_tolerance},
+          {"correction_tolerance", load ? w.path.load.correction_tolerance : w.path.newton.correction_tolerance},
           {"panels", w.scene.model_options.panels == PanelScheme::N5B8 ? "N5B8" : "N4B5"},
           {"bend_rest", w.scene.model_options.bend_rest_flat ? "flat" : "as-is"},
           {"stability", w.path.stability},

@@ -613,7 +613,12 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   // analysis
   int monitor_node = -1, monitor_comp = -1;
   if (const YAML::Node a = root["analysis"]) {
-    if (ck.keys(a, "analysis", {"control", "increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "refine_critical_points", "newton", "load"})) {
+    if (ck.keys(a, "analysis", {"control", "increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "refine_critical_points", "newton", "load",
+                                "labels"})) {
+      if (a["labels"]) if (auto v = ck.string(a["labels"], "analysis.labels")) {
+        if (!parse_stability_labels(*v, &w.path.labels))
+          ck.error(a["labels"], "analysis.labels", "expected auto, eigenvalues or inertia" + did_you_mean(*v, {"auto", "eigenvalues", "inertia"}));
+      }
       if (a["control"]) if (auto v = ck.string(a["control"], "analysis.control")) {
         if (find_path_method(*v)) w.path.control = PathControl{*v};
         else ck.error(a["control"], "analysis.control", "expected a path method: " + Checker::list(path_method_names()) + did_you_mean(*v, path_method_names()));
@@ -658,8 +663,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
               w.path.load.linear_solver = kind;
             } else {
               ck.error(n["linear_solver"], "analysis.newton.linear_solver", "unknown linear solver '" + *v + "'" +
-                                                                          did_you_mean(*v, {"auto", "dense", "simplicial", "cholmod"}) +
-                                                                          "; use auto, dense, simplicial or cholmod");
+                                                                          did_you_mean(*v, {"auto", "dense", "simplicial", "cholmod", "mumps"}) +
+                                                                          "; use auto, dense, simplicial, cholmod or mumps");
             }
           }
           if (n["threads"]) if (auto v = ck.integer(n["threads"], "analysis.newton.threads", 0, 64)) {
