@@ -181,8 +181,8 @@ int main(int argc, char** argv) {
     po.increments = args.increments;
     po.stability = args.stability;
     po.stable_tracking = false;
-    po.newton.linear_solver = args.solver;
-    po.newton.threads = args.threads;
+    po.linear_solver = args.solver;
+    po.threads = args.threads;
     const PathResult res = solve_path(scene.model, scene.bc, po);
     r.ok = res.summary.ok();
     r.message = res.summary.message;

@@ -552,7 +552,7 @@ void run_scene(const Scene& sc) {
     for (LinearSolverKind k : {LinearSolverKind::DenseLDLT, LinearSolverKind::SimplicialLDLT, LinearSolverKind::Cholmod}) {
       if (k == LinearSolverKind::Cholmod && !cholmod_available()) continue;
       if (!full && k == LinearSolverKind::Cholmod) continue;
-      measure(sc, edit("solver", to_string(k), [k](Workflow& w) { w.path.newton.linear_solver = k; }), ref, false, false);
+      measure(sc, edit("solver", to_string(k), [k](Workflow& w) { w.path.linear_solver = k; }), ref, false, false);
     }
   }
 }

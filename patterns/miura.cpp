@@ -28,8 +28,8 @@ class Miura : public oristudio::PatternGenerator {
  public:
   static oristudio::ParamSpecList Params() {
     oristudio::ParamSpecList p;
-    p.integer("x_divs", 1, "number of unit cells along x (2 x_divs panels)").at_least(1);
-    p.integer("y_divs", 1, "number of unit cells along y (2 y_divs panels)").at_least(1);
+    p.integer("x_divs", 1, "number of unit cells along x (2 x_divs panels)").at_least(1).at_most(10000);
+    p.integer("y_divs", 1, "number of unit cells along y (2 y_divs panels)").at_least(1).at_most(10000);
     p.real("theta", 60.0, "sector angle of the parallelogram panels, degrees")
         .greater_than(0).less_than(90);
     p.real("a", 2.0, "length of the panel edges (i, j)-(i, j+1), the straight creases along y")

@@ -1,5 +1,6 @@
 # studio: wires workflows (YAML) to the core and the render layer; the oristudio CLI.
-add_library(oristudio_studio STATIC workflow.cpp run.cpp io.cpp)
+add_library(oristudio_studio STATIC workflow.cpp workflow_options.cpp options_reference.cpp yaml_reader.cpp
+  scene_sections.cpp design_sections.cpp run.cpp io.cpp)
 target_include_directories(oristudio_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(oristudio_studio PUBLIC oristudio_core yaml-cpp nlohmann_json::nlohmann_json)
 if(TARGET oristudio_render)

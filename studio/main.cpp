@@ -8,6 +8,7 @@
 
 #include "run.h"
 #include "workflow.h"
+#include "workflow_options.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;
@@ -78,6 +79,9 @@ int main(int argc, char** argv) {
   add_edits(validate);
   auto* plugins = app.add_subcommand("plugins", "List every plugin on the search path with its parameters");
   plugins->add_option("--path", plugin_dirs, "extra plugin folder (repeatable)");
+  bool markdown = false;
+  auto* options = app.add_subcommand("options", "List every workflow key: type, default, range, when it applies");
+  options->add_flag("--markdown", markdown, "as Markdown (docs/workflow-keys.md is this output)");
 
   try {
     app.parse(argc, argv);
@@ -88,6 +92,10 @@ int main(int argc, char** argv) {
   try {
     PluginLoader loader;
     if (*plugins) return print_plugins(loader, plugin_dirs);
+    if (*options) {
+      std::cout << options_reference(markdown);
+      return kExitOk;
+    }
     Workflow w;
     try {
       w = load_workflow(file, sets, loader);

@@ -1,4 +1,5 @@
 #include "run.h"
+#include "workflow_options.h"
 
 #include <unistd.h>
 
@@ -257,16 +258,8 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   summary["oristudio_version"] = ORISTUDIO_VERSION_STRING;
   summary["workflow"] = w.file;
   summary["name"] = w.name;
-  // The settings actually used (after the fidelity preset and explicit overrides).
-  summary["settings"] = {{"fidelity", w.fidelity.empty() ? "none" : w.fidelity},
-                         {"control", w.path.control == PathControl::Load ? "load" : "displacement"},
-                         {"increments", w.path.increments},
-                         {"residual_tolerance", w.path.newton.residual_tolerance},
-                         {"correction_tolerance", w.path.newton.correction_tolerance},
-                         {"panels", w.scene.model_options.panels == PanelScheme::N5B8 ? "N5B8" : "N4B5"},
-                         {"bend_rest", w.scene.model_options.bend_rest_flat ? "flat" : "as-is"},
-                         {"stability", w.path.stability},
-                         {"stable_tracking", w.path.stable_tracking}};
+  // Every option in force (after the fidelity preset and explicit keys), from the declarations.
+  summary["settings"] = workflow_settings(w, out.dir);
   int code = kExitOk;
 
   // Objectives are plugins named by the workflow (already loaded by validation).
@@ -305,7 +298,6 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   for (size_t k = 0; k < w.design.size(); ++k) p0[k] = w.design[k].initial;
   DesignEvaluation initial;
   analyse("initial", p0, initial);
-  if (initial.scene.pattern.faces.empty()) summary["settings"]["panels"] = "none";  // no panels to discretise
   if (initial.scene.model.num_dofs() > 0) {
     std::vector<std::string> motions;
     const int nfree = initial.scene.bc.free_rigid_motions(initial.scene.model.X0, initial.scene.model.dim, &motions);

@@ -35,18 +35,26 @@ struct OutputOptions {
   int width = 800, height = 600;
   bool plots = true;
   bool csv = true;
+  /// Declared in studio/workflow_options.cpp, with the same machinery as the core's options.
+  static const OptionSpecList<OutputOptions>& Declared();
+  bool IsValid(std::string* error) const { return Declared().check(*this, error); }
 };
 
 struct Workflow {
   std::string file;
   std::string name;
-  std::string fidelity;  ///< draft | standard | exact | "" (none)
+  std::string fidelity = "none";  ///< none | draft | standard | exact (workflow_options.h)
   std::vector<std::string> plugin_paths;
   /// Things validation accepted but a person should know (a key that has no effect here),
   /// each "file:line:col: key: message"; `run` logs them and lists them in summary.json.
   std::vector<std::string> warnings;
   SceneDescription scene;
+  bool has_panels = false;      ///< the pattern has faces: the model options apply
   PathOptions path;
+  /// analysis.load.monitor: the node and component (0, 1, 2) reported under load control
+  /// (path.load.monitored_dof is set from them); node -1: the dof of the largest load.
+  int monitor_node = -1;
+  int monitor_component = 2;
   std::vector<std::pair<std::string, double>> objective_names;  ///< (plugin, weight)
   std::vector<ParamSet> objective_params;
   std::vector<DesignVariable> design;

@@ -16,27 +16,6 @@
 
 namespace oristudio {
 
-bool BifurcationOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
-  if (steps < 1) return fail("steps must be >= 1");
-  if (max_branches < 1) return fail("max_branches must be >= 1");
-  if (max_iterations < 1) return fail("max_iterations must be >= 1");
-  if (!(residual_tolerance > 0)) return fail("residual_tolerance must be > 0");
-  if (!(correction_tolerance > 0)) return fail("correction_tolerance must be > 0");
-  if (!(deflation_power >= 1)) return fail("deflation_power must be >= 1");
-  if (!(deflation_shift >= 0)) return fail("deflation_shift must be >= 0");
-  if (eigenvectors < 0) return fail("eigenvectors must be >= 0");
-  for (double a : perturbations)
-    if (!(a > 0) || !std::isfinite(a)) return fail("perturbations must be finite and > 0");
-  if (search_every < 1) return fail("search_every must be >= 1");
-  if (!(same_solution_tolerance > 0)) return fail("same_solution_tolerance must be > 0");
-  if (!(max_jump > 0)) return fail("max_jump must be > 0");
-  if (std::isnan(max_energy)) return fail("max_energy must not be NaN");
-  if (!(stability_tolerance >= 0)) return fail("stability_tolerance must be >= 0");
-  if (num_eigenvalues < 1) return fail("num_eigenvalues must be >= 1");
-  return true;
-}
-
 int Branch::num_stable() const {
   int n = 0;
   for (const auto& p : points) n += p.stable ? 1 : 0;

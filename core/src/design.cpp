@@ -157,19 +157,6 @@ Eigen::VectorXd evaluate_constraints(const SceneBuilder& scene, const std::vecto
   return c;
 }
 
-bool OptimizerOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
-  if (static_cast<int>(nlopt_algorithm_from_string(algorithm.c_str())) < 0)
-    return fail("unknown NLopt algorithm '" + algorithm + "' (use names such as LD_MMA, LD_SLSQP, LD_CCSAQ, LN_COBYLA, AUGLAG)");
-  if (!inner_algorithm.empty() && static_cast<int>(nlopt_algorithm_from_string(inner_algorithm.c_str())) < 0)
-    return fail("unknown NLopt inner algorithm '" + inner_algorithm + "'");
-  if (max_evaluations < 1) return fail("max_evaluations must be >= 1");
-  if (!(xtol_rel >= 0) || !(ftol_rel >= 0) || !(ftol_abs >= 0) || !(optimality_tolerance >= 0))
-    return fail("tolerances must be >= 0");
-  if (move_limit_iterations < 0 || !(move_limit_min >= 0)) return fail("move limit settings must be >= 0");
-  return true;
-}
-
 namespace {
 
 const char* nlopt_words(nlopt_result r) {

@@ -8,14 +8,28 @@
 
 namespace oristudio {
 
-bool ModelOptions::IsValid(std::string* error) const {
-  auto fail = [&](const char* m) { if (error) *error = m; return false; };
-  if (bar_areas.enabled) {
-    if (!(bar_areas.thickness > 0) || !std::isfinite(bar_areas.thickness)) return fail("bar_areas.thickness must be > 0");
-    if (!(bar_areas.nu >= 0 && bar_areas.nu < 0.5)) return fail("bar_areas.nu must be in [0, 0.5)");
-  }
-  return true;
+const OptionSpecList<ModelOptions>& ModelOptions::Declared() {
+  static const OptionSpecList<ModelOptions> d = [] {
+    OptionSpecList<ModelOptions> o;
+    o.choice("panels", &ModelOptions::panels,
+             std::vector<std::pair<std::string, PanelScheme>>{{"N4B5", PanelScheme::N4B5}, {"N5B8", PanelScheme::N5B8}},
+             "panel discretisation: N4B5 (shorter diagonal, MERLIN v1) or N5B8 (centre node, MERLIN2)")
+        .noun("panel scheme");
+    o.choice("bend_rest", &ModelOptions::bend_rest_flat, std::vector<std::pair<std::string, bool>>{{"flat", true}, {"as-is", false}},
+             "bending hinges rest flat (theta0 = pi) or at their initial angle")
+        .noun("bend rest");
+    o.boolean("bar_areas", [](ModelOptions& m) -> bool& { return m.bar_areas.enabled; },
+              "bar areas calibrated from the sheet (MERLIN2's 'auto'): a mapping {thickness, nu}");
+    o.real("bar_areas.thickness", [](ModelOptions& m) -> double& { return m.bar_areas.thickness; }, "sheet thickness t")
+        .greater_than(0).required();
+    o.real("bar_areas.nu", [](ModelOptions& m) -> double& { return m.bar_areas.nu; }, "Poisson's ratio of the sheet")
+        .at_least(0).less_than(0.5);
+    return o;
+  }();
+  return d;
 }
+
+bool ModelOptions::IsValid(std::string* error) const { return Declared().check(*this, error); }
 
 namespace {
 

@@ -190,8 +190,18 @@ const LoadedPlugin& PluginLoader::get(PluginKind kind, const std::string& name) 
       throw PluginError("plugin '" + name + "' is found twice on the plugin path:" + list +
                         "\nremove one of them or drop its folder from ORISTUDIO_PLUGIN_PATH / plugin_paths");
     }
-    if (files.size() == 1) load_library(files[0]);
-    it = plugins_.find(name);
+    if (files.size() == 1) {
+      load_library(files[0]);
+      it = plugins_.find(name);
+      if (it == plugins_.end()) {  // the file is there, its registration names something else
+        std::string registered;
+        for (const auto& kv : plugins_)
+          if (kv.second.library == files[0]) registered += (registered.empty() ? "" : ", ") + kv.first;
+        throw PluginError("plugin library " + files[0] + " registers no plugin named '" + name + "' (it registers: " +
+                          (registered.empty() ? "nothing" : registered) +
+                          "); name the library after its plugin, ori-NAME.so, or fix its registration");
+      }
+    }
   }
   if (it == plugins_.end()) {
     std::string dirs;

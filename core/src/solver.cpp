@@ -13,29 +13,6 @@
 
 namespace oristudio {
 
-bool NewtonOptions::IsValid(std::string* error) const {
-  auto fail = [&](const char* m) { if (error) *error = m; return false; };
-  if (max_iterations < 1) return fail("newton.max_iterations must be >= 1");
-  if (!(residual_tolerance > 0)) return fail("newton.residual_tolerance must be > 0");
-  if (!(correction_tolerance > 0)) return fail("newton.correction_tolerance must be > 0");
-  if (max_line_search < 0) return fail("newton.max_line_search must be >= 0");
-  if (threads < 0) return fail("newton.threads must be >= 0");
-  return true;
-}
-
-bool PathOptions::IsValid(std::string* error) const {
-  auto fail = [&](const char* m) { if (error) *error = m; return false; };
-  if (increments < 1) return fail("increments must be >= 1");
-  if (max_cuts < 0) return fail("max_cuts must be >= 0");
-  if (num_eigenvalues < 1) return fail("num_eigenvalues must be >= 1");
-  if (!(stability_tolerance >= 0)) return fail("stability_tolerance must be >= 0");
-  if (!(perturbation > 0)) return fail("perturbation must be > 0");
-  if (!(critical_point_tolerance > 0) || !(critical_point_tolerance < 1))
-    return fail("critical_point_tolerance must be in (0, 1)");
-  if (dense_eigen_max_dofs < 0) return fail("dense_eigen_max_dofs must be >= 0");
-  return newton.IsValid(error);
-}
-
 Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K,
                                         const std::vector<int>& free_dofs) {
   std::vector<int> map(K.rows(), -1);
@@ -260,7 +237,7 @@ namespace detail {
 
 Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd& u,
                const NewtonOptions& opt, bool descent) {
-  Context c(model, free, opt.linear_solver, opt.threads, kDenseEigenMaxDofs);
+  Context c(model, free, LinearSolverKind::Auto, 0, kDenseEigenMaxDofs);
   return newton_solve(c, u, opt, descent);
 }
 
@@ -274,7 +251,7 @@ Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, cons
 Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, const std::vector<int>& free_dofs,
                           Eigen::VectorXd& u, const NewtonOptions& options, PathTimings* timings) {
   (void)bc;
-  Context c(model, free_dofs, options.linear_solver, options.threads, kDenseEigenMaxDofs);
+  Context c(model, free_dofs, LinearSolverKind::Auto, 0, kDenseEigenMaxDofs);
   const Summary s = newton_solve(c, u, options, false);
   if (timings) {
     c.report(*timings);
@@ -445,7 +422,7 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
   }
   const auto free = bc.free_dofs(model.num_dofs());
   res.free_dofs = free;
-  Context c(model, free, opt.newton.linear_solver, opt.newton.threads, opt.dense_eigen_max_dofs);
+  Context c(model, free, opt.linear_solver, opt.threads, opt.dense_eigen_max_dofs);
   auto finish = [&]() {
     c.report(res.timings);
     res.timings.newton_iterations = res.summary.iterations;
@@ -771,18 +748,6 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
 
 namespace oristudio {
 
-bool LoadPathOptions::IsValid(std::string* error) const {
-  auto fail = [&](const char* m) { if (error) *error = m; return false; };
-  if (max_increments < 1) return fail("max_increments must be >= 1");
-  if (!(initial_load_factor != 0) || !std::isfinite(initial_load_factor)) return fail("initial_load_factor must be non-zero");
-  if (!(correction_tolerance > 0) || !(residual_tolerance > 0)) return fail("tolerances must be > 0");
-  if (max_iterations < 2) return fail("max_iterations must be >= 2");
-  if (!(growth >= 1)) return fail("growth must be >= 1");
-  if (threads < 0) return fail("threads must be >= 0");
-  if (dense_eigen_max_dofs < 0) return fail("dense_eigen_max_dofs must be >= 0");
-  return true;
-}
-
 PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, const LoadPathOptions& opt) {
   PathResult res;
   std::string err;
@@ -1013,16 +978,9 @@ namespace oristudio {
 
 PathResult solve_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options) {
   if (options.control == PathControl::Displacement) return solve_displacement_path(model, bc, options);
-  LoadPathOptions lo = options.load;
-  lo.stability = options.stability;
-  lo.num_eigenvalues = options.num_eigenvalues;
-  lo.stability_tolerance = options.stability_tolerance;
-  lo.refine_critical_points = options.refine_critical_points;
-  // Performance settings follow the path's unless the load options set their own.
-  if (lo.linear_solver == LinearSolverKind::Auto) lo.linear_solver = options.newton.linear_solver;
-  if (lo.threads == 0) lo.threads = options.newton.threads;
-  if (lo.dense_eigen_max_dofs == kDenseEigenMaxDofs) lo.dense_eigen_max_dofs = options.dense_eigen_max_dofs;
-  if (!lo.progress) lo.progress = options.progress;
+  LoadPathOptions lo;
+  static_cast<PathCommonOptions&>(lo) = options;
+  static_cast<LoadControlOptions&>(lo) = options.load;
   return solve_load_path(model, bc, lo);
 }
 

@@ -26,9 +26,26 @@ double StageSchedule::value(const ScheduleEntry& e, int k, int M) {
   return e.final;
 }
 
+const OptionSpecList<StageSchedule>& StageSchedule::Declared() {
+  static const OptionSpecList<StageSchedule> d = [] {
+    OptionSpecList<StageSchedule> o;
+    o.integer("count", &StageSchedule::M, "M: stages k = 0 .. M, each an optimization warm-started from the last")
+        .at_least(0).at_most(1000).required();
+    o.choice("law", &StageSchedule::law,
+             std::vector<std::pair<std::string, ScheduleLaw>>{{"cubic", ScheduleLaw::Cubic},
+                                                              {"linear", ScheduleLaw::Linear},
+                                                              {"geometric", ScheduleLaw::Geometric}},
+             "how scheduled values move from initial to final: cubic (eq. 26-27), linear, geometric; "
+             "an entry may name its own")
+        .noun("schedule law");
+    return o;
+  }();
+  return d;
+}
+
 bool StageSchedule::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
-  if (M < 0) return fail("stages.count must be >= 0");
+  if (!Declared().check(*this, error)) return false;
   for (const auto& e : entries) {
     if (!std::isfinite(e.initial) || !std::isfinite(e.final)) return fail(e.where + ": initial and final must be finite");
     if (e.law == ScheduleLaw::Geometric && !(e.initial * e.final > 0))

@@ -20,6 +20,7 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   std::string best;
   int bd = 1 << 30;
   for (const auto& c : candidates) {
+    if (c == word) continue;  // never the very word that was not found
     const int d = edit_distance(word, c);
     if (d < bd) { bd = d; best = c; }
   }

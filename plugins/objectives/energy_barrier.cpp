@@ -22,7 +22,7 @@ class EnergyBarrier : public oristudio::Objective {
     double best = 0;
     // Running minimum from the end: O(n).
     int jmin = n - 1;
-    for (int k = n - 2; k >= static_cast<int>(skip_); --k) {
+    for (int k = n - 2; k >= skip_; --k) {  // (compared in 64 bits: a huge skip must not wrap)
       if (st[k + 1].energy.total() < st[jmin].energy.total()) jmin = k + 1;
       const double drop = st[k].energy.total() - st[jmin].energy.total();
       if (drop > best) { best = drop; peak = k; valley = jmin; }

@@ -14,12 +14,14 @@ class StoredEnergy : public oristudio::Objective {
   oristudio::ObjectiveValue evaluate(const oristudio::ObjectiveContext& ctx, bool with_gradient) const override {
     oristudio::ObjectiveValue v;
     const int n = static_cast<int>(ctx.path.states.size());
-    const int k = state_ < 0 ? n + static_cast<int>(state_) : static_cast<int>(state_);
-    if (k < 0 || k >= n) {
+    // In 64 bits: a state given as 2^32 + 1 must not wrap to state 1.
+    const long wanted = state_ < 0 ? n + state_ : state_;
+    if (wanted < 0 || wanted >= n) {
       v.ok = false;
       v.message = "state " + std::to_string(state_) + " does not exist on a path of " + std::to_string(n) + " states";
       return v;
     }
+    const int k = static_cast<int>(wanted);
     const Eigen::VectorXd& u = ctx.path.states[k].u;
     oristudio::StateSensitivity s;
     s.state = k;

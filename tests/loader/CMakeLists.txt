@@ -6,6 +6,8 @@ set(_p "${CMAKE_CURRENT_SOURCE_DIR}/plugins")
 # good/: a valid pattern plugin and, next to it, a bar law that must stay unopened.
 oristudio_add_plugin(test-good SOURCES ${_p}/good.cpp OUTPUT_DIRECTORY "${_tp}/good")
 oristudio_add_plugin(test-other SOURCES ${_p}/other.cpp OUTPUT_DIRECTORY "${_tp}/good")
+# misnamed/: ori-test-misnamed.so registers test-other, not test-misnamed.
+oristudio_add_plugin(test-misnamed SOURCES ${_p}/other.cpp OUTPUT_DIRECTORY "${_tp}/misnamed")
 # badver/: reports API version 999.
 oristudio_add_plugin(test-badver SOURCES ${_p}/badver.cpp OUTPUT_DIRECTORY "${_tp}/badver" API_VERSION 999)
 # dup-a/, dup-b/: two different libraries that both register the plugin name "test-dup".
@@ -31,7 +33,7 @@ string(REPEAT "this is not a shared library, just garbage text standing in for a
 file(WRITE "${_tp}/broken/ori-broken.so" "${_garbage}")
 
 oristudio_test_executable(loader_tests SOURCES loader_test.cpp LIBS oristudio_core)
-add_dependencies(loader_tests ori-test-good ori-test-other ori-test-badver ori-test-dupa ori-test-dupb
+add_dependencies(loader_tests ori-test-good ori-test-other ori-test-misnamed ori-test-badver ori-test-dupa ori-test-dupb
   ori-test-same ori-test-noentry)
 # The built-in plugins are on the default search path of the test executable (build tree).
 foreach(_builtin ori-one-crease ori-linear-bar ori-linear-spring ori-stored-energy)

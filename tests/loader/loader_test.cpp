@@ -264,6 +264,16 @@ TEST_CASE("a missing plugin: the search path, `oristudio plugins` and a near nam
   CHECK_THAT(builtin, Contains("did you mean 'linear-bar'"));
 }
 
+TEST_CASE("a library named after no plugin it registers says so, suggesting no name (issue 10, item 11)", "[loader]") {
+  EnvGuard env;
+  PluginLoader L;
+  L.prepend_path(dir("misnamed"));
+  const std::string m = plugin_error([&] { L.get(PluginKind::BarLaw, "test-misnamed"); });
+  CHECK_THAT(m, Contains(dir("misnamed") + "/ori-test-misnamed.so registers no plugin named 'test-misnamed'"));
+  CHECK_THAT(m, Contains("it registers: test-other"));
+  CHECK_THAT(m, !Contains("did you mean 'test-misnamed'"));
+}
+
 TEST_CASE("a plugin of the wrong kind is refused, naming both kinds and the library", "[loader]") {
   EnvGuard env;
   PluginLoader L;

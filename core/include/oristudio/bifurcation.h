@@ -35,6 +35,7 @@
 
 #include "oristudio/boundary.h"
 #include "oristudio/model.h"
+#include "oristudio/options.h"
 #include "oristudio/summary.h"
 
 namespace oristudio {
@@ -79,7 +80,8 @@ struct BifurcationOptions {
   /// Number of lowest eigenvalues stored per point (ascending).
   int num_eigenvalues = 3;
 
-  /// Checks every option; false with a one-line message naming the offending field.
+  static const OptionSpecList<BifurcationOptions>& Declared();
+  /// Checks every declared option; false with "key: why".
   bool IsValid(std::string* error) const;
 };
 

@@ -90,6 +90,9 @@ struct OptimizerOptions {
   bool move_limit = false;
   int move_limit_iterations = 20;
   double move_limit_min = 0.01;
+
+  static const OptionSpecList<OptimizerOptions>& Declared();
+  /// Checks every declared option; false with "key: why".
   bool IsValid(std::string* error) const;
 };
 

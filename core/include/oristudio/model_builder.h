@@ -9,6 +9,7 @@
 
 #include "oristudio/law.h"
 #include "oristudio/model.h"
+#include "oristudio/options.h"
 #include "oristudio/pattern.h"
 
 namespace oristudio {
@@ -41,6 +42,9 @@ struct ModelOptions {
   /// Bending hinges rest flat (theta0 = pi, MERLIN v1) or at their initial angle (MERLIN2 "as is").
   bool bend_rest_flat = true;
   BarAreaCalibration bar_areas;
+
+  static const OptionSpecList<ModelOptions>& Declared();
+  /// Checks every declared option; false with "key: why".
   bool IsValid(std::string* error) const;
 };
 

@@ -10,29 +10,10 @@
 #include "oristudio/boundary.h"
 #include "oristudio/linear_solver.h"
 #include "oristudio/model.h"
+#include "oristudio/path_options.h"
 #include "oristudio/summary.h"
 
 namespace oristudio {
-
-/// Default size (free dofs) up to which stability labels use dense eigen-decompositions.
-constexpr int kDenseEigenMaxDofs = 400;
-
-struct NewtonOptions {
-  int max_iterations = 50;
-  /// Converged when |R_free| <= residual_tolerance * max(1, load scale) and
-  /// |du| <= correction_tolerance * max(1, |u|).
-  double residual_tolerance = 1e-9;
-  double correction_tolerance = 1e-9;
-  /// Backtracking line search on the energy (Armijo) when a full step increases it.
-  bool line_search = true;
-  int max_line_search = 30;
-  bool IsValid(std::string* error) const;
-  /// Factorization of K_ff (linear_solver.h); Auto chooses by the number of free dofs.
-  LinearSolverKind linear_solver = LinearSolverKind::Auto;
-  /// Threads of the element loops: 0 = automatic (a second thread only for large models),
-  /// 1 = serial, N = at most N.
-  int threads = 0;
-};
 
 /// One converged (or last attempted) equilibrium state along a path.
 struct PathState {
@@ -61,90 +42,6 @@ struct PathEvent {
   double load_factor = 0;
   bool refined = false;
   double energy_at = 0, eigenvalue_at = 0;
-};
-
-/// Where a path solve is, reported after every converged increment (for progress displays).
-struct PathProgress {
-  int step = 0;              ///< increments converged so far
-  double load_factor = 0;    ///< t (displacement control) or lambda (load control)
-  double fraction = 0;       ///< of the path done, in [0, 1] (load control: the nearest stop limit)
-  double seconds = 0;        ///< wall time since the solve started
-  /// Seconds left at the pace so far (NaN before the first increment).
-  double seconds_left() const { return fraction > 0 ? seconds * (1 - fraction) / fraction : std::nan(""); }
-};
-using PathProgressCallback = std::function<void(const PathProgress&)>;
-
-/// Load control with MGDCM path following (modified generalized displacement control, MERLIN's
-/// algorithm): passes limit points and snap-backs of the load-displacement curve.
-struct LoadPathOptions {
-  int max_increments = 100;
-  double initial_load_factor = 0.05;   ///< b_lambda: load factor of the first increment
-  /// Converged when |du| <= correction_tolerance * size and |R| <= residual_tolerance * load scale.
-  double correction_tolerance = 1e-9;
-  double residual_tolerance = 1e-8;
-  int max_iterations = 50;
-  /// MERLIN's adaptive step: more than `slow_iterations` halves b_lambda and redoes the
-  /// increment, fewer than `fast_iterations` grows it by `growth`.
-  int slow_iterations = 15;
-  int fast_iterations = 3;
-  double growth = 1.5;
-  int max_cuts = 20;
-  /// Stop once the load factor or |monitored displacement| reaches these (<= 0: no limit).
-  double max_load_factor = 0;
-  double max_displacement = 0;
-  int monitored_dof = -1;              ///< dof reported as `displacement`; -1: largest |F| entry
-  bool stability = true;
-  int num_eigenvalues = 3;
-  double stability_tolerance = 1e-9;
-  /// Locate each critical point inside its increment: the increment is redone with its load
-  /// step scaled by s in (0, 1) (false position / bisection on s, to 1e-6); off: linear
-  /// interpolation of the lowest eigenvalue between the increments.
-  bool refine_critical_points = true;
-  bool IsValid(std::string* error) const;
-  /// Factorization of K_ff and element-loop threads, as in NewtonOptions.
-  LinearSolverKind linear_solver = LinearSolverKind::Auto;
-  int threads = 0;
-  /// Stability labels: all eigenvalues of the dense K_ff up to this many free dofs,
-  /// shift-invert Lanczos (Spectra) on the sparse factorization above.
-  int dense_eigen_max_dofs = kDenseEigenMaxDofs;
-  /// Called after every converged increment; may be empty.
-  PathProgressCallback progress;
-};
-
-/// How a path is driven.
-enum class PathControl {
-  Displacement,  ///< prescribed displacements stepped from 0 to their values (default)
-  Load           ///< nodal loads scaled by a load factor found by MGDCM (snap-through, snap-back)
-};
-
-struct PathOptions {
-  PathControl control = PathControl::Displacement;
-  LoadPathOptions load;  ///< used when control == Load
-  int increments = 20;
-  NewtonOptions newton;
-  /// Adaptive step cutting: on a failed increment, halve the step, at most this many times.
-  int max_cuts = 12;
-  /// Compute the lowest eigenvalues of the free-dof tangent at every converged state.
-  bool stability = true;
-  int num_eigenvalues = 3;
-  /// Relative eigenvalue threshold below which a state is labelled unstable:
-  /// lambda_min < -stability_tolerance * max(1, |lambda_max|).
-  double stability_tolerance = 1e-9;
-  /// Stable tracking: when a converged state is unstable, perturb along the unstable
-  /// eigenvector and re-converge to the nearby stable equilibrium (a branch switch).
-  bool stable_tracking = true;
-  double perturbation = 1e-3;  ///< relative size of the perturbation along the eigenvector
-  /// Locate each critical point between increments by re-solving inside the bracket (false
-  /// position on the load factor) until the bracket is below critical_point_tolerance times the
-  /// nominal increment; off: linear interpolation of the lowest eigenvalue.
-  bool refine_critical_points = true;
-  double critical_point_tolerance = 1e-6;
-  bool IsValid(std::string* error) const;
-  /// Stability labels: dense eigenvalues up to this many free dofs, shift-invert Lanczos above.
-  /// (The linear solver and the threads are newton.linear_solver and newton.threads.)
-  int dense_eigen_max_dofs = kDenseEigenMaxDofs;
-  /// Called after every converged increment; may be empty (load control uses this one too).
-  PathProgressCallback progress;
 };
 
 /// Where the time of a solve went (wall clock, seconds). The parts do not overlap; what is
@@ -176,7 +73,8 @@ struct PathResult {
 };
 
 /// Solves R_free(u) = 0 by Newton from the initial guess u (prescribed/fixed entries of u are
-/// kept as given). On return u holds the last iterate.
+/// kept as given). On return u holds the last iterate. K_ff is factorized as LinearSolverKind::Auto
+/// chooses, the element loops use the automatic number of threads.
 Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc,
                           const std::vector<int>& free_dofs, Eigen::VectorXd& u,
                           const NewtonOptions& options);
@@ -194,8 +92,8 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
 /// States record load_factor = lambda, displacement = u[monitored dof], reaction = lambda |F|.
 PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, const LoadPathOptions& options);
 
-/// Dispatches on options.control: solve_displacement_path or solve_load_path (with
-/// options.load, whose stability settings follow options.stability / num_eigenvalues).
+/// Dispatches on options.control: solve_displacement_path or solve_load_path (with the shared
+/// settings of `options` and the MGDCM settings options.load).
 PathResult solve_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options);
 
 /// Lowest `count` eigenvalues (ascending) and their eigenvectors (columns, free dofs) of the

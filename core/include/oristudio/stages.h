@@ -29,9 +29,15 @@ struct ScheduleEntry {
 
 struct StageSchedule {
   int M = 10;  ///< stages k = 0..M (M + 1 optimizations)
+  /// The law of entries that name none (the studio copies it into each entry it reads).
+  ScheduleLaw law = ScheduleLaw::Cubic;
   std::vector<ScheduleEntry> entries;
   /// Value of entry e at stage k.
   static double value(const ScheduleEntry& e, int k, int M);
+  /// The declared options (count, law); the entries are a list of their own.
+  static const OptionSpecList<StageSchedule>& Declared();
+  /// The declared options, then every entry (finite ends, a key that can be scheduled, a
+  /// geometric law between values of one sign).
   bool IsValid(std::string* error) const;
 };
 

@@ -1,0 +1,132 @@
+#pragma once
+// Options of the path solvers (solver.h): Newton, the displacement-controlled path, MGDCM load
+// control, and what both path controls share. Every option is declared once in Declared()
+// (options.h), which IsValid(), the workflow loader, the key reference and summary.json use.
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include "oristudio/linear_solver.h"
+#include "oristudio/options.h"
+
+namespace oristudio {
+
+/// Default size (free dofs) up to which stability labels use dense eigen-decompositions.
+constexpr int kDenseEigenMaxDofs = 400;
+
+/// Smallest relative tolerance a solve accepts: below it the roundoff of double precision
+/// (machine epsilon 2.2e-16, summed over many element terms) is larger than the tolerance.
+constexpr double kMinRelativeTolerance = 1e-15;
+
+/// Where a path solve is, reported after every converged increment (for progress displays).
+struct PathProgress {
+  int step = 0;              ///< increments converged so far
+  double load_factor = 0;    ///< t (displacement control) or lambda (load control)
+  double fraction = 0;       ///< of the path done, in [0, 1] (load control: the nearest stop limit)
+  double seconds = 0;        ///< wall time since the solve started
+  /// Seconds left at the pace so far (NaN before the first increment).
+  double seconds_left() const { return fraction > 0 ? seconds * (1 - fraction) / fraction : std::nan(""); }
+};
+using PathProgressCallback = std::function<void(const PathProgress&)>;
+
+/// Newton on the free dofs of one equilibrium (displacement control, released states).
+struct NewtonOptions {
+  int max_iterations = 50;
+  /// Converged when |R_free| <= residual_tolerance * max(1, load scale) and
+  /// |du| <= correction_tolerance * max(1, |u|).
+  double residual_tolerance = 1e-9;
+  double correction_tolerance = 1e-9;
+  /// Backtracking line search on the energy (Armijo) when a full step increases it.
+  bool line_search = true;
+  int max_line_search = 30;
+
+  static const OptionSpecList<NewtonOptions>& Declared();
+  /// Checks every declared option; false with "key: why".
+  bool IsValid(std::string* error) const;
+};
+
+/// What both path controls share: stability labels, critical points, the factorization of K_ff,
+/// the element-loop threads and the progress callback.
+struct PathCommonOptions {
+  /// Compute the lowest eigenvalues of the free-dof tangent at every converged state.
+  bool stability = true;
+  int num_eigenvalues = 3;
+  /// Relative eigenvalue threshold below which a state is labelled unstable:
+  /// lambda_min < -stability_tolerance * max(1, |lambda_max|).
+  double stability_tolerance = 1e-9;
+  /// Locate each critical point inside its increment by re-solving there (displacement control:
+  /// false position on the load factor; load control: the load step scaled by s in (0, 1));
+  /// off: linear interpolation of the lowest eigenvalue between the increments.
+  bool refine_critical_points = true;
+  /// Stability labels: all eigenvalues of the dense K_ff up to this many free dofs, shift-invert
+  /// Lanczos (Spectra) on the sparse factorization above.
+  int dense_eigen_max_dofs = kDenseEigenMaxDofs;
+  /// Factorization of K_ff (linear_solver.h); Auto chooses by the number of free dofs.
+  LinearSolverKind linear_solver = LinearSolverKind::Auto;
+  /// Threads of the element loops: 0 = automatic (a second thread only for large models),
+  /// 1 = serial, N = at most N.
+  int threads = 0;
+  /// Called after every converged increment; may be empty. (Not an option: not declared.)
+  PathProgressCallback progress;
+
+  static const OptionSpecList<PathCommonOptions>& Declared();
+};
+
+/// MGDCM settings of load control (modified generalized displacement control, MERLIN's
+/// algorithm): passes limit points and snap-backs of the load-displacement curve.
+struct LoadControlOptions {
+  int max_increments = 100;
+  double initial_load_factor = 0.05;   ///< b_lambda: load factor of the first increment
+  /// Converged when |du| <= correction_tolerance * size and |R| <= residual_tolerance * load scale.
+  double correction_tolerance = 1e-9;
+  double residual_tolerance = 1e-8;
+  int max_iterations = 50;
+  /// MERLIN's adaptive step: more than `slow_iterations` halves b_lambda and redoes the
+  /// increment, fewer than `fast_iterations` grows it by `growth`.
+  int slow_iterations = 15;
+  int fast_iterations = 3;
+  double growth = 1.5;
+  int max_cuts = 20;
+  /// Stop once the load factor or |monitored displacement| reaches these (0: no limit).
+  double max_load_factor = 0;
+  double max_displacement = 0;
+  /// Dof reported as `displacement`; -1: the largest |F| entry. (Not declared: a workflow names
+  /// a node and a component, analysis.load.monitor, which the studio turns into this dof.)
+  int monitored_dof = -1;
+
+  static const OptionSpecList<LoadControlOptions>& Declared();
+};
+
+/// Everything solve_load_path() needs.
+struct LoadPathOptions : PathCommonOptions, LoadControlOptions {
+  static const OptionSpecList<LoadPathOptions>& Declared();
+  bool IsValid(std::string* error) const;
+};
+
+/// How a path is driven.
+enum class PathControl {
+  Displacement,  ///< prescribed displacements stepped from 0 to their values (default)
+  Load           ///< nodal loads scaled by a load factor found by MGDCM (snap-through, snap-back)
+};
+
+/// A path: its control, the settings both controls share (the base), and each control's own.
+struct PathOptions : PathCommonOptions {
+  PathControl control = PathControl::Displacement;
+  LoadControlOptions load;  ///< used when control == Load
+  int increments = 20;
+  NewtonOptions newton;
+  /// Adaptive step cutting: on a failed increment, halve the step, at most this many times.
+  int max_cuts = 12;
+  /// Stable tracking: when a converged state is unstable, perturb along the unstable
+  /// eigenvector and re-converge to the nearby stable equilibrium (a branch switch).
+  bool stable_tracking = true;
+  double perturbation = 1e-3;  ///< relative size of the perturbation along the eigenvector
+  /// Critical points are located (refine_critical_points) until the bracket is below this times
+  /// the nominal increment.
+  double critical_point_tolerance = 1e-6;
+
+  static const OptionSpecList<PathOptions>& Declared();
+  bool IsValid(std::string* error) const;
+};
+
+}  // namespace oristudio

@@ -1,0 +1,72 @@
+#pragma once
+// The parsers of a workflow's structured sections (the keys of structured_keys() in
+// workflow_options.h: plugins, node selections, lists of entries), used by load_workflow. Every
+// value goes through the typed reader (yaml_reader.h); indices are checked against what they
+// index once the pattern is known.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "workflow.h"
+#include "workflow_options.h"
+#include "yaml_reader.h"
+
+namespace oristudio::studio {
+
+/// An index read from a workflow (a node id, a vertex), checked against the pattern's count.
+struct IndexRef {
+  long value = 0;
+  std::string what;  ///< "node" or "vertex"
+  YAML::Node node;
+  std::string path;
+};
+
+/// What the section parsers share while one workflow is read.
+struct LoadState {
+  Reader& r;
+  PluginLoader& loader;
+  Workflow& w;
+  YAML::Node root;
+  std::vector<IndexRef> indices;                 ///< to check against the pattern
+  std::vector<std::string> pattern_real_params;  ///< real parameters of the pattern plugin
+  std::vector<YAML::Node> design_nodes;          ///< the YAML entry of each design variable
+
+  /// An index (>= 0, 64-bit), remembered for check_indices(); the value to store in an int
+  /// field (a value beyond int is refused by check_indices before anything uses it).
+  std::optional<int> index(const YAML::Node& n, const std::string& path, const std::string& what);
+  /// The law plugin of a material family (bar or spring law), or nullptr.
+  const LoadedPlugin* law(const std::string& name);
+};
+
+/// Calls read(entry, "key[k]") for each entry of the list `list` (absent: none) that is a mapping
+/// of the keys entry_keys(key + "[]") with the required ones; reports the others.
+template <class Read>
+void for_entries(LoadState& s, const YAML::Node& list, const std::string& key, Read read) {
+  if (!list) return;
+  if (!list.IsSequence()) {
+    s.r.error(list, key, "expected a list of {" + Reader::list(entry_keys(key + "[]")) + "}, got " + Reader::shown(list));
+    return;
+  }
+  for (size_t k = 0; k < list.size(); ++k) {
+    const std::string path = key + "[" + std::to_string(k) + "]";
+    if (s.r.check_keys(list[k], path, entry_keys(key + "[]"), entry_keys(key + "[]", true))) read(list[k], path);
+  }
+}
+
+void read_plugin_paths(LoadState& s);
+void read_pattern(LoadState& s);
+void read_materials(LoadState& s);
+/// supports, displacements, loads
+void read_boundary(LoadState& s);
+void read_objective(LoadState& s);
+void read_design(LoadState& s);
+void read_constraints(LoadState& s);
+/// stages.schedule
+void read_schedule(LoadState& s);
+
+/// Every index read against the pattern: a node id below its number of nodes.
+void check_indices(LoadState& s, const Pattern& pattern);
+/// Two prescribed displacements of one dof with different values (named with both locations).
+void check_displacements(LoadState& s, const Pattern& pattern);
+
+}  // namespace oristudio::studio
