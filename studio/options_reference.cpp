@@ -31,7 +31,7 @@ std::vector<Row> rows() {
   for (const auto& o : workflow_options().options()) {
     Row x;
     x.key = o.key();
-    x.type = o.spec.choices.empty() ? to_string(o.spec.type) : "string";
+    x.type = o.choices().empty() ? to_string(o.spec.type) : "string";
     x.fallback = o.required ? "required" : to_string(*o.spec.default_value);
     x.range = o.range_string();
     x.when = o.when;

@@ -18,6 +18,7 @@
 #include <oristudio/bifurcation.h>
 
 #include "io.h"
+#include "pattern_report.h"
 #ifdef ORISTUDIO_HAVE_RENDER
 #include <oristudio/render/render.h>
 #endif
@@ -260,6 +261,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   summary["name"] = w.name;
   // Every option in force (after the fidelity preset and explicit keys), from the declarations.
   summary["settings"] = workflow_settings(w, out.dir);
+  if (!w.pattern_report.figures.empty()) summary["import"] = pattern_report_json(w.pattern_report);
   int code = kExitOk;
 
   // Objectives are plugins named by the workflow (already loaded by validation).

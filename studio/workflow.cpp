@@ -47,13 +47,19 @@ YAML::Node read_yaml(const std::string& file) {
   }
 }
 
+// What the workflow's path method moves (an unknown analysis.control is already an error).
+PathDrive drive(const Workflow& w) {
+  const PathMethodEntry* m = find_path_method(w.path.control.name);
+  return m ? m->drive : PathDrive::Displacements;
+}
+
 // Combinations of sections that cannot go together, and what has no effect (a warning).
 void check_combinations(LoadState& s) {
   Workflow& w = s.w;
   Reader& r = s.r;
   const YAML::Node& root = s.root;
   w.optimize = !w.design.empty();
-  if (w.path.control == PathControl::Displacement && root["loads"] && !w.scene.loads.empty())
+  if (drive(w) == PathDrive::Displacements && root["loads"] && !w.scene.loads.empty())
     w.warnings.push_back(r.where(root["loads"], "loads") +
                          ": loads have no effect under displacement control (analysis.control: load uses them)");
   if (w.optimize && w.scene.model_options.bar_areas.enabled)
@@ -87,6 +93,8 @@ void check_scene(LoadState& s) {
     if (!r.ok()) return;  // nothing below may meet an index that does not exist
     check_displacements(s, pattern);
     const SceneInstance inst = sb.build();
+    w.pattern_report = inst.pattern.report;  // an importer's summary: validate prints it, run writes it
+    for (const auto& m : inst.pattern.report.warnings) w.warnings.push_back(r.where(root["pattern"], "pattern") + ": " + m);
     for (const auto& f : pattern_families(inst.pattern)) {
       bool have = false;
       for (const auto& m : w.scene.materials) have |= m.family == f;
@@ -114,7 +122,7 @@ void check_scene(LoadState& s) {
         r.raw(e.what());
       }
     }
-    if (w.path.control == PathControl::Displacement) {
+    if (drive(w) == PathDrive::Displacements) {
       if (!root["displacements"]) r.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");
       else if (inst.bc.prescribed.empty()) r.error(root["displacements"], "displacements", "no degree of freedom is prescribed");
       return;

@@ -48,6 +48,8 @@ struct Workflow {
   /// Things validation accepted but a person should know (a key that has no effect here),
   /// each "file:line:col: key: message"; `run` logs them and lists them in summary.json.
   std::vector<std::string> warnings;
+  /// How the pattern plugin made the pattern (an importer's summary; empty for generators).
+  PatternReport pattern_report;
   SceneDescription scene;
   bool has_panels = false;      ///< the pattern has faces: the model options apply
   PathOptions path;

@@ -184,7 +184,7 @@ std::optional<ParamValue> Reader::value(const YAML::Node& n, const std::string& 
     }
     v = ParamValue(l);
   } else {
-    v = scalar(n, path, o.spec.type, o.spec.choices.empty() ? "" : o.range_string());
+    v = scalar(n, path, o.spec.type, o.choices().empty() ? "" : o.range_string());
     if (!v) return std::nullopt;
   }
   std::string why;

@@ -34,7 +34,7 @@ const OptionSpecList<BifurcationOptions>& BifurcationOptions::Declared() {
         .greater_than(0).less_than(1);
     o.real("max_jump", &B::max_jump, "a continued point moving more than this times the expected step jumped branches")
         .greater_than(0);
-    o.real("stability_tolerance", &B::stability_tolerance, "unstable when lambda_min < -this * max |K_ii|")
+    o.real("stability_tolerance", &B::stability_tolerance, "the stability rule (docs/solver.md): stable when lambda_min >= -this * max |K_ii|")
         .at_least(0).less_than(1);
     o.integer("eigenvalues", &B::num_eigenvalues, "lowest eigenvalues stored per point").at_least(1).at_most(100);
     return o;

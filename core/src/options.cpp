@@ -21,8 +21,10 @@ bool in_range(const OptionInfo& o, double x, const std::string& shown, std::stri
                 (o.range_string().empty() ? std::string() : " (range " + o.range_string() + ")"));
   if (std::isinf(x)) return true;
   const ParamSpec& s = o.spec;
-  const bool ok = (s.lower_open ? x > s.lower : x >= s.lower) && (s.upper_open ? x < s.upper : x <= s.upper);
-  if (!ok) return fail("value " + shown + " is out of range " + o.range_string() + (o.note.empty() ? "" : ": " + o.note));
+  const bool above_lower = s.lower_open ? x > s.lower : x >= s.lower;
+  const bool ok = above_lower && (s.upper_open ? x < s.upper : x <= s.upper);
+  // The note says why the lower bound is there: only a value below it is told.
+  if (!ok) return fail("value " + shown + " is out of range " + o.range_string() + (o.note.empty() || above_lower ? "" : ": " + o.note));
   return true;
 }
 
@@ -30,10 +32,11 @@ bool in_range(const OptionInfo& o, double x, const std::string& shown, std::stri
 
 std::string OptionInfo::range_string() const {
   const ParamSpec& s = spec;
-  if (!s.choices.empty()) {
+  const std::vector<std::string> names = choices();
+  if (!names.empty()) {
     if (!choices_summary.empty()) return choices_summary;
     std::string r = "one of: ";
-    for (size_t k = 0; k < s.choices.size(); ++k) r += (k ? ", " : "") + s.choices[k];
+    for (size_t k = 0; k < names.size(); ++k) r += (k ? ", " : "") + names[k];
     return r + (empty_ok ? " (or empty)" : "");
   }
   if (s.type != ParamType::Real && s.type != ParamType::Integer && s.type != ParamType::RealList) return "";
@@ -62,11 +65,12 @@ bool OptionInfo::admits(const ParamValue& v, std::string* why) const {
     case ParamType::String: {
       auto s = std::get_if<std::string>(&v);
       if (!s) return fail("expected a string");
-      if (spec.choices.empty() || (empty_ok && s->empty())) return true;
-      for (const auto& c : spec.choices)
+      const std::vector<std::string> names = choices();
+      if (names.empty() || (empty_ok && s->empty())) return true;
+      for (const auto& c : names)
         if (c == *s) return true;
       return fail("unknown " + (noun.empty() ? std::string("value") : noun) + " '" + *s + "'" +
-                  did_you_mean(*s, spec.choices) + "; expected " + range_string());
+                  did_you_mean(*s, names) + "; expected " + range_string());
     }
     case ParamType::RealList: {
       auto l = std::get_if<std::vector<double>>(&v);

@@ -20,7 +20,7 @@ const OptionSpecList<NewtonOptions>& NewtonOptions::Declared() {
     o.integer("max_iterations", &NewtonOptions::max_iterations, "Newton iterations per increment before it is cut")
         .at_least(1).at_most(100000);
     o.real("residual_tolerance", &NewtonOptions::residual_tolerance,
-           "converged when |R_free| <= this * max(1, load scale)")
+           "converged when |R_free| <= this * force scale (the reactions, or max |K_ii| * size)")
         .at_least(kMinRelativeTolerance).less_than(1).note(kTolNote);
     o.real("correction_tolerance", &NewtonOptions::correction_tolerance,
            "... and the last correction |du| <= this * max(size, |u|)")
@@ -44,7 +44,7 @@ const OptionSpecList<PathCommonOptions>& PathCommonOptions::Declared() {
     o.integer("eigenvalues", &PathCommonOptions::num_eigenvalues, "number of lowest eigenvalues computed per state")
         .at_least(1).at_most(100).when(labels, "stability: true");
     o.real("stability_tolerance", &PathCommonOptions::stability_tolerance,
-           "unstable when lambda_min < -this * max(1, |lambda_max|)")
+           "the stability rule (docs/solver.md): stable when lambda_min >= -this * max |K_ii|")
         .at_least(0).less_than(1).when(labels, "stability: true");
     o.boolean("refine_critical_points", &PathCommonOptions::refine_critical_points,
               "locate each zero crossing of the lowest eigenvalue by re-solving inside its increment "
@@ -116,11 +116,11 @@ bool LoadPathOptions::IsValid(std::string* error) const { return Declared().chec
 const OptionSpecList<PathOptions>& PathOptions::Declared() {
   static const OptionSpecList<PathOptions> d = [] {
     OptionSpecList<PathOptions> o;
-    o.choice("control", &PathOptions::control,
-             std::vector<std::pair<std::string, PathControl>>{{"displacement", PathControl::Displacement},
-                                                              {"load", PathControl::Load}},
-             "displacement: the prescribed displacements stepped from 0; load: MGDCM on the loads")
-        .noun("path control");
+    o.string("control", [](PathOptions& s) -> std::string& { return s.control.name; },
+             "the path method (path_method.h); displacement: the prescribed displacements stepped from 0; "
+             "load: MGDCM on the nodal loads")
+        .choices_from(path_method_names)
+        .noun("path method");
     o.include("", [](PathOptions& s) -> PathCommonOptions& { return s; }, PathCommonOptions::Declared());
     const char* disp = "control: displacement";
     o.integer("increments", &PathOptions::increments, "equal steps of the prescribed path (cut and regrown adaptively)")

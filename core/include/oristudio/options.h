@@ -39,9 +39,15 @@ struct OptionInfo {
   bool empty_ok = false;     ///< String with choices: "" is admitted too (means "none")
   std::string noun;          ///< String with choices: what a value names, e.g. "NLopt algorithm"
   std::string choices_summary;  ///< String with many choices: shown instead of listing them all
-  std::string note;          ///< appended to an out-of-range message: why the bound is there
+  std::string note;          ///< why the lower bound is there: appended when a value is below it
   bool required = false;     ///< must be given whenever the mapping it belongs to is given
   std::string when;          ///< in words, when the option has an effect ("control: load"); "" always
+  /// String option whose choices are a registry's names (asked at every check, so a name
+  /// registered after the declaration was built is admitted too); empty: spec.choices.
+  std::function<std::vector<std::string>()> choices_from;
+
+  /// The admissible values of a String option with choices (none: any string).
+  std::vector<std::string> choices() const { return choices_from ? choices_from() : spec.choices; }
 
   const std::string& key() const { return spec.name; }
   /// The admissible values in words: "[0, 60]", "(0, 1)", "[0, inf]", "one of: a, b".
@@ -87,6 +93,12 @@ class OptionSpecList {
       return *this;
     }
     Ref& note(std::string n) { o().note = std::move(n); return *this; }
+    /// A String option's choices are what `names` returns when a value is checked.
+    Ref& choices_from(std::function<std::vector<std::string>()> names) {
+      o().spec.choices = names();
+      o().choices_from = std::move(names);
+      return *this;
+    }
     Ref& required() { o().required = true; return *this; }
     /// The option has an effect only when `pred` holds; `words` says when (docs, settings).
     Ref& when(std::function<bool(const S&)> pred, std::string words) {

@@ -8,6 +8,7 @@
 
 #include "oristudio/linear_solver.h"
 #include "oristudio/options.h"
+#include "oristudio/path_method.h"
 
 namespace oristudio {
 
@@ -32,8 +33,9 @@ using PathProgressCallback = std::function<void(const PathProgress&)>;
 /// Newton on the free dofs of one equilibrium (displacement control, released states).
 struct NewtonOptions {
   int max_iterations = 50;
-  /// Converged when |R_free| <= residual_tolerance * max(1, load scale) and
-  /// |du| <= correction_tolerance * max(1, |u|).
+  /// Converged when |R_free| <= residual_tolerance * force scale (the reactions at the held
+  /// dofs, or max|K_ii| * size when they vanish) and the last correction
+  /// |du| <= correction_tolerance * max(size, |u|) (size: structure_size()).
   double residual_tolerance = 1e-9;
   double correction_tolerance = 1e-9;
   /// Backtracking line search on the energy (Armijo) when a full step increases it.
@@ -51,8 +53,8 @@ struct PathCommonOptions {
   /// Compute the lowest eigenvalues of the free-dof tangent at every converged state.
   bool stability = true;
   int num_eigenvalues = 3;
-  /// Relative eigenvalue threshold below which a state is labelled unstable:
-  /// lambda_min < -stability_tolerance * max(1, |lambda_max|).
+  /// Tolerance of the stability rule (docs/solver.md: stable when
+  /// lambda_min >= -stability_tolerance * max_i |K_ii|).
   double stability_tolerance = 1e-9;
   /// Locate each critical point inside its increment by re-solving there (displacement control:
   /// false position on the load factor; load control: the load step scaled by s in (0, 1));
@@ -103,13 +105,8 @@ struct LoadPathOptions : PathCommonOptions, LoadControlOptions {
   bool IsValid(std::string* error) const;
 };
 
-/// How a path is driven.
-enum class PathControl {
-  Displacement,  ///< prescribed displacements stepped from 0 to their values (default)
-  Load           ///< nodal loads scaled by a load factor found by MGDCM (snap-through, snap-back)
-};
-
-/// A path: its control, the settings both controls share (the base), and each control's own.
+/// A path: its control (a registered path method, path_method.h), the settings every method
+/// shares (the base), and each built-in method's own.
 struct PathOptions : PathCommonOptions {
   PathControl control = PathControl::Displacement;
   LoadControlOptions load;  ///< used when control == Load

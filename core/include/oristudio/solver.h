@@ -1,6 +1,7 @@
 #pragma once
 // Equilibrium of a Model under BoundaryConditions: Newton on the free dofs (with line search and
-// step cutting), the displacement-controlled path, and stability of each converged state.
+// step cutting), the displacement-controlled and the load-controlled (MGDCM) path, and the
+// stability of each converged state. How the parts fit together: docs/solver.md.
 #include <Eigen/Dense>
 #include <cmath>
 #include <functional>
@@ -11,6 +12,7 @@
 #include "oristudio/linear_solver.h"
 #include "oristudio/model.h"
 #include "oristudio/path_options.h"
+#include "oristudio/path_method.h"
 #include "oristudio/summary.h"
 
 namespace oristudio {
@@ -24,7 +26,7 @@ struct PathState {
   EnergySplit energy;
   int newton_iterations = 0;
   std::vector<double> lowest_eigenvalues;  ///< of the free-dof tangent, ascending (if computed)
-  bool stable = true;                      ///< all lowest eigenvalues > tolerance (if computed)
+  bool stable = true;                      ///< by the stability rule (docs/solver.md), if computed
   Eigen::VectorXd u;                       ///< full displacement vector
 };
 
@@ -92,8 +94,10 @@ PathResult solve_displacement_path(const Model& model, const BoundaryConditions&
 /// States record load_factor = lambda, displacement = u[monitored dof], reaction = lambda |F|.
 PathResult solve_load_path(const Model& model, const BoundaryConditions& bc, const LoadPathOptions& options);
 
-/// Dispatches on options.control: solve_displacement_path or solve_load_path (with the shared
-/// settings of `options` and the MGDCM settings options.load).
+/// Runs the path method registered under options.control (path_method.h): "displacement" is
+/// solve_displacement_path; "load" is solve_load_path with the shared settings of `options`
+/// (PathCommonOptions: stability, linear solver, threads, progress) and the MGDCM settings
+/// options.load. An unknown name: summary Failed, naming the registered methods.
 PathResult solve_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options);
 
 /// Lowest `count` eigenvalues (ascending) and their eigenvectors (columns, free dofs) of the
