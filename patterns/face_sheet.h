@@ -62,7 +62,8 @@ struct SheetEdge {
 ///   edges not listed ('B' if one face uses them, else 'U'); a 'C' edge between two faces is a
 ///   slit: the vertices it separates are duplicated and it becomes one 'B' edge per face (the
 ///   second appended after the listed edges); a 'C' edge of one face is 'B'. Node sets all,
-///   boundary, interior, corners; families bar, fold, bend.
+///   boundary, interior, corners; no declared families (the core derives bar, fold, and bend
+///   where panels get bending hinges: pattern_families).
 Pattern make_sheet(std::vector<Eigen::Vector3d> vertices, const std::vector<std::vector<int>>& faces,
                    const std::vector<SheetEdge>& edges, bool keep_fold_angles);
 

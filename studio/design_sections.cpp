@@ -37,6 +37,7 @@ void read_objective(LoadState& s) {
       if (!ps) continue;
       s.w.objective_names.push_back({*name, *weight});
       s.w.objective_params.push_back(*ps);
+      s.w.objective_where.push_back(s.r.where(n, path));
     } catch (const PluginError& e) {
       s.r.error(at, name_path, e.what());
     }

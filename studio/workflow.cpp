@@ -102,6 +102,11 @@ void check_scene(LoadState& s) {
         r.error(root["materials"], "materials." + f,
                 "missing material for element family '" + f + "' of pattern '" + w.scene.pattern + "'");
     }
+    if (const std::string note = panel_scheme_note(inst.pattern, w.scene.model_options); !note.empty()) {
+      const bool in_model = root["model"] && root["model"].IsMap() && root["model"]["panels"];
+      w.warnings.push_back(r.where(in_model ? root["model"]["panels"] : root["fidelity"], in_model ? "model.panels" : "fidelity") +
+                           ": " + note);
+    }
     for (size_t k = 0; k < w.design.size(); ++k) {
       auto& v = w.design[k];
       const std::string path = "design[" + std::to_string(k) + "]";

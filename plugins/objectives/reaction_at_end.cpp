@@ -22,13 +22,13 @@ class ReactionAtEnd : public oristudio::Objective {
     // In 64 bits: a state given as 2^32 + 1 must not wrap to state 1.
     const long wanted = state_ < 0 ? n + state_ : state_;
     if (wanted < 0 || wanted >= n) {
-      v.ok = false;
+      v.status = oristudio::ObjectiveStatus::Error;
       v.message = "state " + std::to_string(state_) + " does not exist on a path of " + std::to_string(n) + " states";
       return v;
     }
     const int k = static_cast<int>(wanted);
     if (ctx.bc.prescribed.empty()) {
-      v.ok = false;
+      v.status = oristudio::ObjectiveStatus::Error;
       v.message = "reaction-at-end needs prescribed displacements (displacement control)";
       return v;
     }

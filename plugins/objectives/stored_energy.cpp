@@ -17,7 +17,7 @@ class StoredEnergy : public oristudio::Objective {
     // In 64 bits: a state given as 2^32 + 1 must not wrap to state 1.
     const long wanted = state_ < 0 ? n + state_ : state_;
     if (wanted < 0 || wanted >= n) {
-      v.ok = false;
+      v.status = oristudio::ObjectiveStatus::Error;
       v.message = "state " + std::to_string(state_) + " does not exist on a path of " + std::to_string(n) + " states";
       return v;
     }

@@ -79,8 +79,10 @@ TEST_CASE("loader: an objective's state of 2^32 + 1 is not state 1", "[cli][load
                               " --set output.png=false --set output.vtu=false --set output.plots=false",
                           dir);
   INFO("stderr:\n" << r.err);
-  CHECK(r.rc == 3);
+  // A parameter that cannot fit the path is bad input found once the path is known: exit 2.
+  CHECK(r.rc == 2);
   CHECK_THAT(r.err, Contains("state 4294967297 does not exist on a path of 61 states"));
+  CHECK_FALSE(fs::exists(dir / "out" / "summary.json"));
 }
 
 TEST_CASE("loader: bad input is exit 2 with its location, never an internal error (issue 10, item 6)", "[cli][loader]") {
