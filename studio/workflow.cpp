@@ -12,6 +12,7 @@
 
 #include <oristudio/constraints.h>
 
+#include "output_folder.h"
 #include "workflow_options.h"
 #include "workflow_sections.h"
 
@@ -71,6 +72,10 @@ void check_combinations(LoadState& s) {
   if (w.staged && !w.optimize) r.error(root["stages"], "stages", "stages need design variables (a design block)");
   if (!w.constraints.empty() && !w.optimize)
     r.error(root["constraints"], "constraints", "constraints need design variables (a design block)");
+  if (root["output"].IsMap() && root["output"]["dir"]) {
+    const std::string bad = output_path_problem(w.output.dir);  // "" and "/" (output_folder.h)
+    if (!bad.empty()) r.error(root["output"]["dir"], "output.dir", bad);
+  }
   std::string err;
   // The schedule's messages start with the entry's location (ScheduleEntry::where).
   if (r.ok() && w.staged && !w.stages.IsValid(&err)) {

@@ -14,6 +14,30 @@ bool load_control(const PathOptions& o) { return o.control == PathControl::Load;
 
 }  // namespace
 
+const char* to_string(StabilityLabels labels) {
+  switch (labels) {
+    case StabilityLabels::Auto: return "auto";
+    case StabilityLabels::Eigenvalues: return "eigenvalues";
+    case StabilityLabels::Inertia: return "inertia";
+  }
+  return "auto";
+}
+
+bool parse_stability_labels(const std::string& name, StabilityLabels* labels) {
+  for (StabilityLabels l : {StabilityLabels::Auto, StabilityLabels::Eigenvalues, StabilityLabels::Inertia})
+    if (name == to_string(l)) {
+      if (labels) *labels = l;
+      return true;
+    }
+  return false;
+}
+
+bool NewtonAcceleration::IsValid(std::string* error) const {
+  if (reuse_below >= 0 && reuse_below < 1) return true;
+  if (error) *error = "acceleration.reuse_below must be in [0, 1)";
+  return false;
+}
+
 const OptionSpecList<NewtonOptions>& NewtonOptions::Declared() {
   static const OptionSpecList<NewtonOptions> d = [] {
     OptionSpecList<NewtonOptions> o;
@@ -33,7 +57,9 @@ const OptionSpecList<NewtonOptions>& NewtonOptions::Declared() {
   return d;
 }
 
-bool NewtonOptions::IsValid(std::string* error) const { return Declared().check(*this, error); }
+bool NewtonOptions::IsValid(std::string* error) const {
+  return Declared().check(*this, error) && acceleration.IsValid(error);
+}
 
 const OptionSpecList<PathCommonOptions>& PathCommonOptions::Declared() {
   static const OptionSpecList<PathCommonOptions> d = [] {
@@ -53,8 +79,16 @@ const OptionSpecList<PathCommonOptions>& PathCommonOptions::Declared() {
     o.integer("dense_eigen_max_dofs", &PathCommonOptions::dense_eigen_max_dofs,
               "dense eigen-decomposition up to this many free dofs, shift-invert Lanczos above")
         .at_least(0).at_most(100000).when(labels, "stability: true");
+    std::vector<std::pair<std::string, StabilityLabels>> label_kinds;
+    for (auto l : {StabilityLabels::Auto, StabilityLabels::Eigenvalues, StabilityLabels::Inertia})
+      label_kinds.push_back({to_string(l), l});
+    o.choice("labels", &PathCommonOptions::labels, label_kinds,
+             "stability labels from eigenvalues or from the inertia of the factorization (Sylvester's law); "
+             "auto: eigenvalues up to dense_eigen_max_dofs free dofs, inertia above (docs/solver.md)")
+        .noun("stability label method").when(labels, "stability: true");
     std::vector<std::pair<std::string, LinearSolverKind>> solvers;
-    for (auto k : {LinearSolverKind::Auto, LinearSolverKind::DenseLDLT, LinearSolverKind::SimplicialLDLT, LinearSolverKind::Cholmod})
+    for (auto k : {LinearSolverKind::Auto, LinearSolverKind::DenseLDLT, LinearSolverKind::SimplicialLDLT,
+                   LinearSolverKind::Cholmod, LinearSolverKind::Mumps})
       solvers.push_back({to_string(k), k});
     o.choice("linear_solver", &PathCommonOptions::linear_solver, solvers,
              "factorization of K_ff; auto chooses by size (docs/performance.md)")
@@ -111,7 +145,9 @@ const OptionSpecList<LoadPathOptions>& LoadPathOptions::Declared() {
   return d;
 }
 
-bool LoadPathOptions::IsValid(std::string* error) const { return Declared().check(*this, error); }
+bool LoadPathOptions::IsValid(std::string* error) const {
+  return Declared().check(*this, error) && acceleration.IsValid(error);
+}
 
 const OptionSpecList<PathOptions>& PathOptions::Declared() {
   static const OptionSpecList<PathOptions> d = [] {
@@ -147,6 +183,8 @@ const OptionSpecList<PathOptions>& PathOptions::Declared() {
   return d;
 }
 
-bool PathOptions::IsValid(std::string* error) const { return Declared().check(*this, error); }
+bool PathOptions::IsValid(std::string* error) const {
+  return Declared().check(*this, error) && newton.acceleration.IsValid(error) && load.acceleration.IsValid(error);
+}
 
 }  // namespace oristudio

@@ -23,7 +23,7 @@
 
 #include <oristudio/version.h>
 
-#include "cli_util.h"
+#include "cli_defects.h"
 
 using namespace cli_test;
 

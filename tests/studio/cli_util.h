@@ -1,32 +1,22 @@
 #pragma once
-// Helpers of the CLI tests (cli_errors_test.cpp, loader_defects_test.cpp): run `oristudio` in a
-// scratch folder, derive workflows with one defect, and find located messages in stderr.
+// Shared by the tests that drive the oristudio CLI: files, scratch folders under the build tree,
+// and runs of the CLI as child processes (to send them signals or run two at once).
 #include <catch2/catch.hpp>
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#ifndef ORISTUDIO_CLI
-#error "ORISTUDIO_CLI must be the path of the oristudio executable"
-#endif
-#ifndef ORISTUDIO_SOURCE_DIR
-#error "ORISTUDIO_SOURCE_DIR must be the repository root"
-#endif
-
-namespace cli_test {
+namespace clitest {
 
 namespace fs = std::filesystem;
-using Catch::Matchers::Contains;
-
-namespace {
 
 inline std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -34,24 +24,15 @@ inline std::string slurp(const fs::path& p) {
   s << in.rdbuf();
   return s.str();
 }
+
 inline void spit(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary);
   out << text;
 }
-inline std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
 
-struct CliResult {
-  int rc = -1;
-  std::string out, err;
-};
-
-// Scratch folders of this process, under the build tree; removed when the process ends.
+// Scratch folders of this test process, under the build tree; removed when the process ends.
 inline const fs::path& scratch_root() {
-  static const fs::path root = fs::path(ORISTUDIO_BINARY_DIR) / "test-tmp" / ("cli_errors_" + std::to_string(getpid()));
+  static const fs::path root = fs::path(ORISTUDIO_BINARY_DIR) / "test-tmp" / ("studio_" + std::to_string(getpid()));
   static struct Cleanup {
     ~Cleanup() {
       std::error_code ec;
@@ -60,7 +41,8 @@ inline const fs::path& scratch_root() {
   } cleanup;
   return root;
 }
-// A fresh scratch folder per test case.
+
+// A fresh scratch folder (names are unique across the studio tests).
 inline fs::path scratch(const std::string& name) {
   const fs::path d = scratch_root() / name;
   fs::remove_all(d);
@@ -68,120 +50,85 @@ inline fs::path scratch(const std::string& name) {
   return d;
 }
 
-// Runs `oristudio ARGS` in `cwd` without any ORISTUDIO_PLUGIN_PATH of the caller.
-inline CliResult cli(const std::string& args, const fs::path& cwd) {
-  const fs::path o = cwd / "cli.stdout", e = cwd / "cli.stderr";
-  const std::string cmd = "cd " + quote(cwd.string()) + " && env -u ORISTUDIO_PLUGIN_PATH " + quote(ORISTUDIO_CLI) + " " +
-                          args + " > " + quote(o.string()) + " 2> " + quote(e.string());
-  const int status = std::system(cmd.c_str());
-  CliResult r;
-  r.rc = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(o);
-  r.err = slurp(e);
-  fs::remove(o);
-  fs::remove(e);
+// A run of the CLI as a child process; its stdout and stderr go to files in its folder.
+struct Child {
+  pid_t pid = -1;
+  fs::path dir;
+  std::string err() const { return slurp(dir / "child.stderr"); }
+};
+
+// Starts `oristudio ARGS` in `cwd`, without the caller's ORISTUDIO_PLUGIN_PATH; `signal_spec`,
+// when not empty, is its ORISTUDIO_TEST_SIGNAL (studio/interrupt.h).
+inline Child spawn(const std::vector<std::string>& args, const fs::path& cwd, const std::string& signal_spec = "") {
+  Child c;
+  c.dir = cwd;
+  const std::string err = (cwd / "child.stderr").string(), out = (cwd / "child.stdout").string();
+  c.pid = fork();
+  if (c.pid == 0) {
+    if (chdir(cwd.c_str()) != 0) _exit(127);
+    unsetenv("ORISTUDIO_PLUGIN_PATH");
+    if (!signal_spec.empty()) setenv("ORISTUDIO_TEST_SIGNAL", signal_spec.c_str(), 1);
+    const int fo = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int fe = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(fo, 1);
+    dup2(fe, 2);
+    std::string exe = ORISTUDIO_CLI;
+    std::vector<std::string> copy = args;
+    std::vector<char*> argv = {exe.data()};
+    for (auto& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(exe.c_str(), argv.data());
+    _exit(127);
+  }
+  REQUIRE(c.pid > 0);
+  return c;
+}
+
+// The exit code of a child, or 128 + the signal that ended it.
+inline int wait_for(const Child& c) {
+  int status = 0;
+  REQUIRE(waitpid(c.pid, &status, 0) == c.pid);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// Waits until a child has stopped itself (SIGSTOP at its signal point).
+inline void wait_stopped(const Child& c) {
+  int status = 0;
+  REQUIRE(waitpid(c.pid, &status, WUNTRACED) == c.pid);
+  REQUIRE(WIFSTOPPED(status));
+}
+
+inline int run(const std::vector<std::string>& args, const fs::path& cwd, const std::string& signal_spec = "") {
+  return wait_for(spawn(args, cwd, signal_spec));
+}
+
+inline fs::path workflow(const std::string& name) { return fs::path(ORISTUDIO_SOURCE_DIR) / "workflows" / name; }
+
+// Every regular file below `dir`, relative, with its content.
+inline std::map<std::string, std::string> contents(const fs::path& dir) {
+  std::map<std::string, std::string> m;
+  for (const auto& e : fs::recursive_directory_iterator(dir))
+    if (e.is_regular_file()) m[fs::relative(e.path(), dir).string()] = slurp(e.path());
+  return m;
+}
+
+// Hidden run folders (.NAME.run-*) beside `target`.
+inline std::vector<fs::path> run_folders(const fs::path& target) {
+  std::vector<fs::path> r;
+  const std::string prefix = "." + target.filename().string() + ".run-";
+  for (const auto& e : fs::directory_iterator(target.parent_path()))
+    if (e.path().filename().string().rfind(prefix, 0) == 0) r.push_back(e.path());
   return r;
 }
 
-inline const std::string& base_workflow() {
-  static const std::string text = slurp(fs::path(ORISTUDIO_SOURCE_DIR) / "workflows" / "one-crease.yaml");
-  return text;
+// Edits that leave out the slow outputs (PNG frames, VTU, plots), and quiet.
+inline const std::vector<std::string> kQuick = {"--set", "output.png=false", "--set", "output.vtu=false", "--set",
+                                                "output.plots=false", "-q"};
+
+// `a` followed by `more`.
+inline std::vector<std::string> args(std::vector<std::string> a, const std::vector<std::string>& more = kQuick) {
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
 }
 
-// `text` with the single occurrence of `from` replaced by `to`.
-inline std::string derive(const std::string& text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  INFO("looking for '" << from << "' in the workflow");
-  REQUIRE(at != std::string::npos);
-  REQUIRE(text.find(from, at + 1) == std::string::npos);
-  return text.substr(0, at) + to + text.substr(at + from.size());
-}
-inline std::string derive(const std::string& from, const std::string& to) { return derive(base_workflow(), from, to); }
-
-// Drops the design block (the lines from "design:" to the next top-level key).
-inline std::string without_design(const std::string& text) {
-  std::istringstream in(text);
-  std::string line, out;
-  bool in_design = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("design:", 0) == 0) { in_design = true; continue; }
-    if (in_design && !line.empty() && line[0] != ' ' && line[0] != '#') in_design = false;
-    if (!in_design) out += line + "\n";
-  }
-  return out;
-}
-
-struct Loc {
-  int line = 0, column = 0;
-};
-// 1-based line and column of the first `needle` in `text`, plus `offset` characters.
-inline Loc locate(const std::string& text, const std::string& needle, size_t offset = 0) {
-  const auto at = text.find(needle);
-  INFO("locating '" << needle << "'");
-  REQUIRE(at != std::string::npos);
-  const size_t pos = at + offset;
-  Loc l;
-  l.line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
-  const auto bol = text.rfind('\n', pos == 0 ? 0 : pos - 1);
-  l.column = static_cast<int>(bol == std::string::npos || pos == 0 ? pos + 1 : pos - bol);
-  return l;
-}
-inline std::string prefix(const fs::path& file, Loc l, const std::string& key) {
-  return file.string() + ":" + std::to_string(l.line) + ":" + std::to_string(l.column) + ": " + key + ": ";
-}
-
-inline std::vector<std::string> lines_of(const std::string& s) {
-  std::vector<std::string> v;
-  std::istringstream in(s);
-  std::string l;
-  while (std::getline(in, l)) v.push_back(l);
-  return v;
-}
-// The stderr line that starts with `start` (empty if none).
-inline std::string line_starting(const std::string& err, const std::string& start) {
-  for (const auto& l : lines_of(err))
-    if (l.rfind(start, 0) == 0) return l;
-  return "";
-}
-
-// Writes `text` as NAME.yaml into a scratch folder, runs it, checks exit 2 and that nothing was
-// written. Returns stderr and the path of the workflow.
-struct BadRun {
-  fs::path file;
-  std::string err;
-};
-inline BadRun run_bad(const std::string& name, const std::string& text, const std::string& extra = "") {
-  const fs::path dir = scratch(name);
-  const fs::path file = dir / (name + ".yaml");
-  spit(file, text);
-  const fs::path out = dir / "new-out";
-  const CliResult r = cli("run " + quote(file.string()) + " -o " + quote(out.string()) + " " + extra, dir);
-  INFO("stderr:\n" << r.err);
-  CHECK(r.rc == 2);
-  CHECK_THAT(r.err, Contains("nothing was written"));
-  CHECK_FALSE(fs::exists(out));          // -o folder not created
-  CHECK_FALSE(fs::exists(dir / "out"));  // nor the workflow's own output.dir (relative to cwd)
-  std::vector<std::string> left;
-  for (const auto& e : fs::directory_iterator(dir)) left.push_back(e.path().filename().string());
-  CHECK(left == std::vector<std::string>{file.filename().string()});
-  return {file, r.err};
-}
-
-// The message of one located error: FILE:LINE:COL: KEY: ... containing every `parts`.
-inline void expect_message(const BadRun& r, Loc at, const std::string& key, const std::vector<std::string>& parts) {
-  const std::string start = prefix(r.file, at, key);
-  const std::string line = line_starting(r.err, start);
-  INFO("expected a line starting with: " << start << "\nstderr:\n" << r.err);
-  REQUIRE_FALSE(line.empty());
-  for (const auto& p : parts) CHECK_THAT(line, Contains(p));
-}
-
-inline int count_lines_with(const std::string& err, const std::string& part) {
-  int n = 0;
-  for (const auto& l : lines_of(err)) n += l.find(part) != std::string::npos;
-  return n;
-}
-
-}  // namespace
-
-}  // namespace cli_test
+}  // namespace clitest

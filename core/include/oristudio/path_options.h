@@ -30,6 +30,39 @@ struct PathProgress {
 };
 using PathProgressCallback = std::function<void(const PathProgress&)>;
 
+/// How stability labels are computed (the rule: docs/solver.md, "Stability").
+enum class StabilityLabels {
+  Auto,         ///< Eigenvalues up to dense_eigen_max_dofs free dofs, Inertia above
+  Eigenvalues,  ///< the lowest num_eigenvalues eigenvalues of every labelled state
+  /// The inertia of the tangent's factorization, which the path needs anyway (Sylvester's
+  /// law); eigenvalues only where a number or a mode is needed: at the two ends of a critical
+  /// point being located, and at an unstable state whose mode stable tracking follows.
+  Inertia
+};
+/// "auto", "eigenvalues", "inertia".
+const char* to_string(StabilityLabels labels);
+/// Parses the names of to_string. False if unknown.
+bool parse_stability_labels(const std::string& name, StabilityLabels* labels);
+
+/// Ways of spending fewer factorizations along a path (docs/solver.md, "Fewer
+/// factorizations"). Each falls back to full Newton where it does not pay, and each changes the
+/// converged states only within the Newton tolerances; all are off by default, so that the
+/// reference workflows (MERLIN, the paper) reproduce their figures bit for bit. Not workflow
+/// keys (core only), hence not declared; IsValid() checks reuse_below.
+struct NewtonAcceleration {
+  /// Stop once the residual has converged and the correction predicted for the next iteration,
+  /// |du_k|^2 / |du_(k-1)| (quadratic convergence), is below the correction tolerance: the last
+  /// factorization of an increment is not done.
+  bool predicted_stop = false;
+  /// Re-use the last factorization (chord steps) while |du| < reuse_below * length scale, as
+  /// long as each chord step contracts the correction by at least half; 0: off. Range [0, 1).
+  double reuse_below = 0;
+  /// Start each increment from the secant through the last two converged states (scaled to
+  /// the step) instead of the tangent predictor, when its residual is the smaller.
+  bool secant_predictor = false;
+  bool IsValid(std::string* error) const;
+};
+
 /// Newton on the free dofs of one equilibrium (displacement control, released states).
 struct NewtonOptions {
   int max_iterations = 50;
@@ -41,6 +74,8 @@ struct NewtonOptions {
   /// Backtracking line search on the energy (Armijo) when a full step increases it.
   bool line_search = true;
   int max_line_search = 30;
+  /// Fewer factorizations (off by default; not declared).
+  NewtonAcceleration acceleration;
 
   static const OptionSpecList<NewtonOptions>& Declared();
   /// Checks every declared option; false with "key: why".
@@ -63,6 +98,8 @@ struct PathCommonOptions {
   /// Stability labels: all eigenvalues of the dense K_ff up to this many free dofs, shift-invert
   /// Lanczos (Spectra) on the sparse factorization above.
   int dense_eigen_max_dofs = kDenseEigenMaxDofs;
+  /// Labels by eigenvalues or by the inertia of the factorization (Auto: by size).
+  StabilityLabels labels = StabilityLabels::Auto;
   /// Factorization of K_ff (linear_solver.h); Auto chooses by the number of free dofs.
   LinearSolverKind linear_solver = LinearSolverKind::Auto;
   /// Threads of the element loops: 0 = automatic (a second thread only for large models),
@@ -95,6 +132,8 @@ struct LoadControlOptions {
   /// Dof reported as `displacement`; -1: the largest |F| entry. (Not declared: a workflow names
   /// a node and a component, analysis.load.monitor, which the studio turns into this dof.)
   int monitored_dof = -1;
+  /// Fewer factorizations (off by default; not declared).
+  NewtonAcceleration acceleration;
 
   static const OptionSpecList<LoadControlOptions>& Declared();
 };

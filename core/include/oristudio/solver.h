@@ -27,6 +27,9 @@ struct PathState {
   int newton_iterations = 0;
   std::vector<double> lowest_eigenvalues;  ///< of the free-dof tangent, ascending (if computed)
   bool stable = true;                      ///< by the stability rule (docs/solver.md), if computed
+  /// Inertia labels: the number of negative eigenvalues of the free-dof tangent, from its
+  /// factorization (-1: not known, e.g. eigenvalue labels).
+  int negative_eigenvalues = -1;
   Eigen::VectorXd u;                       ///< full displacement vector
 };
 
@@ -54,12 +57,18 @@ struct PathTimings {
   double analysis_seconds = 0;       ///< symbolic analyses of K_ff (once per pattern)
   double factorization_seconds = 0;  ///< numeric factorizations for Newton steps and predictors
   double solve_seconds = 0;          ///< their triangular solves
-  double eigen_seconds = 0;          ///< stability labels (eigen-decompositions, shift-invert)
+  double eigen_seconds = 0;          ///< stability labels (inertia checks, eigen-decompositions, shift-invert)
   int newton_iterations = 0;         ///< tangent solves of Newton / MGDCM iterations
   long assemblies = 0;               ///< element loops run (the rest were re-used states)
   long tangent_assemblies = 0;       ///< of which with the tangent stiffness
   int factorizations = 0;            ///< numeric factorizations (incl. LDL' fallbacks, shifts)
   int fallbacks = 0;                 ///< LLT attempts redone as LDL' (indefinite K_ff)
+  int indefinite_factorizations = 0; ///< of the factorizations, those of indefinite matrices
+  double indefinite_seconds = 0;     ///< their share of factorization_seconds
+  int reused_factorizations = 0;     ///< factorizations not redone: the tangent's was at hand
+  /// Factorizations of shifted tangents for stability labels and shift-invert eigenvalues
+  /// (part of eigen_seconds, not of factorizations).
+  int label_factorizations = 0;
   int threads = 1;                   ///< element-loop threads used
   int free_dofs = 0;
   long tangent_nonzeros = 0;         ///< stored entries of K_ff
