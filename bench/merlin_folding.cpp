@@ -142,9 +142,9 @@ Run run_path(const SceneInstance& scene, const Args& a, const NewtonAcceleration
   po.stability = a.stability;
   po.stable_tracking = false;
   po.labels = a.labels;
-  po.newton.linear_solver = a.solver;
-  po.newton.threads = a.threads;
-  LoadPathOptions& lo = po.load;
+  po.linear_solver = a.solver;
+  po.threads = a.threads;
+  LoadControlOptions& lo = po.load;
   lo.initial_load_factor = 0.5;
   lo.max_increments = a.increments;
   lo.acceleration = acc;

@@ -3,6 +3,11 @@
 # writer per format (outputs.h); the writers backed by the render layer are compiled only with it.
 add_library(oristudio_studio STATIC
   workflow.cpp
+  workflow_options.cpp
+  options_reference.cpp
+  yaml_reader.cpp
+  scene_sections.cpp
+  design_sections.cpp
   run.cpp
   steps.cpp
   staged_step.cpp

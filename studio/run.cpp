@@ -10,6 +10,7 @@
 #include "output_folder.h"
 #include "run_context.h"
 #include "steps.h"
+#include "summary_json.h"
 
 namespace oristudio::studio {
 
@@ -73,6 +74,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   for (const auto& m : notes) out.warn(m);
   Writers writers = make_writers(w.output, out);
   RunContext c(w, loader, log, out, writers);
+  c.summary["settings"] = settings_json(w, dir);  // the folder as given, not the staging one
   c.checkpoint.fingerprint = fingerprint;
   if (resume) {
     c.checkpoint = *resume;

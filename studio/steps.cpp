@@ -45,8 +45,6 @@ RunContext::RunContext(const Workflow& workflow, PluginLoader& loader, Log& l, O
   summary["oristudio_version"] = ORISTUDIO_VERSION_STRING;
   summary["workflow"] = w.file;
   summary["name"] = w.name;
-  // The settings actually used (after the fidelity preset and explicit overrides).
-  summary["settings"] = settings_json(w);
   if (!w.pattern_report.figures.empty()) summary["import"] = pattern_report_json(w.pattern_report);
 }
 
@@ -118,7 +116,6 @@ void analyse_initial(RunContext& c) {
     c.code = kExitBadInput;
     return;
   }
-  if (initial.scene.pattern.faces.empty()) c.summary["settings"]["panels"] = "none";  // no panels to discretise
   if (initial.scene.model.num_dofs() > 0) {
     std::vector<std::string> motions;
     const int nfree = initial.scene.bc.free_rigid_motions(initial.scene.model.X0, initial.scene.model.dim, &motions);

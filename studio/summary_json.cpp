@@ -1,4 +1,5 @@
 #include "summary_json.h"
+#include "workflow_options.h"
 
 namespace oristudio::studio {
 
@@ -43,18 +44,9 @@ json residuals_json(const std::vector<ConstraintSpec>& constraints, const Eigen:
   return j;
 }
 
-json settings_json(const Workflow& w) {
-  // Under load control the MGDCM's own increments and tolerances (analysis.load) are in force.
-  const bool load = w.path.control == PathControl::Load;
-  return {{"fidelity", w.fidelity.empty() ? "none" : w.fidelity},
-          {"control", w.path.control.name},
-          {"increments", load ? w.path.load.max_increments : w.path.increments},
-          {"residual_tolerance", load ? w.path.load.residual_tolerance : w.path.newton.residual_tolerance},
-          {"correction_tolerance", load ? w.path.load.correction_tolerance : w.path.newton.correction_tolerance},
-          {"panels", w.scene.model_options.panels == PanelScheme::N5B8 ? "N5B8" : "N4B5"},
-          {"bend_rest", w.scene.model_options.bend_rest_flat ? "flat" : "as-is"},
-          {"stability", w.path.stability},
-          {"stable_tracking", w.path.stable_tracking}};
+json settings_json(const Workflow& w, const std::string& output_dir) {
+  // Every option in force, from the declarations the loader uses (workflow_options.h).
+  return workflow_settings(w, output_dir);
 }
 
 int count_switches(const PathResult& p) {

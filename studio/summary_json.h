@@ -17,8 +17,10 @@ nlohmann::json path_json(const PathResult& p, const SceneInstance& scene, const 
 nlohmann::json design_json(const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p);
 /// Constraint label -> residual.
 nlohmann::json residuals_json(const std::vector<ConstraintSpec>& constraints, const Eigen::VectorXd& c);
-/// The settings in force (after the fidelity preset and explicit keys): summary.json `settings`.
-nlohmann::json settings_json(const Workflow& w);
+/// summary.json `settings`: every option in force (after the fidelity preset and explicit keys),
+/// workflow key -> value, from the declarations (workflow_settings); `output.dir` is
+/// `output_dir`, the folder written (-o included), when that is not empty.
+nlohmann::json settings_json(const Workflow& w, const std::string& output_dir);
 /// One entry of summary.json `stages`.
 nlohmann::json stage_json(const Workflow& w, const StageRecord& s, const DisplacementAxis& axis);
 /// Branch switches recorded along a path.

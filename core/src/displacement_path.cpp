@@ -20,8 +20,7 @@ namespace {
 class DisplacementPath {
  public:
   DisplacementPath(const Model& model, const BoundaryConditions& bc, const PathOptions& opt)
-      : bc_(bc), opt_(opt), c_(model, bc.free_dofs(model.num_dofs()), opt.newton.linear_solver, opt.newton.threads,
-                               opt.dense_eigen_max_dofs),
+      : bc_(bc), opt_(opt), c_(model, bc.free_dofs(model.num_dofs()), opt.linear_solver, opt.threads, opt.dense_eigen_max_dofs),
         nominal_(1.0 / opt.increments),
         // Step cutting halves the step down to this and no further (a converged small step must
         // not let the next failures halve it again: the path would creep towards a fold for

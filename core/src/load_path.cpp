@@ -308,22 +308,14 @@ PathResult LoadPath::run() {
   return std::move(res_);
 }
 
-// "load": solve_load_path with the path's load settings (options.load); the stability settings
-// and the progress callback are the path's, and so are the linear solver, the threads and the
-// dense eigen threshold unless the load options set their own.
+// "load": solve_load_path with the settings every path shares (PathCommonOptions: stability,
+// linear solver, threads, progress) and the path's MGDCM settings (options.load).
 class LoadControl : public PathMethod {
  public:
   PathResult solve(const Model& model, const BoundaryConditions& bc, const PathOptions& options) const override {
-    LoadPathOptions lo = options.load;
-    lo.stability = options.stability;
-    lo.num_eigenvalues = options.num_eigenvalues;
-    lo.stability_tolerance = options.stability_tolerance;
-    lo.refine_critical_points = options.refine_critical_points;
-    if (lo.labels == StabilityLabels::Auto) lo.labels = options.labels;
-    if (lo.linear_solver == LinearSolverKind::Auto) lo.linear_solver = options.newton.linear_solver;
-    if (lo.threads == 0) lo.threads = options.newton.threads;
-    if (lo.dense_eigen_max_dofs == kDenseEigenMaxDofs) lo.dense_eigen_max_dofs = options.dense_eigen_max_dofs;
-    if (!lo.progress) lo.progress = options.progress;
+    LoadPathOptions lo;
+    static_cast<PathCommonOptions&>(lo) = options;
+    static_cast<LoadControlOptions&>(lo) = options.load;
     return solve_load_path(model, bc, lo);
   }
 };

@@ -192,7 +192,7 @@ Summary newton_solve(SolveContext& c, Eigen::VectorXd& u, const NewtonOptions& o
 
 Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd& u, const NewtonOptions& opt,
                bool descent) {
-  SolveContext c(model, free, opt.linear_solver, opt.threads, kDenseEigenMaxDofs);
+  SolveContext c(model, free, LinearSolverKind::Auto, 0, kDenseEigenMaxDofs);
   return newton_solve(c, u, opt, descent);
 }
 
@@ -206,7 +206,7 @@ Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, cons
 Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, const std::vector<int>& free_dofs,
                           Eigen::VectorXd& u, const NewtonOptions& options, PathTimings* timings) {
   (void)bc;
-  detail::SolveContext c(model, free_dofs, options.linear_solver, options.threads, kDenseEigenMaxDofs);
+  detail::SolveContext c(model, free_dofs, LinearSolverKind::Auto, 0, kDenseEigenMaxDofs);
   const Summary s = detail::newton_solve(c, u, options, false);
   if (timings) {
     c.report(*timings);

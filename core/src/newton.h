@@ -79,7 +79,7 @@ Summary newton_iterate(SolveContext& c, Eigen::VectorXd& u, const NewtonSettings
 /// used to leave an unstable equilibrium for a stable one).
 Summary newton_solve(SolveContext& c, Eigen::VectorXd& u, const NewtonOptions& opt, bool descent);
 
-/// Same on a context of its own (threads and linear solver of `opt`).
+/// Same on a context of its own (LinearSolverKind::Auto, automatic threads).
 Summary newton(const Model& model, const std::vector<int>& free, Eigen::VectorXd& u, const NewtonOptions& opt,
                bool descent);
 

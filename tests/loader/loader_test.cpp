@@ -342,6 +342,17 @@ TEST_CASE("a missing plugin: the search path, `oristudio plugins` and a near nam
   CHECK_THAT(builtin, Contains("did you mean 'linear-bar'"));
 }
 
+TEST_CASE("a library named after no plugin it declares says so from its manifest, suggesting no name (issue 10, item 11)", "[loader]") {
+  EnvGuard env;
+  PluginLoader L;
+  L.prepend_path(dir("misnamed"));
+  const std::string m = plugin_error([&] { L.get(PluginKind::BarLaw, "test-misnamed"); });
+  CHECK_THAT(m, Contains(dir("misnamed") + "/ori-test-misnamed.so is named for plugin 'test-misnamed' but does not declare it"));
+  CHECK_THAT(m, Contains("it declares test-other"));
+  CHECK_THAT(m, Contains("it was not loaded"));
+  CHECK_THAT(m, !Contains("did you mean 'test-misnamed'"));
+}
+
 TEST_CASE("a plugin of the wrong kind is refused, naming both kinds and the library", "[loader]") {
   EnvGuard env;
   PluginLoader L;

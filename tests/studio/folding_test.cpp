@@ -111,7 +111,7 @@ TEST_CASE("pop-through: stability labels by the inertia agree with the eigenvalu
 TEST_CASE("folding path: MUMPS' LDL' follows the default solver's path", "[folding][mumps]") {
   if (!mumps_available()) return;
   const PathResult ref = run("merlin-folding.yaml", {});
-  const PathResult m = run("merlin-folding.yaml", {"analysis.newton.linear_solver=mumps"});
+  const PathResult m = run("merlin-folding.yaml", {"analysis.linear_solver=mumps"});
   CHECK(m.timings.linear_solver == "mumps-ldlt");
   const Difference d = difference(m, ref);
   CHECK(d.u < 1e-7);

@@ -22,6 +22,7 @@ json comparable(const std::string& text) {
   json s = json::parse(text);
   s.erase("timings");
   s.erase("resumed");
+  s["settings"].erase("output.dir");  // the folder written: each run has its own
   return s;
 }
 
