@@ -70,3 +70,12 @@ add_test(NAME arch:layers-finds-violations
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/layers.sh" "${CMAKE_CURRENT_SOURCE_DIR}/arch/bad")
 set_tests_properties(arch:layers-finds-violations PROPERTIES
   PASS_REGULAR_EXPRESSION "core/src/bad.cpp:1:#include <vtkActor.h>: core/.*plugins/bad.cpp:1:#include \"../core/src/newton.h\": a plugin")
+
+# Sizes (docs/architecture.md): files <= 600 lines and functions <= 150 lines in core/, studio/,
+# render/; the checker finds the function and the file planted in tests/arch/bad (thresholds 40/12).
+add_test(NAME arch:sizes COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/sizes.sh" "${CMAKE_SOURCE_DIR}")
+add_test(NAME arch:sizes-finds-violations
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/sizes.sh" "${CMAKE_CURRENT_SOURCE_DIR}/arch/bad" 40 12)
+set_tests_properties(arch:sizes-finds-violations PROPERTIES
+  PASS_REGULAR_EXPRESSION "studio/sizes.cpp:22: function \\(13 lines\\) int long_function\\(int x\\): more than 12 lines\nstudio/sizes.cpp:1: file \\(43 lines\\)")
+
