@@ -26,7 +26,8 @@ set(_patterns
   waterbomb waterbomb.cpp
   square-twist square_twist.cpp
   svg-file svg_file.cpp
-  obj-file obj_file.cpp)
+  obj-file obj_file.cpp
+  eggbox eggbox.cpp)
 list(LENGTH _patterns _n)
 math(EXPR _last "${_n} - 1")
 foreach(i RANGE 0 ${_last} 2)

@@ -5,6 +5,7 @@ set(_plugins
   ogden-bar laws/ogden_bar.cpp
   enhanced-linear-spring laws/enhanced_linear_spring.cpp
   calibrated-spring laws/calibrated_spring.cpp
+  superlinear-bend laws/superlinear_bend.cpp
   stored-energy objectives/stored_energy.cpp
   energy-barrier objectives/energy_barrier.cpp
   reaction-at-end objectives/reaction_at_end.cpp)

@@ -1,5 +1,7 @@
 #include "workflow.h"
 
+#include "calibration.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -398,7 +400,9 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   const std::vector<std::string> top = {"name", "plugin_paths", "pattern", "model", "materials", "supports",
                                         "displacements", "loads", "analysis", "objective", "design", "constraints", "optimizer", "stages",
                                         "output", "fidelity", "bifurcation"};
-  ck.keys(root, "", top, {"pattern", "materials"});
+  ck.keys(root, "", top, {"pattern"});
+  if (!root["materials"] && !(root["model"] && root["model"]["calibration"]))
+    ck.error(root, "materials", "missing required key 'materials' (or a model.calibration, which binds the laws)");
   if (root["name"]) if (auto v = ck.string(root["name"], "name")) w.name = *v;
   if (root["plugin_paths"]) {
     const YAML::Node pp = root["plugin_paths"];
@@ -478,17 +482,36 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   }
 
   // model
+  CalibrationPreset calibration;
   if (const YAML::Node m = root["model"]) {
-    if (ck.keys(m, "model", {"panels", "bend_rest", "bar_areas"})) {
+    if (ck.keys(m, "model", {"panels", "bend_rest", "bar_areas", "calibration", "E", "nu", "thickness", "length_scale", "centre", "tangent_shift"})) {
+      if (m["calibration"]) if (auto v = ck.string(m["calibration"], "model.calibration")) calibration.name = *v;
+      for (const char* k : {"E", "thickness", "length_scale", "nu"})
+        if (m[k] && calibration.name.empty()) ck.error(m[k], std::string("model.") + k, "is a parameter of model.calibration, which is not given");
+      if (m["E"]) if (auto v = ck.real(m["E"], "model.E", 0, INFINITY, true)) calibration.E = *v;
+      if (m["thickness"]) if (auto v = ck.real(m["thickness"], "model.thickness", 0, INFINITY, true)) calibration.thickness = *v;
+      if (m["length_scale"]) if (auto v = ck.real(m["length_scale"], "model.length_scale", 0)) calibration.length_scale = *v;
+      if (m["nu"]) if (auto v = ck.real(m["nu"], "model.nu", 0, 0.5)) calibration.nu = *v;
+      if (m["centre"]) if (auto v = ck.string(m["centre"], "model.centre")) {
+        if (*v == "crossing") w.scene.model_options.centre = PanelCentre::DiagonalCrossing;
+        else if (*v == "shorter-diagonal") w.scene.model_options.centre = PanelCentre::ShorterDiagonal;
+        else ck.error(m["centre"], "model.centre", "expected crossing or shorter-diagonal" + did_you_mean(*v, {"crossing", "shorter-diagonal"}));
+      }
+      if (m["tangent_shift"]) if (auto v = ck.real(m["tangent_shift"], "model.tangent_shift", 0)) w.scene.model_options.tangent_shift = *v;
+      calibration.panels_given = static_cast<bool>(m["panels"]);
+      calibration.bend_rest_given = static_cast<bool>(m["bend_rest"]);
       if (m["panels"]) if (auto v = ck.string(m["panels"], "model.panels")) {
         if (*v == "N4B5") w.scene.model_options.panels = PanelScheme::N4B5;
         else if (*v == "N5B8") w.scene.model_options.panels = PanelScheme::N5B8;
         else ck.error(m["panels"], "model.panels", "expected N4B5 or N5B8" + did_you_mean(*v, {"N4B5", "N5B8"}));
       }
-      if (m["bend_rest"]) if (auto v = ck.string(m["bend_rest"], "model.bend_rest")) {
+      double rest_deg = 0;
+      if (m["bend_rest"] && m["bend_rest"].IsScalar() && YAML::convert<double>::decode(m["bend_rest"], rest_deg)) {
+        if (auto v = ck.real(m["bend_rest"], "model.bend_rest", 0, 360, true)) w.scene.model_options.bend_rest_angle = *v * M_PI / 180;
+      } else if (m["bend_rest"]) if (auto v = ck.string(m["bend_rest"], "model.bend_rest")) {
         if (*v == "flat") w.scene.model_options.bend_rest_flat = true;
         else if (*v == "as-is") w.scene.model_options.bend_rest_flat = false;
-        else ck.error(m["bend_rest"], "model.bend_rest", "expected flat or as-is" + did_you_mean(*v, {"flat", "as-is"}));
+        else ck.error(m["bend_rest"], "model.bend_rest", "expected flat, as-is or an angle in degrees" + did_you_mean(*v, {"flat", "as-is"}));
       }
       if (const YAML::Node ba = m["bar_areas"]) {
         if (ck.keys(ba, "model.bar_areas", {"thickness", "nu"}, {"thickness"})) {
@@ -545,6 +568,11 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
           w.scene.materials.push_back(ms);
         }
       }
+  }
+
+  if (!calibration.name.empty() && ck.ok()) {
+    const std::string err = apply_calibration(calibration, loader, &w.scene);
+    if (!err.empty()) ck.error(root["model"], "model.calibration", err);
   }
 
   // supports
@@ -610,8 +638,10 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   std::vector<YAML::Node> design_nodes;
   // analysis
   int monitor_node = -1, monitor_comp = -1;
+  bool merlin2_steps = false;
   if (const YAML::Node a = root["analysis"]) {
-    if (ck.keys(a, "analysis", {"control", "increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "refine_critical_points", "newton", "load"})) {
+    if (ck.keys(a, "analysis", {"control", "increments", "max_cuts", "stability", "stable_tracking", "eigenvalues", "refine_critical_points", "newton", "load", "merlin2_steps"})) {
+      if (a["merlin2_steps"]) if (auto v = ck.boolean(a["merlin2_steps"], "analysis.merlin2_steps")) merlin2_steps = *v;
       if (a["control"]) if (auto v = ck.string(a["control"], "analysis.control")) {
         if (*v == "displacement") w.path.control = PathControl::Displacement;
         else if (*v == "load") w.path.control = PathControl::Load;
@@ -672,6 +702,11 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
         }
       }
     }
+  }
+
+  if (merlin2_steps) {
+    if (w.path.control != PathControl::Displacement) ck.error(root["analysis"]["merlin2_steps"], "analysis.merlin2_steps", "MERLIN2's step count is that of displacement control");
+    else apply_merlin2_steps(&w.scene, &w.path);
   }
 
   // objective: a name, {name, weight, params...}, or a list of those (weighted sum)

@@ -33,7 +33,10 @@ AdjointResult adjoint_gradient(const ObjectiveContext& ctx, const ObjectiveValue
     for (size_t k = 0; k < free.size(); ++k) b[k] = term.dJ_du[free[k]];
     if (b.lpNorm<Eigen::Infinity>() == 0) continue;  // stored energy at equilibrium: lambda = 0
     Eigen::SparseMatrix<double> KuX;
-    if (!A) A.reset(new Assembler(m, free));
+    if (!A) {
+      A.reset(new Assembler(m, free));
+      A->set_tangent_shift(0);  // the exact tangent: Model::tangent_shift only steers Newton
+    }
     A->evaluate(u, nullptr, true);
     const Eigen::SparseMatrix<double>& Kff = A->Kff();
     // K_ff lambda = dJ/du_f (eq. 23-25 in general form).

@@ -33,12 +33,15 @@ struct Local {
   double U = 0;
   Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> g, gX;
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12> K, KuX;
+  // kUnit: energy and gradient per unit element factor (area_factor, stiffness_factor).
+  double U1 = 0;
+  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> g1;
   // Scratch of the bar kernel, reused from element to element (no allocation per bar).
   Eigen::VectorXd bar_g, bar_gL;
   Eigen::MatrixXd bar_H;
 };
 
-enum Want { kEnergy = 1, kGrad = 2, kHess = 4, kRefGrad = 8, kMixed = 16 };
+enum Want { kEnergy = 1, kGrad = 2, kHess = 4, kRefGrad = 8, kMixed = 16, kUnit = 32 };
 
 void set_dofs(Local& L, const int* nodes, int nn, int dim) {
   L.ndof = nn * dim;
@@ -55,6 +58,10 @@ void bar_local(const Model& m, const Bar& b, const Eigen::VectorXd& x, int want,
   const bool need_h = want & (kHess | kMixed);
   const double l = bar_length(&x[b.n[0] * dim], &x[b.n[1] * dim], dim, &gl, need_h ? &Hl : nullptr);
   BarLawEval e = law.evaluate(l, b.L0);
+  if (want & kUnit) {  // per unit area factor, for d(area_factor)/dX0
+    L.U1 = e.U;
+    L.g1 = e.U_l * gl;
+  }
   if (b.area_factor != 1.0) {
     e.U *= b.area_factor;
     e.U_l *= b.area_factor;
@@ -104,7 +111,21 @@ void hinge_local(const Model& m, const Hinge& h, const Eigen::VectorXd& x, int w
   const bool need_h = want & (kHess | kMixed);
   const double th = dihedral_angle(P(x, h.n[0]), P(x, h.n[1]), P(x, h.n[2]), P(x, h.n[3]), &gt,
                                    need_h ? &Ht : nullptr);
-  const SpringLawEval e = law.evaluate(th, h.theta0, h.L0);
+  SpringLawEval e = law.evaluate(th, h.theta0, h.L0);
+  if (want & kUnit) {  // per unit stiffness factor, for d(stiffness_factor)/dX0
+    L.U1 = e.U;
+    L.g1 = e.U_t * gt;
+  }
+  if (h.stiffness_factor != 1.0) {
+    const double f = h.stiffness_factor;
+    e.U *= f;
+    e.U_t *= f;
+    e.U_tt *= f;
+    e.U_r *= f;
+    e.U_tr *= f;
+    e.U_L *= f;
+    e.U_tL *= f;
+  }
   L.U = e.U;
   if (want & (kGrad | kRefGrad)) L.g = e.U_t * gt;
   if (want & (kHess | kMixed)) L.K = e.U_tt * gt * gt.transpose() + e.U_t * Ht;
@@ -239,6 +260,45 @@ double Model::energy_gradient_hessian(const Eigen::VectorXd& u, Eigen::VectorXd*
   return E;
 }
 
+namespace {
+// Element factors that follow X0 (calibrated areas and stiffnesses): an element stores
+// f_e(X0) U1_e(u, X0), so dE/dX0 gains U1_e df_e/dX0 and dR/dX0 gains g1_e df_e/dX0^T, where
+// df_e/dX0 includes df_e/ds ds/dX0 for the model's length scale s: summed over the elements
+// first, that chain is one rank-one term.
+void add_factor_sensitivities(const Model& m, const Eigen::VectorXd& x, Eigen::VectorXd* gX,
+                              std::vector<Eigen::Triplet<double>>* trip) {
+  Local L;
+  double sU = 0;
+  Eigen::VectorXd sg;
+  if (trip) sg.setZero(m.num_dofs());
+  auto add = [&](const FactorGradient& d, double d_scale) {
+    for (const auto& [dof, v] : d) {
+      if (gX) (*gX)[dof] += L.U1 * v;
+      if (trip) for (int a = 0; a < L.ndof; ++a) trip->emplace_back(L.dofs[a], dof, L.g1[a] * v);
+    }
+    if (d_scale == 0) return;
+    sU += L.U1 * d_scale;
+    if (trip) for (int a = 0; a < L.ndof; ++a) sg[L.dofs[a]] += L.g1[a] * d_scale;
+  };
+  for (const auto& b : m.bars) {
+    if (b.area_factor_dX0.empty() || m.families[b.family].is_null()) continue;
+    bar_local(m, b, x, kEnergy | kUnit, L);
+    add(b.area_factor_dX0, 0);
+  }
+  for (const auto& h : m.hinges) {
+    if ((h.stiffness_factor_dX0.empty() && h.stiffness_factor_dscale == 0) || m.families[h.family].is_null()) continue;
+    hinge_local(m, h, x, kEnergy | kUnit, L);
+    add(h.stiffness_factor_dX0, h.stiffness_factor_dscale);
+  }
+  for (const auto& [dof, v] : m.length_scale_dX0) {
+    if (gX) (*gX)[dof] += sU * v;
+    if (trip)
+      for (int r = 0; r < sg.size(); ++r)
+        if (sg[r] != 0) trip->emplace_back(r, dof, sg[r] * v);
+  }
+}
+}  // namespace
+
 void Model::reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* gX,
                                     Eigen::SparseMatrix<double>* KuX) const {
   const Eigen::VectorXd x = X0 + u;
@@ -253,6 +313,7 @@ void Model::reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* g
       for (int a = 0; a < L.ndof; ++a)
         for (int b = 0; b < L.ndof; ++b) trip.emplace_back(L.dofs[a], L.dofs[b], L.KuX(a, b));
   });
+  add_factor_sensitivities(*this, x, gX, KuX ? &trip : nullptr);
   if (KuX) {
     KuX->resize(n, n);
     KuX->setFromTriplets(trip.begin(), trip.end());
@@ -324,7 +385,7 @@ bool Model::check(std::string* error) const {
 // Assembler: pattern once, scatter into values.
 
 Assembler::Assembler(const Model& model, std::vector<int> free_dofs, int threads)
-    : model_(model), free_(std::move(free_dofs)) {
+    : model_(model), free_(std::move(free_dofs)), shift_(model.tangent_shift) {
   const Model& m = model_;
   const int dim = m.dim, nn = m.num_nodes(), n = m.num_dofs();
   if (dim != 2 && dim != 3) throw std::invalid_argument("Assembler: model dimension must be 2 or 3");
@@ -576,6 +637,8 @@ double Assembler::evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* g, bool he
     double* fv = Kff_.valuePtr();
     const long nf = Kff_.nonZeros();
     for (long k = 0; k < nf; ++k) fv[k] = ff_from_[k] >= 0 ? Kv[ff_from_[k]] : 0.0;
+    if (shift_ != 0)
+      for (int k : ff_diag_) fv[k] += shift_;
     ++hessians_;
   }
   ++evaluations_;

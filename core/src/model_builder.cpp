@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "calibration.h"
 #include "oristudio/elements.h"
 
 namespace oristudio {
@@ -14,13 +15,25 @@ bool ModelOptions::IsValid(std::string* error) const {
     if (!(bar_areas.thickness > 0) || !std::isfinite(bar_areas.thickness)) return fail("bar_areas.thickness must be > 0");
     if (!(bar_areas.nu >= 0 && bar_areas.nu < 0.5)) return fail("bar_areas.nu must be in [0, 0.5)");
   }
+  if (merlin2.enabled) {
+    if (bar_areas.enabled) return fail("merlin2 and bar_areas are two calibrations of the bar areas: choose one");
+    if (!(merlin2.E > 0) || !std::isfinite(merlin2.E)) return fail("merlin2.E must be > 0");
+    if (!(merlin2.thickness > 0) || !std::isfinite(merlin2.thickness)) return fail("merlin2.thickness must be > 0");
+    if (!(merlin2.nu >= 0 && merlin2.nu < 0.5)) return fail("merlin2.nu must be in [0, 0.5)");
+    if (!(merlin2.length_scale >= 0) || !std::isfinite(merlin2.length_scale)) return fail("merlin2.length_scale must be >= 0 (0: MERLIN2's default)");
+    if (panels != PanelScheme::N5B8) return fail("merlin2 ('auto') is MERLIN2's N5B8 model: it needs panels N5B8");
+    if (centre != PanelCentre::ShorterDiagonal) return fail("merlin2 ('auto') needs MERLIN2's centre nodes (PanelCentre::ShorterDiagonal)");
+  }
+  if (!(tangent_shift >= 0) || !std::isfinite(tangent_shift)) return fail("tangent_shift must be >= 0");
+  if (!std::isnan(bend_rest_angle) && !(bend_rest_angle > 0 && bend_rest_angle < 2 * M_PI))
+    return fail("bend_rest_angle must lie in (0, 2 pi)");
   return true;
 }
 
 namespace {
 
-using EdgeKey = std::pair<int, int>;
-EdgeKey edge_key(int a, int b) { return a < b ? EdgeKey(a, b) : EdgeKey(b, a); }
+using detail::EdgeKey;
+using detail::edge_key;
 
 // Calibrated bar areas per edge of the triangulation (BarAreaCalibration in model_builder.h).
 std::map<EdgeKey, double> calibrated_areas(const Triangulation& tri, const std::vector<std::vector<int>>& faces,
@@ -94,11 +107,28 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
   std::vector<BarSpec> bars = pattern.bars;
   std::vector<HingeSpec> hinges = pattern.hinges;
   std::map<EdgeKey, double> areas;
-  if (options.bar_areas.enabled && pattern.faces.empty())
-    throw std::invalid_argument("bar_areas: calibrated bar areas need a pattern with faces (panels)");
+  detail::Merlin2Values m2;
+  const bool merlin2 = options.merlin2.enabled;
+  if ((options.bar_areas.enabled || merlin2) && pattern.faces.empty())
+    throw std::invalid_argument(std::string(merlin2 ? "merlin2" : "bar_areas") +
+                                ": calibrated bar areas need a pattern with faces (panels)");
   if (!pattern.faces.empty()) {
     if (m.dim != 3) throw std::invalid_argument("faces (panels) need a 3D pattern; planar patterns list bars and springs");
-    Triangulation tri = triangulate(pattern, options.panels);
+    Triangulation tri;
+    if (merlin2) {
+      // MERLIN2 knows no edge assignments: every edge two panels share folds.
+      Pattern p = pattern;
+      for (auto& e : p.edges)
+        if (e.assignment == 'F' || e.assignment == 'J') e.assignment = 'U';
+      tri = triangulate(p, options.panels, options.centre);
+      std::vector<HingeSpec> folds;
+      for (const auto& h : tri.hinges) if (h.family == "fold") folds.push_back(h);
+      m2 = detail::merlin2_calibration(tri, pattern.faces, folds, options.merlin2);
+      m.length_scale = m2.length_scale;
+      m.length_scale_dX0 = m2.length_scale_dX0;
+    } else {
+      tri = triangulate(pattern, options.panels, options.centre);
+    }
     if (options.bar_areas.enabled) areas = calibrated_areas(tri, pattern.faces, options.bar_areas);
     nodes = tri.nodes;
     bars.insert(bars.end(), tri.bars.begin(), tri.bars.end());
@@ -150,7 +180,17 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     const int f = family_index(b.family, ElementKind::Bar);
     if (f < 0) continue;
     Bar bar{{b.a, b.b}, f, 0.0};
-    if (options.bar_areas.enabled) {
+    if (merlin2 && !m.families[f].is_null()) {
+      auto it = m2.bar_area.find(edge_key(b.a, b.b));
+      if (it != m2.bar_area.end()) {
+        const double law_area = m.families[f].bar_law->area();
+        if (!(law_area > 0))
+          throw std::invalid_argument("merlin2: the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
+                                      "' has no cross-section area to calibrate (use a law such as ogden-bar)");
+        bar.area_factor = it->second.value / law_area;
+        for (const auto& [dof, v] : it->second.d) bar.area_factor_dX0.emplace_back(dof, v / law_area);
+      }
+    } else if (options.bar_areas.enabled) {
       auto it = areas.find(edge_key(b.a, b.b));
       if (it != areas.end()) {
         const double law_area = m.families[f].bar_law->area();
@@ -178,12 +218,28 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     if (!std::isnan(h.rest_angle)) {
       e.theta0 = h.rest_angle;
       e.rest_from_geometry = false;
+    } else if (h.family == "bend" && !std::isnan(options.bend_rest_angle)) {
+      e.theta0 = options.bend_rest_angle;
+      e.rest_from_geometry = false;
     } else if (h.family == "bend" && options.bend_rest_flat) {
       e.theta0 = M_PI;
       e.rest_from_geometry = false;
     }
+    if (merlin2 && !m.families[f].is_null()) {
+      auto it = m2.hinge_k.find(edge_key(h.j, h.k));
+      if (it != m2.hinge_k.end()) {
+        const double law_k = m.families[f].spring_law->stiffness();
+        if (!(law_k > 0))
+          throw std::invalid_argument("merlin2: the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
+                                      "' has no stiffness k to calibrate (use enhanced-linear-spring or superlinear-bend)");
+        e.stiffness_factor = it->second.value / law_k;
+        for (const auto& [dof, v] : it->second.d) e.stiffness_factor_dX0.emplace_back(dof, v / law_k);
+        e.stiffness_factor_dscale = it->second.d_scale / law_k;
+      }
+    }
     m.hinges.push_back(e);
   }
+  m.tangent_shift = options.tangent_shift;
   m.update_rest_state();
   std::string err;
   if (!m.check(&err)) throw std::invalid_argument("degenerate pattern: " + err);

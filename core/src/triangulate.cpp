@@ -18,7 +18,8 @@
 //    that are not face edges are validated but otherwise ignored (explicit elements belong in
 //    pattern.bars / pattern.hinges).
 //  * N5B8 needs the crossing of a quad's diagonals inside the quad; triangles, polygons with
-//    more than 4 vertices and non-convex quads are split as in N4B5 instead.
+//    more than 4 vertices and non-convex quads are split as in N4B5 instead. With MERLIN2's
+//    centre (PanelCentre::ShorterDiagonal) every quad gets one, as MERLIN2 does.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -186,6 +187,22 @@ bool diagonal_crossing(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec
   return true;
 }
 
+// MERLIN2's N5B8 centre (PrepareData.m, findbend): with m, n the unit diagonals p0->p2 and
+// p1->p3, [m, -n] [a; b] = p1 - p0 in least squares; the centre is p0 + a m on the first
+// diagonal if it is the shorter one, else p1 + b n. Inside or not, every quad gets it; only
+// parallel diagonals (a degenerate quad) have none.
+bool shorter_diagonal_point(const Vec3& p0, const Vec3& p1, const Vec3& p2, const Vec3& p3, Vec3* c) {
+  const Vec3 d1 = p2 - p0, d2 = p3 - p1, r = p1 - p0;
+  const double a11 = d1.dot(d1), a12 = -d1.dot(d2), a22 = d2.dot(d2);
+  const double b1 = d1.dot(r), b2 = -d2.dot(r);
+  const double det = a11 * a22 - a12 * a12;
+  if (!(det > 1e-12 * a11 * a22)) return false;
+  const double s = (b1 * a22 - a12 * b2) / det;
+  const double t = (a11 * b2 - a12 * b1) / det;
+  *c = a11 < a22 ? Vec3(p0 + s * d1) : Vec3(p1 + t * d2);
+  return true;
+}
+
 // FOLD 'J' (join) marks an edge inside one physical panel, like 'F': a bending hinge.
 bool is_fold_assignment(char c) {
   return c == 'M' || c == 'V' || c == 'U' || c == 'C';
@@ -195,7 +212,7 @@ std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)};
 
 }  // namespace
 
-Triangulation triangulate(const Pattern& pattern, PanelScheme scheme) {
+Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentre centre) {
   if (pattern.dim != 3 || pattern.nodes.cols() != 3)
     throw std::invalid_argument("triangulate: needs a 3D pattern (#nodes x 3 coordinates)");
   const int num_nodes = pattern.num_nodes();
@@ -268,8 +285,19 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme) {
 
     FacePieces pieces;
     Vec3 c;
-    if (scheme == PanelScheme::N5B8 && n == 4 && diagonal_crossing(p[0], p[1], p[2], p[3], &c)) {
+    out.face_centre.push_back(-1);
+    bool has_centre = false;
+    if (scheme == PanelScheme::N5B8 && n == 4) {
+      if (centre == PanelCentre::ShorterDiagonal) {
+        has_centre = shorter_diagonal_point(p[0], p[1], p[2], p[3], &c);
+        if (!has_centre) fail_face(f, "its diagonals are parallel: a degenerate quad has no N5B8 centre");
+      } else {
+        has_centre = diagonal_crossing(p[0], p[1], p[2], p[3], &c);
+      }
+    }
+    if (has_centre) {
       const int cid = num_nodes + static_cast<int>(centres.size());
+      out.face_centre.back() = cid;
       centres.push_back(c);
       for (int v = 0; v < 4; ++v) {
         pieces.triangles.push_back({face[v], face[(v + 1) % 4], cid});

@@ -80,6 +80,7 @@ class EnhancedLinearSpring : public oristudio::SpringLaw {
   }
 
   bool is_null() const override { return k_ == 0; }
+  double stiffness() const override { return k_; }
 
  private:
   double k_, t1_, t2_, c1_ = 0, c2_ = 0;

@@ -25,6 +25,7 @@ class LinearSpring : public oristudio::SpringLaw {
     return e;
   }
   bool is_null() const override { return k_ == 0; }
+  double stiffness() const override { return k_; }
 
  private:
   double k_;

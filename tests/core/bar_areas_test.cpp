@@ -17,22 +17,7 @@ using namespace oristudio;
 
 namespace {
 
-// U = 1/2 (E A / L) (l - L)^2: small-strain modulus E, area A.
-struct AreaBar : BarLaw {
-  double E, A;
-  AreaBar(double E_, double A_) : E(E_), A(A_) {}
-  BarLawEval evaluate(double l, double L) const override {
-    BarLawEval e;
-    const double k = E * A / L, d = l - L;
-    e.U = 0.5 * k * d * d;
-    e.U_l = k * d;
-    e.U_ll = k;
-    e.U_L = -0.5 * k * d * d / L - k * d;
-    e.U_lL = -k * d / L - k;
-    return e;
-  }
-  double area() const override { return A; }
-};
+using AreaBar = test::TestAreaBar;
 
 Pattern panel(const std::vector<Eigen::Vector3d>& corners) {
   Pattern p;

@@ -29,7 +29,7 @@ class BarLaw {
   virtual bool is_null() const { return false; }
   /// The cross-section area A the law's energy is proportional to (U = A f(l, L)), or 0 when
   /// its energy is not proportional to an area (e.g. a spring constant k). Calibrated bar areas
-  /// (ModelOptions::bar_areas) scale such a law bar by bar by A_i / A.
+  /// (ModelOptions::bar_areas, ModelOptions::merlin2) scale such a law bar by bar by A_i / A.
   virtual double area() const { return 0; }
 };
 
@@ -51,6 +51,10 @@ class SpringLaw {
   virtual ~SpringLaw() = default;
   virtual SpringLawEval evaluate(double th, double th0, double L) const = 0;
   virtual bool is_null() const { return false; }
+  /// The stiffness k per unit length the law's energy is proportional to (U = k f(th, th0, L)),
+  /// or 0 when it is not (e.g. a stiffness computed from the hinge length). Calibrated hinge
+  /// stiffnesses (ModelOptions::merlin2) scale such a law hinge by hinge by k_i / k.
+  virtual double stiffness() const { return 0; }
 };
 
 }  // namespace oristudio

@@ -8,6 +8,7 @@
 #include <Eigen/Sparse>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "oristudio/law.h"
@@ -28,13 +29,19 @@ struct Family {
   bool is_null() const;
 };
 
+/// How an element's energy factor follows the undeformed coordinates: d(factor)/d(X0[dof]) as
+/// (dof, derivative) pairs. Empty: the factor does not depend on X0.
+using FactorGradient = std::vector<std::pair<int, double>>;
+
 struct Bar {
   int n[2];
   int family;
   double L0;  ///< rest length (from the undeformed geometry)
   /// Multiplies the family law's energy: A_i / A with calibrated bar areas
-  /// (ModelOptions::bar_areas), 1 otherwise. Fixed: it does not follow X0.
+  /// (ModelOptions::bar_areas or merlin2), 1 otherwise. Set when the model is built; it does
+  /// not change with update_rest_state(), but its derivative in X0 is known (shape design).
   double area_factor = 1.0;
+  FactorGradient area_factor_dX0;  ///< d(area_factor)/dX0 (calibrated areas)
 };
 
 struct PlanarSpring {
@@ -49,6 +56,11 @@ struct Hinge {
   double theta0;          ///< rest angle in [0, 2pi)
   double L0;              ///< rest axis length |X_k - X_j| (scales the law)
   bool rest_from_geometry;///< true: theta0 = dihedral(X0) (depends on the design)
+  /// Multiplies the family law's energy: k_i / k with calibrated hinge stiffnesses
+  /// (ModelOptions::merlin2), 1 otherwise; set when the model is built, like Bar::area_factor.
+  double stiffness_factor = 1.0;
+  FactorGradient stiffness_factor_dX0;  ///< its derivative in X0 at fixed Model::length_scale
+  double stiffness_factor_dscale = 0;   ///< and its derivative in Model::length_scale
 };
 
 /// Energy of a state split by bucket.
@@ -65,6 +77,13 @@ class Model {
   std::vector<Bar> bars;
   std::vector<PlanarSpring> springs;
   std::vector<Hinge> hinges;
+  /// Added to every diagonal entry of the free-dof tangent (Assembler::Kff()) where it is
+  /// assembled: MERLIN2 regularizes K by 1e-8 I. Energies and forces do not see it.
+  double tangent_shift = 0;
+  /// A length the hinge stiffness factors depend on (MERLIN2's Ls when it defaults to twice the
+  /// mean fold length) and its derivative in X0; empty when no factor depends on it.
+  double length_scale = 0;
+  FactorGradient length_scale_dX0;
 
   int num_nodes() const { return static_cast<int>(X0.size()) / dim; }
   int num_dofs() const { return static_cast<int>(X0.size()); }
@@ -82,6 +101,8 @@ class Model {
   /// Sensitivities with respect to the undeformed coordinates at fixed displacement u:
   ///   gX = dE/dX0 (size num_dofs()), and if KuX != nullptr the mixed second derivative
   ///   KuX = d2E/du dX0 (num_dofs x num_dofs, row = u, column = X0), i.e. dR/dX0.
+  /// Element factors that follow X0 (area_factor_dX0, stiffness_factor_dX0, length_scale_dX0)
+  /// are differentiated too.
   void reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* gX,
                                Eigen::SparseMatrix<double>* KuX) const;
 
@@ -127,8 +148,9 @@ class Assembler {
 
   /// Tangent of the last evaluation with `hessian` (all dofs; symmetric, both triangles).
   const Eigen::SparseMatrix<double>& K() const { return K_; }
-  /// Its free-dof submatrix (same as restrict_to(K(), free_dofs())); every diagonal entry is
-  /// stored, so adding a multiple of the identity keeps the pattern.
+  /// Its free-dof submatrix (same as restrict_to(K(), free_dofs()), plus the tangent shift on
+  /// the diagonal); every diagonal entry is stored, so adding a multiple of the identity keeps
+  /// the pattern.
   const Eigen::SparseMatrix<double>& Kff() const { return Kff_; }
   /// Positions of the diagonal entries of Kff() in its value array.
   const std::vector<int>& Kff_diagonal() const { return ff_diag_; }
@@ -136,6 +158,9 @@ class Assembler {
   double max_abs_diagonal() const;
   /// Copy of Kff() + shift * I.
   Eigen::SparseMatrix<double> shifted_Kff(double shift) const;
+  /// The multiple of I added to Kff() at every assembly: Model::tangent_shift unless set here
+  /// (the adjoint sets 0: its derivative needs the exact tangent).
+  void set_tangent_shift(double shift) { shift_ = shift; }
 
   const std::vector<int>& free_dofs() const { return free_; }
   const Model& model() const { return model_; }
@@ -179,6 +204,7 @@ class Assembler {
   std::vector<int> ff_from_;       // Kff_ value k = K_ value ff_from_[k] (-1: structural zero)
   std::vector<int> ff_diag_;
   int threads_ = 1;
+  double shift_ = 0;
   long work_ = 0;
   std::vector<Buffers> buffers_;   // threads 1..T-1
   // Memo of the last evaluation.

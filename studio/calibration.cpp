@@ -1,0 +1,86 @@
+#include "calibration.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace oristudio::studio {
+
+namespace {
+
+// Binds `law` with `params` to `family` unless the workflow's materials already do.
+std::string bind_law(PluginLoader& loader, SceneDescription* scene, const std::string& family, PluginKind kind,
+                 const std::string& law, ParamSet params, const std::string& where) {
+  for (const auto& m : scene->materials)
+    if (m.family == family) return "";
+  try {
+    const LoadedPlugin& lp = loader.get(kind, law);
+    std::string err;
+    if (!params.complete(lp.params, &err)) return "law '" + law + "' of family '" + family + "': " + err;
+  } catch (const PluginError& e) {
+    return e.what();
+  }
+  scene->materials.push_back(MaterialSpec{family, law, params, where});
+  return "";
+}
+
+}  // namespace
+
+std::string apply_calibration(const CalibrationPreset& c, PluginLoader& loader, SceneDescription* scene) {
+  ModelOptions& o = scene->model_options;
+  if (!(c.E > 0) || !(c.thickness > 0)) return "a calibration needs E > 0 and thickness > 0";
+  if (!c.panels_given) o.panels = PanelScheme::N5B8;
+  if (!c.bend_rest_given) o.bend_rest_flat = false;  // MERLIN2's ZeroBend = 'AsIs'
+  const std::string where = scene->pattern_where;
+  ParamSet bar;
+  bar.set("E0", c.E);
+  bar.set("A", 1.0);  // the calibrated areas replace it bar by bar
+  std::string err = bind_law(loader, scene, "bar", PluginKind::BarLaw, "ogden-bar", bar, where);
+  if (c.name == "merlin2-auto") {
+    o.merlin2 = Merlin2Calibration{true, c.E, c.nu, c.thickness, c.length_scale};
+    o.centre = PanelCentre::ShorterDiagonal;
+    o.tangent_shift = 1e-8;
+    ParamSet fold, bend;
+    fold.set("k", 1.0);  // the calibrated stiffnesses replace it hinge by hinge
+    fold.set("theta1", 45.0);
+    fold.set("theta2", 315.0);
+    bend.set("k", 1.0);
+    if (err.empty()) err = bind_law(loader, scene, "fold", PluginKind::SpringLaw, "enhanced-linear-spring", fold, where);
+    if (err.empty()) err = bind_law(loader, scene, "bend", PluginKind::SpringLaw, "superlinear-bend", bend, where);
+  } else if (c.name == "minimum-norm") {
+    o.bar_areas = BarAreaCalibration{true, c.thickness, c.nu};
+    for (const char* role : {"fold", "bend"}) {
+      ParamSet p;
+      p.set("role", std::string(role));
+      p.set("E", c.E);
+      p.set("nu", c.nu);
+      p.set("thickness", c.thickness);
+      if (std::string(role) == "fold") p.set("crease_length_scale", c.length_scale);
+      if (err.empty()) err = bind_law(loader, scene, role, PluginKind::SpringLaw, "calibrated-spring", p, where);
+    }
+  } else {
+    return "unknown calibration '" + c.name + "' (expected " + calibration_names() + ")";
+  }
+  if (!err.empty()) return err;
+  if (!o.IsValid(&err)) return err;
+  return "";
+}
+
+int merlin2_displacement_steps(int n) {
+  double moved = 0;
+  int steps = 0;
+  while (moved <= 1 && steps <= n) {
+    ++steps;
+    moved += 1.0 / n;
+  }
+  return steps;
+}
+
+void apply_merlin2_steps(SceneDescription* scene, PathOptions* path) {
+  const int n = path->increments, m = merlin2_displacement_steps(n);
+  if (m == n) return;
+  path->increments = m;
+  for (auto& d : scene->displacements)
+    for (double& v : d.value) v = v * m / n;  // NaN (not imposed) stays NaN
+}
+
+}  // namespace oristudio::studio

@@ -1,0 +1,147 @@
+// MERLIN2 at its defaults (N5B8, MaterCalib = 'auto'), number for number: the unit cell run of
+// tests/data/merlin/m2_unitcell_A_N5B8_* (MERLIN2 v1.1 under GNU Octave; see the CSV headers)
+// through workflows/merlin2-unitcell-auto.yaml, whose model is one line
+// (model.calibration: merlin2-auto). Per step: the energy of each family, the reaction and
+// every hinge angle (MERLIN's own hinge node lists, read from the header of the angles file).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <regex>
+
+#include <oristudio/solver.h>
+
+#include <oristudio/elements.h>
+
+#include "../reference_csv.h"
+#include "workflow.h"
+
+using namespace oristudio;
+using namespace oristudio::studio;
+
+namespace {
+
+// MERLIN's hinge lists "name=[j k i l]" (1-based) from the '#' header of an angles file.
+std::vector<std::array<int, 4>> merlin_hinges(const std::string& name) {
+  std::ifstream in(std::string(ORISTUDIO_REFERENCE_DIR) + "/merlin/" + name);
+  REQUIRE(in.good());
+  std::vector<std::array<int, 4>> out;
+  std::string line;
+  const std::regex re("(bend|fold)\\d+=\\[\\s*(\\d+)\\s+(\\d+)\\s+(\\d+)\\s+(\\d+)\\s*\\]");
+  while (std::getline(in, line) && !line.empty() && line[0] == '#')
+    for (std::sregex_iterator it(line.begin(), line.end(), re), end; it != end; ++it)
+      out.push_back({std::stoi((*it)[2]), std::stoi((*it)[3]), std::stoi((*it)[4]), std::stoi((*it)[5])});
+  return out;
+}
+
+// Relative differences from the reference, per step (index = increment): the family energies
+// E_total, E_bar, E_fold, E_bend, the reaction, and the largest over every hinge angle.
+struct Differences {
+  std::vector<std::array<double, 6>> step;
+  double worst(int column, size_t from = 1) const {
+    double w = 0;
+    for (size_t k = from; k < step.size(); ++k) w = std::max(w, step[k][column]);
+    return w;
+  }
+};
+
+constexpr const char* kColumns[6] = {"E_total", "E_bar", "E_fold", "E_bend", "reaction", "hinge angle"};
+
+// Runs workflows/merlin2-unitcell-auto.yaml and compares it with MERLIN2, step by step. With
+// `merlin_rest`, the bending hinges rest at the angles MERLIN2 computed for them (row 0 of its
+// angles file) instead of the studio's exact ones.
+Differences compare_unit_cell(bool merlin_rest) {
+  PluginLoader loader;
+  Workflow w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/merlin2-unitcell-auto.yaml", {}, loader);
+  SceneBuilder sb(loader, w.scene);
+  SceneInstance scene = sb.build();
+  Model& m = scene.model;
+  // MERLIN2's sizes: 13 nodes, 28 bars, 4 folds, 16 bends.
+  CHECK(m.num_nodes() == 13);
+  CHECK(m.bars.size() == 28);
+  CHECK(m.hinges.size() == 20);
+  const auto ref = test::read_csv("m2_unitcell_A_N5B8_history.csv");
+  const auto angles = test::read_csv("m2_unitcell_A_N5B8_angles.csv");
+  const auto hinges = merlin_hinges("m2_unitcell_A_N5B8_angles.csv");
+  REQUIRE(hinges.size() == 20);
+  REQUIRE(angles.size() == ref.size());
+  // MERLIN numbers the N5B8 centres in its own panel order: match the nodes by position.
+  const auto nodes = test::read_csv("m2_unitcell_A_N5B8_final_nodes.csv");
+  REQUIRE(static_cast<int>(nodes.size()) == m.num_nodes());
+  std::vector<int> ours(nodes.size(), -1);
+  for (size_t a = 0; a < nodes.size(); ++a)
+    for (int n = 0; n < m.num_nodes(); ++n)
+      if ((Eigen::Vector3d(nodes[a][1], nodes[a][2], nodes[a][3]) - m.X0.segment<3>(3 * n)).norm() < 1e-9) ours[a] = n;
+  for (int n : ours) REQUIRE(n >= 0);
+  auto theta = [&](const std::array<int, 4>& q, const Eigen::VectorXd& u) {
+    auto P = [&](int node1) { return Eigen::Vector3d(m.X0.segment<3>(3 * ours[node1 - 1]) + u.segment<3>(3 * ours[node1 - 1])); };
+    return dihedral_angle(P(q[0]), P(q[1]), P(q[2]), P(q[3]), nullptr, nullptr);
+  };
+  if (merlin_rest) {
+    // The hinge's orientation against MERLIN's listing, from a deformed state (at the flat rest
+    // state both read pi): MERLIN's final state.
+    Eigen::VectorXd uf = Eigen::VectorXd::Zero(m.num_dofs());
+    for (size_t a = 0; a < nodes.size(); ++a)
+      for (int c = 0; c < 3; ++c) uf[3 * ours[a] + c] = nodes[a][4 + c] - nodes[a][1 + c];
+    for (auto& h : m.hinges)
+      for (size_t q = 0; q < hinges.size(); ++q) {
+        const int j = ours[hinges[q][0] - 1], k = ours[hinges[q][1] - 1];
+        if (m.families[h.family].name != "bend" || !((h.n[0] == j && h.n[1] == k) || (h.n[0] == k && h.n[1] == j))) continue;
+        auto X = [&](int n) { return Eigen::Vector3d(m.X0.segment<3>(3 * n) + uf.segment<3>(3 * n)); };
+        const double mine = dihedral_angle(X(h.n[0]), X(h.n[1]), X(h.n[2]), X(h.n[3]), nullptr, nullptr);
+        const bool same = std::abs(mine - theta(hinges[q], uf)) < 1e-6;
+        h.theta0 = same ? angles[0][2 + q] : 2 * M_PI - angles[0][2 + q];
+        h.rest_from_geometry = false;
+      }
+  }
+  const PathResult path = solve_path(m, scene.bc, w.path);
+  REQUIRE(path.summary.ok());
+  REQUIRE(path.states.size() == ref.size());  // 150 increments + the undeformed state
+  const int cols[5] = {3, 4, 5, 6, 2};        // E_total, E_bar, E_fold, E_bend, Fhis_1
+  Differences d;
+  d.step.assign(ref.size(), {0, 0, 0, 0, 0, 0});
+  for (size_t k = 1; k < ref.size(); ++k) {
+    const PathState& s = path.states[k];
+    CHECK(std::abs(s.displacement + ref[k][1]) < 1e-12);
+    // Our reaction is dE/d(displacement) along the imposed motion (-z): MERLIN's Fhis_1.
+    const double v[5] = {s.energy.total(), s.energy.bar, s.energy.fold, s.energy.bend, s.reaction};
+    for (int c = 0; c < 5; ++c) d.step[k][c] = std::abs(v[c] - ref[k][cols[c]]) / std::abs(ref[k][cols[c]]);
+    for (size_t h = 0; h < hinges.size(); ++h)
+      d.step[k][5] = std::max(d.step[k][5], std::abs(theta(hinges[h], s.u) - angles[k][2 + h]) / angles[k][2 + h]);
+  }
+  return d;
+}
+
+}  // namespace
+
+// The model is MERLIN2's: with the rest angles MERLIN2 computed, every value of every step
+// agrees to 1e-7 (measured: 4.7e-8, E_bar at step 1; every other column <= 2e-9).
+TEST_CASE("MERLIN2 unit cell, N5B8 'auto', with MERLIN2's own bend rest angles: every step to 1e-7",
+          "[merlin][m2][auto]") {
+  const Differences d = compare_unit_cell(true);
+  for (int c = 0; c < 6; ++c) {
+    INFO(kColumns[c]);
+    CHECK(d.worst(c) <= 1e-7);
+    WARN("largest relative difference of " << kColumns[c] << " from MERLIN2 (its rest angles): " << d.worst(c));
+  }
+}
+
+// The workflow as a user runs it. MERLIN2 computes the rest angles of the bending hinges by
+// acos, which on these flat panels puts them up to 2.6e-8 rad off pi (row 0 of its angles
+// file); the studio's are pi to rounding. That offset is a fixed pre-rotation, so its effect
+// falls as 1/step: 7.4e-6 at step 1 (E_fold), <= 1e-6 from step 7 on, 5e-8 at the end.
+TEST_CASE("MERLIN2 unit cell, N5B8 'auto' (workflow): every hinge angle to 1e-8, energies and reaction "
+          "to 1e-6 from step 7",
+          "[merlin][m2][auto]") {
+  const Differences d = compare_unit_cell(false);
+  for (int c = 0; c < 5; ++c) {
+    INFO(kColumns[c]);
+    CHECK(d.worst(c, 7) <= 1e-6);
+    CHECK(d.worst(c) <= 1e-5);
+    CHECK(d.step.back()[c] <= 1e-7);
+    WARN("largest relative difference of " << kColumns[c] << " from MERLIN2: " << d.worst(c) << " (from step 7: "
+                                          << d.worst(c, 7) << ", at the end: " << d.step.back()[c] << ")");
+  }
+  CHECK(d.worst(5) <= 1e-8);
+  WARN("largest relative difference of a hinge angle from MERLIN2: " << d.worst(5));
+}
