@@ -128,7 +128,7 @@ TEST_CASE("merlin2: a slim panel the minimum-norm calibration refuses gets MERLI
 
 TEST_CASE("merlin2: a non-planar quad bends along its shorter diagonal and gets MERLIN2's values",
           "[merlin2-calibration]") {
-  const std::vector<Eigen::Vector3d> c = {{0, 0, 0}, {4, 0.2, 0}, {3.5, 2.5, 0.6}, {0.5, 3, 0}};
+  const std::vector<Eigen::Vector3d> c = {{0, 0, 0}, {4, 0.2, 0}, {3.8, 2.8, 0.6}, {0.5, 3, 0}};
   const Model m = build_model(faces(c, {{0, 1, 2, 3}}), laws(), merlin2());
   const Eigen::Vector3d ctr = node(m, 4);
   // The shorter diagonal is 1-3: the centre lies on it.
@@ -230,7 +230,9 @@ TEST_CASE("merlin2: the tangent shift is added to K_ff where it is assembled", "
   a.evaluate(u, nullptr, true);
   b.evaluate(u, nullptr, true);
   const Eigen::MatrixXd d = Eigen::MatrixXd(a.Kff()) - Eigen::MatrixXd(b.Kff());
-  CHECK((d - 1e-8 * Eigen::MatrixXd::Identity(d.rows(), d.cols())).norm() == 0.0);
+  // Equal up to the rounding of K_ii + 1e-8 (K_ii ~ 1e2 here: 1e-14).
+  CHECK((d - 1e-8 * Eigen::MatrixXd::Identity(d.rows(), d.cols())).lpNorm<Eigen::Infinity>() <=
+        1e-15 * Eigen::MatrixXd(b.Kff()).lpNorm<Eigen::Infinity>() * 4);
   CHECK(a.K().isApprox(b.K()));  // the full tangent and the energies do not see it
 }
 
