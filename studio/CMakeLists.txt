@@ -1,5 +1,5 @@
 # studio: wires workflows (YAML) to the core and the render layer; the oristudio CLI.
-add_library(oristudio_studio STATIC workflow.cpp calibration.cpp run.cpp io.cpp pattern_report.cpp)
+add_library(oristudio_studio STATIC workflow.cpp calibration.cpp merlin2_auto.cpp run.cpp io.cpp pattern_report.cpp)
 target_include_directories(oristudio_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(oristudio_studio PUBLIC oristudio_core yaml-cpp nlohmann_json::nlohmann_json)
 if(TARGET oristudio_render)

@@ -1,6 +1,10 @@
 #include "calibration.h"
 
 #include <algorithm>
+#include <memory>
+#include <stdexcept>
+
+#include "merlin2_auto.h"
 #include <cmath>
 
 namespace oristudio::studio {
@@ -36,7 +40,12 @@ std::string apply_calibration(const CalibrationPreset& c, PluginLoader& loader, 
   bar.set("A", 1.0);  // the calibrated areas replace it bar by bar
   std::string err = bind_law(loader, scene, "bar", PluginKind::BarLaw, "ogden-bar", bar, where);
   if (c.name == "merlin2-auto") {
-    o.merlin2 = Merlin2Calibration{true, c.E, c.nu, c.thickness, c.length_scale};
+    try {
+      o.calibrator = std::make_shared<Merlin2Auto>(Merlin2AutoOptions{c.E, c.nu, c.thickness, c.length_scale});
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    o.fold_every_shared_edge = true;  // MERLIN2 knows no edge assignments
     o.centre = PanelCentre::ShorterDiagonal;
     o.tangent_shift = 1e-8;
     ParamSet fold, bend;

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "calibration.h"
 #include "oristudio/elements.h"
 
 namespace oristudio {
@@ -15,14 +14,14 @@ bool ModelOptions::IsValid(std::string* error) const {
     if (!(bar_areas.thickness > 0) || !std::isfinite(bar_areas.thickness)) return fail("bar_areas.thickness must be > 0");
     if (!(bar_areas.nu >= 0 && bar_areas.nu < 0.5)) return fail("bar_areas.nu must be in [0, 0.5)");
   }
-  if (merlin2.enabled) {
-    if (bar_areas.enabled) return fail("merlin2 and bar_areas are two calibrations of the bar areas: choose one");
-    if (!(merlin2.E > 0) || !std::isfinite(merlin2.E)) return fail("merlin2.E must be > 0");
-    if (!(merlin2.thickness > 0) || !std::isfinite(merlin2.thickness)) return fail("merlin2.thickness must be > 0");
-    if (!(merlin2.nu >= 0 && merlin2.nu < 0.5)) return fail("merlin2.nu must be in [0, 0.5)");
-    if (!(merlin2.length_scale >= 0) || !std::isfinite(merlin2.length_scale)) return fail("merlin2.length_scale must be >= 0 (0: MERLIN2's default)");
-    if (panels != PanelScheme::N5B8) return fail("merlin2 ('auto') is MERLIN2's N5B8 model: it needs panels N5B8");
-    if (centre != PanelCentre::ShorterDiagonal) return fail("merlin2 ('auto') needs MERLIN2's centre nodes (PanelCentre::ShorterDiagonal)");
+  if (calibrator) {
+    if (bar_areas.enabled)
+      return fail("a sheet calibrator and bar_areas are two calibrations of the bar areas: choose one");
+    std::string why;
+    if (!calibrator->check(*this, &why)) {
+      if (error) *error = calibrator->name() + ": " + why;
+      return false;
+    }
   }
   if (!(tangent_shift >= 0) || !std::isfinite(tangent_shift)) return fail("tangent_shift must be >= 0");
   if (!std::isnan(bend_rest_angle) && !(bend_rest_angle > 0 && bend_rest_angle < 2 * M_PI))
@@ -32,8 +31,8 @@ bool ModelOptions::IsValid(std::string* error) const {
 
 namespace {
 
-using detail::EdgeKey;
-using detail::edge_key;
+using EdgeKey = std::pair<int, int>;
+EdgeKey edge_key(int a, int b) { return a < b ? EdgeKey(a, b) : EdgeKey(b, a); }
 
 // Calibrated bar areas per edge of the triangulation (BarAreaCalibration in model_builder.h).
 std::map<EdgeKey, double> calibrated_areas(const Triangulation& tri, const std::vector<std::vector<int>>& faces,
@@ -107,27 +106,26 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
   std::vector<BarSpec> bars = pattern.bars;
   std::vector<HingeSpec> hinges = pattern.hinges;
   std::map<EdgeKey, double> areas;
-  detail::Merlin2Values m2;
-  const bool merlin2 = options.merlin2.enabled;
-  if ((options.bar_areas.enabled || merlin2) && pattern.faces.empty())
-    throw std::invalid_argument(std::string(merlin2 ? "merlin2" : "bar_areas") +
+  SheetCalibration sheet;
+  const SheetCalibrator* calibrator = options.calibrator.get();
+  if ((options.bar_areas.enabled || calibrator) && pattern.faces.empty())
+    throw std::invalid_argument((calibrator ? calibrator->name() : std::string("bar_areas")) +
                                 ": calibrated bar areas need a pattern with faces (panels)");
   if (!pattern.faces.empty()) {
     if (m.dim != 3) throw std::invalid_argument("faces (panels) need a 3D pattern; planar patterns list bars and springs");
     Triangulation tri;
-    if (merlin2) {
-      // MERLIN2 knows no edge assignments: every edge two panels share folds.
+    if (options.fold_every_shared_edge) {
       Pattern p = pattern;
       for (auto& e : p.edges)
         if (e.assignment == 'F' || e.assignment == 'J') e.assignment = 'U';
       tri = triangulate(p, options.panels, options.centre);
-      std::vector<HingeSpec> folds;
-      for (const auto& h : tri.hinges) if (h.family == "fold") folds.push_back(h);
-      m2 = detail::merlin2_calibration(tri, pattern.faces, folds, options.merlin2);
-      m.length_scale = m2.length_scale;
-      m.length_scale_dX0 = m2.length_scale_dX0;
     } else {
       tri = triangulate(pattern, options.panels, options.centre);
+    }
+    if (calibrator) {
+      sheet = calibrator->calibrate(tri, pattern.faces);
+      m.length_scale = sheet.length_scale;
+      m.length_scale_dX0 = sheet.length_scale_dX0;
     }
     if (options.bar_areas.enabled) areas = calibrated_areas(tri, pattern.faces, options.bar_areas);
     nodes = tri.nodes;
@@ -180,12 +178,12 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     const int f = family_index(b.family, ElementKind::Bar);
     if (f < 0) continue;
     Bar bar{{b.a, b.b}, f, 0.0};
-    if (merlin2 && !m.families[f].is_null()) {
-      auto it = m2.bar_area.find(edge_key(b.a, b.b));
-      if (it != m2.bar_area.end()) {
+    if (calibrator && !m.families[f].is_null()) {
+      auto it = sheet.bar_area.find(edge_key(b.a, b.b));
+      if (it != sheet.bar_area.end()) {
         const double law_area = m.families[f].bar_law->area();
         if (!(law_area > 0))
-          throw std::invalid_argument("merlin2: the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
+          throw std::invalid_argument(calibrator->name() + ": the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
                                       "' has no cross-section area to calibrate (use a law such as ogden-bar)");
         bar.area_factor = it->second.value / law_area;
         for (const auto& [dof, v] : it->second.d) bar.area_factor_dX0.emplace_back(dof, v / law_area);
@@ -225,12 +223,12 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
       e.theta0 = M_PI;
       e.rest_from_geometry = false;
     }
-    if (merlin2 && !m.families[f].is_null()) {
-      auto it = m2.hinge_k.find(edge_key(h.j, h.k));
-      if (it != m2.hinge_k.end()) {
+    if (calibrator && !m.families[f].is_null()) {
+      auto it = sheet.hinge_stiffness.find(edge_key(h.j, h.k));
+      if (it != sheet.hinge_stiffness.end()) {
         const double law_k = m.families[f].spring_law->stiffness();
         if (!(law_k > 0))
-          throw std::invalid_argument("merlin2: the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
+          throw std::invalid_argument(calibrator->name() + ": the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
                                       "' has no stiffness k to calibrate (use enhanced-linear-spring or superlinear-bend)");
         e.stiffness_factor = it->second.value / law_k;
         for (const auto& [dof, v] : it->second.d) e.stiffness_factor_dX0.emplace_back(dof, v / law_k);

@@ -5,6 +5,7 @@
 // every hinge angle (MERLIN's own hinge node lists, read from the header of the angles file).
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <fstream>
 #include <regex>
@@ -144,4 +145,37 @@ TEST_CASE("MERLIN2 unit cell, N5B8 'auto' (workflow): every hinge angle to 1e-8,
   }
   CHECK(d.worst(5) <= 1e-8);
   WARN("largest relative difference of a hinge angle from MERLIN2: " << d.worst(5));
+}
+
+// MERLIN2's own examples from their input files run to the end of their paths: GMiura from the
+// OBJ (our stand-in for GMiura_FreeformOri.obj, tests/data/obj/make_gmiura_obj.py) and the
+// ConfigEggbox sheet; each under 'auto' with MERLIN2's sizes (N5B8: one centre per quad).
+TEST_CASE("MERLIN2 examples run to the end of their paths: GMiura from its OBJ, ConfigEggbox, the unit cells", "[merlin][m2][auto]") {
+  struct Case {
+    const char* file;
+    int nodes, hinges;
+    double target;
+  };
+  // GMiura: 81 + 64 nodes, 4 bends per quad + 112 interior edges; eggbox: 25 + 16 nodes,
+  // 64 bends + 24 folds.
+  for (const Case& c : {Case{"merlin2-gmiura.yaml", 145, 64 * 4 + 112, -30}, Case{"merlin2-eggbox.yaml", 41, 88, -0.5},
+                      Case{"merlin2-unitcell-auto.yaml", 13, 20, -0.75}, Case{"merlin-unitcell.yaml", 9, 8, -0.75}}) {
+    INFO(c.file);
+    PluginLoader loader;
+    Workflow w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + c.file, {}, loader);
+    SceneBuilder sb(loader, w.scene);
+    SceneInstance scene = sb.build();
+    CHECK(scene.model.num_nodes() == c.nodes);
+    CHECK(static_cast<int>(scene.model.hinges.size()) == c.hinges);
+    const auto t0 = std::chrono::steady_clock::now();
+    const PathResult path = solve_path(scene.model, scene.bc, w.path);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    REQUIRE(path.summary.ok());
+    // The path's displacement is the imposed motion's length along its direction.
+    CHECK(std::abs(std::abs(path.states.back().displacement) - std::abs(c.target)) < 1e-12 * std::abs(c.target));
+    CHECK(path.states.back().energy.total() > 0);
+    WARN(c.file << ": " << path.states.size() - 1 << " increments, final energy " << path.states.back().energy.total()
+                << " (bar " << path.states.back().energy.bar << ", fold " << path.states.back().energy.fold << ", bend "
+                << path.states.back().energy.bend << "), reaction " << path.states.back().reaction << "; path " << seconds << " s (docs/merlin.md, Speed)");
+  }
 }

@@ -29,7 +29,7 @@ class BarLaw {
   virtual bool is_null() const { return false; }
   /// The cross-section area A the law's energy is proportional to (U = A f(l, L)), or 0 when
   /// its energy is not proportional to an area (e.g. a spring constant k). Calibrated bar areas
-  /// (ModelOptions::bar_areas, ModelOptions::merlin2) scale such a law bar by bar by A_i / A.
+  /// (ModelOptions::bar_areas, ModelOptions::calibrator) scale such a law bar by bar by A_i / A.
   virtual double area() const { return 0; }
 };
 
@@ -53,7 +53,7 @@ class SpringLaw {
   virtual bool is_null() const { return false; }
   /// The stiffness k per unit length the law's energy is proportional to (U = k f(th, th0, L)),
   /// or 0 when it is not (e.g. a stiffness computed from the hinge length). Calibrated hinge
-  /// stiffnesses (ModelOptions::merlin2) scale such a law hinge by hinge by k_i / k.
+  /// stiffnesses (ModelOptions::calibrator) scale such a law hinge by hinge by k_i / k.
   virtual double stiffness() const { return 0; }
 };
 

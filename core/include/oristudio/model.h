@@ -38,7 +38,7 @@ struct Bar {
   int family;
   double L0;  ///< rest length (from the undeformed geometry)
   /// Multiplies the family law's energy: A_i / A with calibrated bar areas
-  /// (ModelOptions::bar_areas or merlin2), 1 otherwise. Set when the model is built; it does
+  /// (ModelOptions::bar_areas or calibrator), 1 otherwise. Set when the model is built; it does
   /// not change with update_rest_state(), but its derivative in X0 is known (shape design).
   double area_factor = 1.0;
   FactorGradient area_factor_dX0;  ///< d(area_factor)/dX0 (calibrated areas)
@@ -57,7 +57,7 @@ struct Hinge {
   double L0;              ///< rest axis length |X_k - X_j| (scales the law)
   bool rest_from_geometry;///< true: theta0 = dihedral(X0) (depends on the design)
   /// Multiplies the family law's energy: k_i / k with calibrated hinge stiffnesses
-  /// (ModelOptions::merlin2), 1 otherwise; set when the model is built, like Bar::area_factor.
+  /// (ModelOptions::calibrator), 1 otherwise; set when the model is built, like Bar::area_factor.
   double stiffness_factor = 1.0;
   FactorGradient stiffness_factor_dX0;  ///< its derivative in X0 at fixed Model::length_scale
   double stiffness_factor_dscale = 0;   ///< and its derivative in Model::length_scale

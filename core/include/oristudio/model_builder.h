@@ -48,37 +48,44 @@ enum class PanelCentre {
   ShorterDiagonal
 };
 
-/// MERLIN2's 'auto' material model (PrepareData.m with MaterCalib = 'auto', MERLIN2 v1.1), for
-/// N5B8 panels. With the plate modulus G = E t^3 / (12 (1 - nu^2)):
-///  * bar areas (Filipov et al., IJSS 2017): a quad with edges 1..4 (in face order, edge k from
-///    vertex k to k+1), W = (L1 + L3)/2, H = (L2 + L4)/2, gives edges 1 and 3
-///    t |H^2 - nu W^2| / (2 H (1 - nu^2)), edges 2 and 4 t |W^2 - nu H^2| / (2 W (1 - nu^2)) and
-///    each spoke t nu (H^2 + W^2)^(3/2) / (2 H W (1 - nu^2)); a triangle gives each edge
-///    2 t S / (perimeter (1 - nu)), S its area. An edge of two panels sums both. The absolute
-///    values mean no panel is refused.
-///  * fold hinges, k per unit length = [1 / (1/Kl + 1/Km)] / L_F, Kl = G / Ls,
-///    Km = 0.55 G (L_F / t)^(1/3), L_F the fold length and Ls `length_scale` used as a length
-///    (MERLIN2's LScaleFactor; its comment calls it a ratio, its code does not multiply by L_F),
-///    by default 2 mean(L_F) over the folds;
-///  * bending hinges (one per spoke), k per unit length = G (D / t)^(1/3) / D, D the panel's full
-///    diagonal through the centre node (the spoke and its opposite spoke).
-/// MERLIN2 pairs values with elements in sorted node-id order (MATLAB's intersect): the
-/// bending stiffness computed for a quad's k-th corner goes to the spoke of its k-th smallest
-/// corner id, and in a quad whose four edges all fold the area computed for its k-th edge goes
-/// to the edge with the k-th smallest node pair. `merlin2_order` reproduces that (the shared
-/// unit-cell run differs by 5 % without it); false pairs each value with its own element.
-/// The factors scale the families' laws (bars by A_i / BarLaw::area(), hinges by
-/// k_i / SpringLaw::stiffness()); MERLIN2 uses ogden-bar (E0 = E), enhanced-linear-spring
-/// (45, 315 degrees) for folds and superlinear-bend for bends. Every factor is differentiated in
-/// X0 (shape design). Needs N5B8 and a face-based pattern of triangles and quads; every edge two
-/// panels share is a fold (MERLIN2 knows no edge assignments: 'F' and 'J' edges fold too).
-struct Merlin2Calibration {
-  bool enabled = false;
-  double E = 0;             ///< ModElastic
-  double nu = 0.33;         ///< Poisson (MERLIN2's default)
-  double thickness = 0;     ///< Thickness
-  double length_scale = 0;  ///< LScaleFactor, a length; 0: 2 mean(L_F), MERLIN2's default
-  bool merlin2_order = true;  ///< pair values with elements as MERLIN2 does (above)
+/// One value a SheetCalibrator computes for an element (a bar's cross-section area, a hinge's
+/// stiffness per unit length): its derivative in the triangulation's coordinates (dof = 3 node +
+/// component) at a fixed Model::length_scale, and its derivative in that length scale.
+struct CalibratedValue {
+  double value = 0;
+  FactorGradient d;
+  double d_scale = 0;
+};
+
+/// What a SheetCalibrator computes. Keys are node pairs, smaller id first: a bar's ends, a
+/// hinge's axis. Elements without a key keep their family law's own value.
+struct SheetCalibration {
+  std::map<std::pair<int, int>, CalibratedValue> bar_area;
+  std::map<std::pair<int, int>, CalibratedValue> hinge_stiffness;
+  /// A length the values depend on (e.g. a default computed from the fold lengths) and its
+  /// derivative in X0; d_scale of each value is taken at fixed length_scale.
+  double length_scale = 0;
+  FactorGradient length_scale_dX0;
+};
+
+struct ModelOptions;
+struct Triangulation;
+
+/// A material model calibrated from the sheet: bar areas and hinge stiffnesses computed from the
+/// triangulated geometry (MERLIN2's 'auto' model is one: studio/merlin2_auto.h). build_model
+/// scales each element's family law by value / BarLaw::area() or value / SpringLaw::stiffness()
+/// and keeps the derivatives, so a shape design differentiates them (the values are recomputed
+/// whenever the model is rebuilt from a new geometry; Model::reference_sensitivities).
+class SheetCalibrator {
+ public:
+  virtual ~SheetCalibrator() = default;
+  virtual std::string name() const = 0;
+  /// False, with *error saying why, when `options` do not fit (e.g. it needs N5B8).
+  virtual bool check(const ModelOptions& options, std::string* error) const = 0;
+  /// Inputs: tri   the triangulated sheet (tri.nodes: #nodes x 3, the model's X0)
+  ///         faces the pattern's faces (tri.face_centre is indexed like them)
+  /// Throws std::invalid_argument naming a face it cannot calibrate.
+  virtual SheetCalibration calibrate(const Triangulation& tri, const std::vector<std::vector<int>>& faces) const = 0;
 };
 
 struct ModelOptions {
@@ -90,7 +97,10 @@ struct ModelOptions {
   /// whatever bend_rest_flat says.
   double bend_rest_angle = std::numeric_limits<double>::quiet_NaN();
   BarAreaCalibration bar_areas;
-  Merlin2Calibration merlin2;
+  /// Calibrated bar areas and hinge stiffnesses (SheetCalibrator); exclusive with bar_areas.
+  std::shared_ptr<const SheetCalibrator> calibrator;
+  /// Every edge two panels share folds, 'F' and 'J' edges too (MERLIN2 knows no assignments).
+  bool fold_every_shared_edge = false;
   /// Added to the diagonal of the free-dof tangent where it is assembled (Model::tangent_shift;
   /// MERLIN2 adds 1e-8 I).
   double tangent_shift = 0;

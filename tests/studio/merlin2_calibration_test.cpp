@@ -1,4 +1,4 @@
-// MERLIN2's 'auto' calibration (ModelOptions::merlin2, core/src/merlin2_calibration.cpp):
+// MERLIN2's 'auto' calibration (studio/merlin2_auto.h, a SheetCalibrator of the core's model builder):
 //  * areas and stiffnesses against the formulas of MERLIN2's PrepareData.m: a rectangle (where
 //    they equal Filipov's closed form and the minimum-norm areas), a general non-planar quad with
 //    its centre on the shorter diagonal, a triangle, and a slim panel the minimum-norm
@@ -16,9 +16,12 @@
 #include <random>
 
 #include "oristudio/model_builder.h"
-#include "test_laws.h"
+#include "../core/test_laws.h"
+#include "merlin2_auto.h"
 
 using namespace oristudio;
+using studio::Merlin2Auto;
+using studio::Merlin2AutoOptions;
 
 namespace {
 
@@ -30,7 +33,8 @@ ModelOptions merlin2(double length_scale = 2.0, bool merlin2_order = true) {
   o.panels = PanelScheme::N5B8;
   o.centre = PanelCentre::ShorterDiagonal;
   o.bend_rest_flat = false;
-  o.merlin2 = Merlin2Calibration{true, kE, kNu, kT, length_scale, merlin2_order};
+  o.fold_every_shared_edge = true;
+  o.calibrator = std::make_shared<Merlin2Auto>(Merlin2AutoOptions{kE, kNu, kT, length_scale, merlin2_order});
   return o;
 }
 

@@ -1,19 +1,21 @@
 // MERLIN2's 'auto' material model (PrepareData.m, MaterCalib = 'auto', MERLIN2 v1.1; Filipov et
 // al., IJSS 2017, eq. 2-8 as MERLIN2 applies them), with exact derivatives of every value in
-// the undeformed coordinates for shape design. The formulas are in model_builder.h
-// (Merlin2Calibration); here each is written with its gradient.
+// the undeformed coordinates for shape design. The formulas are in merlin2_auto.h; here each is
+// written with its gradient.
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
 #include <string>
 
-#include "calibration.h"
+#include "merlin2_auto.h"
 
-namespace oristudio::detail {
+namespace oristudio::studio {
 
 namespace {
 
+using EdgeKey = std::pair<int, int>;
+EdgeKey edge_key(int a, int b) { return a < b ? EdgeKey(a, b) : EdgeKey(b, a); }
 using Vec3 = Eigen::Vector3d;
 
 // A scalar of the panel geometry with its gradient, accumulated as (dof, derivative) pairs.
@@ -66,8 +68,8 @@ void merlin2_order(const std::vector<EdgeKey>& keys, bool sorted, int order[4]) 
 }
 
 // Quad [v0 v1 v2 v3] with centre c: edge areas, spoke areas and bending stiffnesses.
-void quad_values(const Triangulation& tri, const std::vector<int>& q, int c, const Merlin2Calibration& cal,
-                 const std::set<EdgeKey>& folds, Merlin2Values* out) {
+void quad_values(const Triangulation& tri, const std::vector<int>& q, int c, const Merlin2AutoOptions& cal,
+                 const std::set<EdgeKey>& folds, SheetCalibration* out) {
   const double t = cal.thickness, nu = cal.nu, G = cal.E * t * t * t / (12 * (1 - nu * nu));
   double L[4], Lb[4];
   Grad gL[4], gLb[4];
@@ -115,12 +117,12 @@ void quad_values(const Triangulation& tri, const std::vector<int>& q, int c, con
     Grad g;
     g.add(gLb[k], -2.0 / 3 * kb / D);
     g.add(gLb[(k + 2) % 4], -2.0 / 3 * kb / D);
-    accumulate(out->hinge_k, edge_key(c, q[order[k]]), kb, g);
+    accumulate(out->hinge_stiffness, edge_key(c, q[order[k]]), kb, g);
   }
 }
 
 // Triangle: each edge 2 t S / (perimeter (1 - nu)).
-void triangle_values(const Triangulation& tri, const std::vector<int>& f, double t, double nu, Merlin2Values* out) {
+void triangle_values(const Triangulation& tri, const std::vector<int>& f, double t, double nu, SheetCalibration* out) {
   const Vec3 p0 = tri.nodes.row(f[0]).transpose(), p1 = tri.nodes.row(f[1]).transpose(), p2 = tri.nodes.row(f[2]).transpose();
   const Vec3 cr = (p1 - p0).cross(p2 - p0);
   const double S = 0.5 * cr.norm();
@@ -144,11 +146,36 @@ void triangle_values(const Triangulation& tri, const std::vector<int>& f, double
 
 }  // namespace
 
-Merlin2Values merlin2_calibration(const Triangulation& tri, const std::vector<std::vector<int>>& faces,
-                                  const std::vector<HingeSpec>& fold_hinges, const Merlin2Calibration& cal) {
+bool Merlin2AutoOptions::IsValid(std::string* error) const {
+  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
+  if (!(E > 0) || !std::isfinite(E)) return fail("E must be > 0");
+  if (!(thickness > 0) || !std::isfinite(thickness)) return fail("thickness must be > 0");
+  if (!(nu >= 0 && nu < 0.5)) return fail("nu must be in [0, 0.5)");
+  if (!(length_scale >= 0) || !std::isfinite(length_scale)) return fail("length_scale must be >= 0 (0: MERLIN2's default)");
+  return true;
+}
+
+Merlin2Auto::Merlin2Auto(const Merlin2AutoOptions& options) : o_(options) {
+  std::string err;
+  if (!o_.IsValid(&err)) throw std::invalid_argument("merlin2-auto: " + err);
+}
+
+bool Merlin2Auto::check(const ModelOptions& options, std::string* error) const {
+  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
+  if (options.panels != PanelScheme::N5B8) return fail("merlin2-auto is MERLIN2's N5B8 model: it needs panels N5B8");
+  if (options.centre != PanelCentre::ShorterDiagonal)
+    return fail("merlin2-auto needs MERLIN2's centre nodes (PanelCentre::ShorterDiagonal)");
+  return true;
+}
+
+SheetCalibration Merlin2Auto::calibrate(const Triangulation& tri, const std::vector<std::vector<int>>& faces) const {
+  const Merlin2AutoOptions& cal = o_;
+  std::vector<HingeSpec> fold_hinges;
+  for (const auto& h : tri.hinges)
+    if (h.family == "fold") fold_hinges.push_back(h);
   const double t = cal.thickness, nu = cal.nu;
   const double G = cal.E * t * t * t / (12 * (1 - nu * nu));
-  Merlin2Values out;
+  SheetCalibration out;
   std::set<EdgeKey> folds;
   for (const auto& h : fold_hinges) folds.insert(edge_key(h.j, h.k));
   for (size_t f = 0; f < faces.size(); ++f) {
@@ -159,7 +186,7 @@ Merlin2Values merlin2_calibration(const Triangulation& tri, const std::vector<st
       quad_values(tri, face, tri.face_centre[f], cal, folds, &out);
     } else {
       throw std::invalid_argument(
-          "merlin2 calibration: face " + std::to_string(f) + " has " + std::to_string(face.size()) +
+          "merlin2-auto: face " + std::to_string(f) + " has " + std::to_string(face.size()) +
           " vertices: MERLIN2's 'auto' model places the centre of a larger polygon by an optimisation "
           "(FindOptCenter) that the studio does not reproduce; split the face into quads and triangles");
     }
@@ -188,14 +215,14 @@ Merlin2Values merlin2_calibration(const Triangulation& tri, const std::vector<st
     const double kf = KF / L;
     Grad g;
     g.add(gLf[k], (Kl * Kl / s) * (Km / (3 * L)) / L - KF / (L * L));
-    CalibratedValue& v = out.hinge_k[edge_key(fold_hinges[k].j, fold_hinges[k].k)];
+    CalibratedValue& v = out.hinge_stiffness[edge_key(fold_hinges[k].j, fold_hinges[k].k)];
     v.value = kf;
     v.d = g.d;
     v.d_scale = default_scale ? (Km * Km / s) * (-Kl / Ls) / L : 0;
   }
   for (auto& kv : out.bar_area) compact(&kv.second.d);
-  for (auto& kv : out.hinge_k) compact(&kv.second.d);
+  for (auto& kv : out.hinge_stiffness) compact(&kv.second.d);
   return out;
 }
 
-}  // namespace oristudio::detail
+}  // namespace oristudio::studio
