@@ -10,6 +10,7 @@
 #include <fstream>
 #include <regex>
 
+#include <oristudio/design.h>
 #include <oristudio/solver.h>
 
 #include <oristudio/elements.h>
@@ -178,4 +179,40 @@ TEST_CASE("MERLIN2 examples run to the end of their paths: GMiura from its OBJ, 
                 << " (bar " << path.states.back().energy.bar << ", fold " << path.states.back().energy.fold << ", bend "
                 << path.states.back().energy.bend << "), reaction " << path.states.back().reaction << "; path " << seconds << " s (docs/merlin.md, Speed)");
   }
+}
+
+// A shape design under 'auto': the areas and stiffnesses follow the geometry (the model is
+// rebuilt at every design) and the adjoint gradient differentiates them, centre nodes included.
+TEST_CASE("MERLIN2 'auto' under a shape design: adjoint gradient over pattern parameters equals finite differences",
+          "[merlin][m2][auto][adjoint][fd]") {
+  PluginLoader loader;
+  const Workflow w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/merlin2-unitcell-auto.yaml",
+                                   {"analysis.increments=20", "analysis.newton.residual_tolerance=1e-13",
+                                    "analysis.newton.correction_tolerance=1e-13"},
+                                   loader);
+  SceneBuilder sb(loader, w.scene);
+  std::vector<WeightedObjective> obj = {
+      {"stored-energy", 1.0, std::shared_ptr<const Objective>(loader.make_objective("stored-energy", ParamSet{}))}};
+  std::vector<DesignVariable> vars(2);
+  vars[0].name = "gamma"; vars[0].lower = 20; vars[0].upper = 40;
+  vars[1].name = "a"; vars[1].lower = 1.5; vars[1].upper = 2.5;
+  const Eigen::Vector2d p(32, 2.1);
+  const auto ev = evaluate_design(sb, vars, obj, w.path, p, true);
+  REQUIRE(ev.ok);
+  Eigen::Vector2d fd;
+  for (int i = 0; i < 2; ++i) {
+    const double h = 1e-5 * std::abs(p[i]);
+    Eigen::VectorXd a = p, b = p;
+    a[i] += h;
+    b[i] -= h;
+    const auto ea = evaluate_design(sb, vars, obj, w.path, a, false), eb = evaluate_design(sb, vars, obj, w.path, b, false);
+    REQUIRE(ea.ok);
+    REQUIRE(eb.ok);
+    fd[i] = (ea.objective - eb.objective) / (2 * h);
+  }
+  INFO("adjoint " << ev.gradient.transpose() << "\n  fd " << fd.transpose());
+  CHECK(fd.cwiseAbs().minCoeff() > 1e-4);
+  CHECK((ev.gradient - fd).norm() <= 1e-6 * fd.norm());
+  WARN("merlin2-auto design gradient: adjoint " << ev.gradient.transpose() << ", FD " << fd.transpose() << ", relative difference "
+                                                << (ev.gradient - fd).norm() / fd.norm());
 }
