@@ -16,6 +16,7 @@
 #include <oristudio/design.h>
 #include <oristudio/solver.h>
 
+#include "design_fd.h"
 #include "workflow.h"
 
 using namespace oristudio;
@@ -175,17 +176,7 @@ TEST_CASE("kresling design: adjoint gradient over generator parameters equals fi
   const Eigen::Vector3d p(0.55, 1.05, 1.45);
   const auto ev = evaluate_design(sb, vars, obj, w.path, p, true);
   REQUIRE(ev.ok);
-  Eigen::Vector3d fd;
-  for (int i = 0; i < 3; ++i) {
-    const double h = 1e-6;
-    Eigen::VectorXd a = p, b = p;
-    a[i] += h;
-    b[i] -= h;
-    const auto ea = evaluate_design(sb, vars, obj, w.path, a, false), eb = evaluate_design(sb, vars, obj, w.path, b, false);
-    REQUIRE(ea.ok);
-    REQUIRE(eb.ok);
-    fd[i] = (ea.objective - eb.objective) / (2 * h);
-  }
+  const Eigen::Vector3d fd = test::design_central_differences(sb, vars, obj, w.path, p, Eigen::Vector3d::Constant(1e-6));
   INFO("adjoint " << ev.gradient.transpose() << "\n  fd " << fd.transpose());
   CHECK(fd.cwiseAbs().minCoeff() > 1e-3);
   CHECK((ev.gradient - fd).norm() <= 1e-6 * fd.norm());

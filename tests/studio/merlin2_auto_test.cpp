@@ -16,6 +16,7 @@
 #include <oristudio/elements.h>
 
 #include "../reference_csv.h"
+#include "design_fd.h"
 #include "workflow.h"
 
 using namespace oristudio;
@@ -199,17 +200,7 @@ TEST_CASE("MERLIN2 'auto' under a shape design: adjoint gradient over pattern pa
   const Eigen::Vector2d p(32, 2.1);
   const auto ev = evaluate_design(sb, vars, obj, w.path, p, true);
   REQUIRE(ev.ok);
-  Eigen::Vector2d fd;
-  for (int i = 0; i < 2; ++i) {
-    const double h = 1e-5 * std::abs(p[i]);
-    Eigen::VectorXd a = p, b = p;
-    a[i] += h;
-    b[i] -= h;
-    const auto ea = evaluate_design(sb, vars, obj, w.path, a, false), eb = evaluate_design(sb, vars, obj, w.path, b, false);
-    REQUIRE(ea.ok);
-    REQUIRE(eb.ok);
-    fd[i] = (ea.objective - eb.objective) / (2 * h);
-  }
+  const Eigen::Vector2d fd = test::design_central_differences(sb, vars, obj, w.path, p, 1e-5 * p.cwiseAbs());
   INFO("adjoint " << ev.gradient.transpose() << "\n  fd " << fd.transpose());
   CHECK(fd.cwiseAbs().minCoeff() > 1e-4);
   CHECK((ev.gradient - fd).norm() <= 1e-6 * fd.norm());
