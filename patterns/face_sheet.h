@@ -38,7 +38,8 @@ struct FaceNaming {
 };
 
 /// Checks the faces every importer needs: distinct vertices, edges of non-zero length, non-zero
-/// area, at most two faces per edge, every vertex used by a face (a free node would make the
+/// area, no two sides crossing (a self-intersecting face, such as a bow-tie, is named as such),
+/// at most two faces per edge, every vertex used by a face (a free node would make the
 /// model singular). Returns face_edges(faces). Throws std::invalid_argument(prefix + message).
 FaceEdges check_faces(const std::vector<Eigen::Vector3d>& pos, const std::vector<std::vector<int>>& faces,
                       const FaceNaming& naming, const std::string& prefix);
@@ -62,7 +63,8 @@ struct SheetEdge {
 ///   edges not listed ('B' if one face uses them, else 'U'); a 'C' edge between two faces is a
 ///   slit: the vertices it separates are duplicated and it becomes one 'B' edge per face (the
 ///   second appended after the listed edges); a 'C' edge of one face is 'B'. Node sets all,
-///   boundary, interior, corners; families bar, fold, bend.
+///   boundary, interior, corners; no declared families (the core derives bar, fold, and bend
+///   where panels get bending hinges: pattern_families).
 Pattern make_sheet(std::vector<Eigen::Vector3d> vertices, const std::vector<std::vector<int>>& faces,
                    const std::vector<SheetEdge>& edges, bool keep_fold_angles);
 

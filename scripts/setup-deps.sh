@@ -8,10 +8,12 @@ PKGS=(
   libvtk9-dev
   libyaml-cpp-dev catch2
   libspectra-dev libsuitesparse-dev
+  libmumps-seq-dev libopenblas-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libsvgpp-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev libtinyobjloader-dev
   mpi-default-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
+  clang libclang-rt-14-dev llvm
 )
 missing=()
 for p in "${PKGS[@]}"; do

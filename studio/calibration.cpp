@@ -29,11 +29,38 @@ std::string bind_law(PluginLoader& loader, SceneDescription* scene, const std::s
 
 }  // namespace
 
-std::string apply_calibration(const CalibrationPreset& c, PluginLoader& loader, SceneDescription* scene) {
+const OptionSpecList<CalibrationPreset>& CalibrationPreset::Declared() {
+  static const OptionSpecList<CalibrationPreset> d = [] {
+    using C = CalibrationPreset;
+    OptionSpecList<C> o;
+    o.choice("calibration", &C::name,
+             std::vector<std::pair<std::string, std::string>>{
+                 {"none", "none"}, {"merlin2-auto", "merlin2-auto"}, {"minimum-norm", "minimum-norm"}},
+             "a material model calibrated from the sheet, which also binds the laws of bar, fold and bend (docs/merlin.md): "
+             "merlin2-auto (MERLIN2's N5B8 'auto', number for number) or minimum-norm (the studio's bar areas and "
+             "calibrated-spring hinges)")
+        .noun("calibration");
+    const auto on = [](const C& c) { return c.enabled(); };
+    o.real("E", &C::E, "Young's modulus of the sheet (MERLIN2's ModElastic; required with a calibration, 0: not given)")
+        .at_least(0).when(on, "a calibration");
+    o.real("nu", &C::nu, "Poisson's ratio of the sheet (MERLIN2's Poisson)").at_least(0).less_than(0.5).when(on, "a calibration");
+    o.real("thickness", &C::thickness, "sheet thickness t (MERLIN2's Thick; required with a calibration, 0: not given)")
+        .at_least(0).when(on, "a calibration");
+    o.real("length_scale", &C::length_scale,
+           "MERLIN2's LScaleFactor, a length (fold stiffness Kl = G / Ls); 0: its default, twice the mean fold length")
+        .at_least(0).when(on, "a calibration");
+    return o;
+  }();
+  return d;
+}
+
+std::string apply_calibration(const CalibrationPreset& c, const std::function<bool(const std::string&)>& given,
+                              PluginLoader& loader, SceneDescription* scene) {
   ModelOptions& o = scene->model_options;
-  if (!(c.E > 0) || !(c.thickness > 0)) return "a calibration needs E > 0 and thickness > 0";
-  if (!c.panels_given) o.panels = PanelScheme::N5B8;
-  if (!c.bend_rest_given) o.bend_rest_flat = false;  // MERLIN2's ZeroBend = 'AsIs'
+  if (!(c.E > 0)) return "needs model.E, the sheet's Young's modulus (> 0)";
+  if (!(c.thickness > 0)) return "needs model.thickness, the sheet's thickness (> 0)";
+  if (!given("panels")) o.panels = PanelScheme::N5B8;
+  if (!given("bend_rest")) o.bend_rest = BendRest::AsIs;  // MERLIN2's ZeroBend = 'AsIs'
   const std::string where = scene->pattern_where;
   ParamSet bar;
   bar.set("E0", c.E);
@@ -45,9 +72,9 @@ std::string apply_calibration(const CalibrationPreset& c, PluginLoader& loader, 
     } catch (const std::invalid_argument& e) {
       return e.what();
     }
-    o.fold_every_shared_edge = true;  // MERLIN2 knows no edge assignments
-    o.centre = PanelCentre::ShorterDiagonal;
-    o.tangent_shift = 1e-8;
+    if (!given("fold_every_shared_edge")) o.fold_every_shared_edge = true;  // MERLIN2 knows no edge assignments
+    if (!given("centre")) o.centre = PanelCentre::ShorterDiagonal;
+    if (!given("tangent_shift")) o.tangent_shift = 1e-8;
     ParamSet fold, bend;
     fold.set("k", 1.0);  // the calibrated stiffnesses replace it hinge by hinge
     fold.set("theta1", 45.0);
@@ -55,7 +82,7 @@ std::string apply_calibration(const CalibrationPreset& c, PluginLoader& loader, 
     bend.set("k", 1.0);
     if (err.empty()) err = bind_law(loader, scene, "fold", PluginKind::SpringLaw, "enhanced-linear-spring", fold, where);
     if (err.empty()) err = bind_law(loader, scene, "bend", PluginKind::SpringLaw, "superlinear-bend", bend, where);
-  } else if (c.name == "minimum-norm") {
+  } else {  // minimum-norm (the declaration admits no other name)
     o.bar_areas = BarAreaCalibration{true, c.thickness, c.nu};
     for (const char* role : {"fold", "bend"}) {
       ParamSet p;
@@ -66,8 +93,6 @@ std::string apply_calibration(const CalibrationPreset& c, PluginLoader& loader, 
       if (std::string(role) == "fold") p.set("crease_length_scale", c.length_scale);
       if (err.empty()) err = bind_law(loader, scene, role, PluginKind::SpringLaw, "calibrated-spring", p, where);
     }
-  } else {
-    return "unknown calibration '" + c.name + "' (expected " + calibration_names() + ")";
   }
   if (!err.empty()) return err;
   if (!o.IsValid(&err)) return err;

@@ -7,31 +7,38 @@
 //    bends, every area and stiffness from E, nu, t and Ls;
 //  * minimum-norm: the studio's own calibration (ModelOptions::bar_areas, minimum-norm areas
 //    matching the plate's direct and Poisson terms on any panel) with calibrated-spring hinges.
+#include <functional>
 #include <string>
 
+#include <oristudio/options.h>
 #include <oristudio/plugin_loader.h>
 #include <oristudio/scene.h>
 #include <oristudio/solver.h>
 
 namespace oristudio::studio {
 
+/// `model.calibration` and its parameters (model.E, nu, thickness, length_scale), declared in
+/// calibration.cpp and mounted under `model.` by workflow_options.cpp.
 struct CalibrationPreset {
-  std::string name;           ///< "merlin2-auto" or "minimum-norm"
-  double E = 0;               ///< Young's modulus of the sheet
+  std::string name = "none";  ///< "none", "merlin2-auto" or "minimum-norm"
+  double E = 0;               ///< Young's modulus of the sheet (0: not given)
   double nu = 0.33;           ///< Poisson's ratio (MERLIN2's default)
-  double thickness = 0;
+  double thickness = 0;       ///< 0: not given
   double length_scale = 0;    ///< MERLIN2's LScaleFactor (a length); 0: its default, 2 mean(L_F)
-  bool panels_given = false;  ///< model.panels was set: keep it (merlin2-auto still needs N5B8)
-  bool bend_rest_given = false;
+  bool enabled() const { return name != "none"; }
+  static const OptionSpecList<CalibrationPreset>& Declared();
+  bool IsValid(std::string* error) const { return Declared().check(*this, error); }
 };
 
-/// The preset names, for messages.
-inline const char* calibration_names() { return "merlin2-auto or minimum-norm"; }
-
 /// Applies `preset` to scene->model_options and binds a law to each of the face families bar,
-/// fold and bend that scene->materials does not already bind (an explicit material wins).
+/// fold and bend that scene->materials does not already bind (an explicit material wins). The
+/// model settings a preset implies (merlin2-auto: N5B8, bend_rest as-is, centre on the shorter
+/// diagonal, every shared edge folds, tangent shift 1e-8) are set unless `given(key)` says the
+/// workflow gives that key of ModelOptions::Declared() itself ("panels", "bend_rest", ...): an
+/// explicit key wins, and the calibrator's check refuses what it cannot work with.
 /// Returns "" or a message saying what is wrong.
-std::string apply_calibration(const CalibrationPreset& preset, PluginLoader& loader, SceneDescription* scene);
+std::string apply_calibration(const CalibrationPreset& preset, const std::function<bool(const std::string&)>& given,
+                              PluginLoader& loader, SceneDescription* scene);
 
 /// Steps MERLIN2's displacement control takes for DispStep = n (PathAnalysis.m): it adds 1/n to
 /// the fraction moved after every step and steps on while that sum is <= 1 (and at most n + 1

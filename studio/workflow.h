@@ -15,6 +15,8 @@
 #include <oristudio/solver.h>
 #include <oristudio/stages.h>
 
+#include "calibration.h"
+
 namespace oristudio::studio {
 
 /// Bad input: carries every message found (each already `file:line:col: key: message`).
@@ -35,12 +37,15 @@ struct OutputOptions {
   int width = 800, height = 600;
   bool plots = true;
   bool csv = true;
+  /// Declared in studio/workflow_options.cpp, with the same machinery as the core's options.
+  static const OptionSpecList<OutputOptions>& Declared();
+  bool IsValid(std::string* error) const { return Declared().check(*this, error); }
 };
 
 struct Workflow {
   std::string file;
   std::string name;
-  std::string fidelity;  ///< draft | standard | exact | "" (none)
+  std::string fidelity = "none";  ///< none | draft | standard | exact (workflow_options.h)
   std::vector<std::string> plugin_paths;
   /// Things validation accepted but a person should know (a key that has no effect here),
   /// each "file:line:col: key: message"; `run` logs them and lists them in summary.json.
@@ -48,9 +53,21 @@ struct Workflow {
   /// How the pattern plugin made the pattern (an importer's summary; empty for generators).
   PatternReport pattern_report;
   SceneDescription scene;
+  /// model.calibration and its parameters: applied to scene (its model options and the laws it
+  /// binds) once the workflow is read.
+  CalibrationPreset calibration;
+  bool has_panels = false;      ///< the pattern has faces: the model options apply
   PathOptions path;
+  /// analysis.merlin2_steps: MERLIN2's step count (apply_merlin2_steps, calibration.h), applied
+  /// to path and the prescribed displacements once the workflow is read.
+  bool merlin2_steps = false;
+  /// analysis.load.monitor: the node and component (0, 1, 2) reported under load control
+  /// (path.load.monitored_dof is set from them); node -1: the dof of the largest load.
+  int monitor_node = -1;
+  int monitor_component = 2;
   std::vector<std::pair<std::string, double>> objective_names;  ///< (plugin, weight)
   std::vector<ParamSet> objective_params;
+  std::vector<std::string> objective_where;  ///< "file:line:col: key.path" of each objective
   std::vector<DesignVariable> design;
   std::vector<ConstraintSpec> constraints;
   bool optimize = false;

@@ -4,7 +4,9 @@
 
 #include <nlopt.h>
 
+#include <algorithm>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -107,9 +109,11 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
   ev.objective = 0;
   for (const auto& wo : objectives) {
     ObjectiveValue v = wo.objective->evaluate(ctx, with_gradient);
-    if (!v.ok) {
+    if (!v.ok()) {
       ev.ok = false;
-      ev.message = "objective '" + wo.name + "': " + v.message;
+      ev.objective_error = v.status == ObjectiveStatus::Error;
+      ev.message = (ev.objective_error && !wo.where.empty() ? wo.where + ": " : std::string()) + "objective '" + wo.name +
+                   (ev.objective_error ? "': " : "' is undefined at this design: ") + v.message;
       return ev;
     }
     ev.objective += wo.weight * v.value;
@@ -132,6 +136,11 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
   }
   ev.ok = std::isfinite(ev.objective);
   if (!ev.ok) ev.message = "objective is not finite";
+  // A gradient that overflowed would reach NLopt and the history as NaN: a failed evaluation.
+  if (ev.ok && with_gradient && !ev.gradient.allFinite()) {
+    ev.ok = false;
+    ev.message = "the objective's design gradient is not finite";
+  }
   return ev;
 }
 
@@ -155,19 +164,6 @@ Eigen::VectorXd evaluate_constraints(const SceneBuilder& scene, const std::vecto
   }
   if (jac) *jac = dX.transpose() * geometry_jacobian(scene, vars, p, nullptr);
   return c;
-}
-
-bool OptimizerOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
-  if (static_cast<int>(nlopt_algorithm_from_string(algorithm.c_str())) < 0)
-    return fail("unknown NLopt algorithm '" + algorithm + "' (use names such as LD_MMA, LD_SLSQP, LD_CCSAQ, LN_COBYLA, AUGLAG)");
-  if (!inner_algorithm.empty() && static_cast<int>(nlopt_algorithm_from_string(inner_algorithm.c_str())) < 0)
-    return fail("unknown NLopt inner algorithm '" + inner_algorithm + "'");
-  if (max_evaluations < 1) return fail("max_evaluations must be >= 1");
-  if (!(xtol_rel >= 0) || !(ftol_rel >= 0) || !(ftol_abs >= 0) || !(optimality_tolerance >= 0))
-    return fail("tolerances must be >= 0");
-  if (move_limit_iterations < 0 || !(move_limit_min >= 0)) return fail("move limit settings must be >= 0");
-  return true;
 }
 
 namespace {
@@ -210,7 +206,11 @@ struct Ctx {
   bool optimality_reached = false;
   int failures = 0;
   std::string last_failure;
+  std::string objective_error;  ///< an objective that cannot be evaluated at all: the run stops
   nlopt_opt opt = nullptr;
+  /// An exception thrown during an evaluation (a callback asking to stop, a plugin error): kept
+  /// here and rethrown once NLopt has returned, since it must not unwind through NLopt's C code.
+  std::exception_ptr error;
 };
 
 double violation(const Eigen::VectorXd& c, const std::vector<ConstraintSpec>& cs) {
@@ -272,8 +272,7 @@ double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g
   return gf.size() ? gf.lpNorm<Eigen::Infinity>() : 0.0;
 }
 
-double objective_cb(unsigned n, const double* x, double* grad, void* data) {
-  Ctx& c = *static_cast<Ctx*>(data);
+double objective_value(Ctx& c, unsigned n, const double* x, double* grad) {
   const DesignProblem& P = *c.prob;
   Eigen::VectorXd p = Eigen::Map<const Eigen::VectorXd>(x, n);
   DesignEvaluation ev = evaluate_design(*c.scene, P.variables, P.objectives, P.path, p, grad != nullptr);
@@ -287,6 +286,10 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
       ev.ok = false;
       ev.message = e.what();
     }
+  }
+  if (!ev.ok && ev.objective_error) {
+    c.objective_error = ev.message;
+    if (c.opt) nlopt_force_stop(c.opt);
   }
   if (!ev.ok) {
     // An infeasible or non-converging design is rejected: a penalty that grows away from the
@@ -331,6 +334,18 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
     }
   }
   return ev.objective;
+}
+
+double objective_cb(unsigned n, const double* x, double* grad, void* data) {
+  Ctx& c = *static_cast<Ctx*>(data);
+  try {
+    return objective_value(c, n, x, grad);
+  } catch (...) {
+    c.error = std::current_exception();
+    if (c.opt) nlopt_force_stop(c.opt);
+    if (grad) std::fill(grad, grad + n, 0.0);
+    return std::numeric_limits<double>::infinity();
+  }
 }
 
 struct ConCtx {
@@ -389,6 +404,7 @@ nlopt_result run_nlopt(Ctx& c, const std::vector<double>& lb, const std::vector<
   if (inner) nlopt_destroy(inner);
   nlopt_destroy(o);
   c.opt = nullptr;
+  if (c.error) std::rethrow_exception(c.error);
   return r;
 }
 
@@ -424,7 +440,7 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
   {
     DesignEvaluation e0 = evaluate_design(scene, P.variables, P.objectives, P.path, sum.initial_design, false);
     if (!e0.ok) {
-      sum.termination = Termination::Infeasible;
+      sum.termination = e0.objective_error ? Termination::Failed : Termination::Infeasible;
       sum.message = "the initial design cannot be analysed: " + e0.message;
       sum.design = sum.initial_design;
       return sum;
@@ -443,7 +459,7 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
     // Eq. (28): a sequence of sub-problems in a shrinking box around the current iterate.
     const Eigen::VectorXd p0 = sum.initial_design;
     r = NLOPT_MAXEVAL_REACHED;
-    for (int k = 0; sum.evaluations < O.max_evaluations && !c.optimality_reached; ++k) {
+    for (int k = 0; sum.evaluations < O.max_evaluations && !c.optimality_reached && c.objective_error.empty(); ++k) {
       const Eigen::VectorXd pk = c.have_best ? c.best_x : p0;
       std::vector<double> l2(n), u2(n), xk(pk.data(), pk.data() + n);
       for (unsigned i = 0; i < n; ++i) {
@@ -479,7 +495,10 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
       "optimizer), another algorithm (optimizer.algorithm: LD_SLSQP or LN_COBYLA, or AUGLAG with another "
       "inner_algorithm) or more evaluations (optimizer.max_evaluations)";
   std::ostringstream m;
-  if (!constraint_error.empty()) {
+  if (!c.objective_error.empty()) {
+    sum.termination = Termination::Failed;
+    m << "stopped: " << c.objective_error;
+  } else if (!constraint_error.empty()) {
     sum.termination = Termination::Infeasible;
     m << "the constraints cannot be evaluated at the final design: " << constraint_error;
   } else if (bad >= 0) {
@@ -510,7 +529,7 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
     sum.termination = c.have_best ? Termination::Failed : Termination::Diverged;
     m << "NLopt stopped: " << nlopt_words(r);
   }
-  if (c.failures > 0) m << " (" << c.failures << " trial designs rejected; last: " << c.last_failure << ")";
+  if (c.failures > 0 && c.objective_error.empty()) m << " (" << c.failures << " trial designs rejected; last: " << c.last_failure << ")";
   sum.message = m.str();
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;

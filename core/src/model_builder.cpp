@@ -8,25 +8,56 @@
 
 namespace oristudio {
 
+const OptionSpecList<ModelOptions>& ModelOptions::Declared() {
+  static const OptionSpecList<ModelOptions> d = [] {
+    using M = ModelOptions;
+    OptionSpecList<M> o;
+    o.choice("panels", &M::panels,
+             std::vector<std::pair<std::string, PanelScheme>>{{"N4B5", PanelScheme::N4B5}, {"N5B8", PanelScheme::N5B8}},
+             "panel discretisation: N4B5 (shorter diagonal, MERLIN v1) or N5B8 (centre node, MERLIN2)")
+        .noun("panel scheme");
+    o.choice("centre", &M::centre,
+             std::vector<std::pair<std::string, PanelCentre>>{{"crossing", PanelCentre::DiagonalCrossing},
+                                                              {"shorter-diagonal", PanelCentre::ShorterDiagonal}},
+             "N5B8 centre node: where the diagonals cross, or on the shorter diagonal (MERLIN2: a non-planar quad bends "
+             "along it)")
+        .noun("panel centre")
+        .when([](const M& m) { return m.panels == PanelScheme::N5B8; }, "panels: N5B8");
+    o.choice("bend_rest", &M::bend_rest,
+             std::vector<std::pair<std::string, BendRest>>{{"flat", BendRest::Flat}, {"as-is", BendRest::AsIs}, {"angle", BendRest::Angle}},
+             "bending hinges rest flat (theta0 = pi), at their initial angle, or at bend_rest_angle (MERLIN2's ZeroBend)")
+        .noun("bend rest");
+    o.real("bend_rest_angle", &M::bend_rest_angle, "rest angle of every bending hinge, degrees (MERLIN2's ZeroBend value)")
+        .greater_than(0).less_than(360)
+        .when([](const M& m) { return m.bend_rest == BendRest::Angle; }, "bend_rest: angle");
+    o.boolean("bar_areas", [](M& m) -> bool& { return m.bar_areas.enabled; },
+              "bar areas calibrated from the sheet (minimum-norm, after Filipov et al.): a mapping {thickness, nu}");
+    o.real("bar_areas.thickness", [](M& m) -> double& { return m.bar_areas.thickness; }, "sheet thickness t")
+        .greater_than(0).required();
+    o.real("bar_areas.nu", [](M& m) -> double& { return m.bar_areas.nu; }, "Poisson's ratio of the sheet")
+        .at_least(0).less_than(0.5);
+    o.boolean("fold_every_shared_edge", &M::fold_every_shared_edge,
+              "every edge two panels share is a fold hinge, 'F' and 'J' edges too (MERLIN2 knows no assignments)");
+    o.real("tangent_shift", &M::tangent_shift,
+           "added to every diagonal entry of the free-dof tangent Newton factors (MERLIN2: 1e-8); energies, forces and "
+           "the adjoint do not see it")
+        .at_least(0);
+    return o;
+  }();
+  return d;
+}
+
 bool ModelOptions::IsValid(std::string* error) const {
-  auto fail = [&](const char* m) { if (error) *error = m; return false; };
+  if (!Declared().check(*this, error)) return false;
+  if (!calibrator) return true;
   if (bar_areas.enabled) {
-    if (!(bar_areas.thickness > 0) || !std::isfinite(bar_areas.thickness)) return fail("bar_areas.thickness must be > 0");
-    if (!(bar_areas.nu >= 0 && bar_areas.nu < 0.5)) return fail("bar_areas.nu must be in [0, 0.5)");
+    if (error) *error = "bar_areas: a sheet calibrator (" + calibrator->name() + ") and bar_areas are two calibrations of the bar areas: choose one";
+    return false;
   }
-  if (calibrator) {
-    if (bar_areas.enabled)
-      return fail("a sheet calibrator and bar_areas are two calibrations of the bar areas: choose one");
-    std::string why;
-    if (!calibrator->check(*this, &why)) {
-      if (error) *error = calibrator->name() + ": " + why;
-      return false;
-    }
-  }
-  if (!(tangent_shift >= 0) || !std::isfinite(tangent_shift)) return fail("tangent_shift must be >= 0");
-  if (!std::isnan(bend_rest_angle) && !(bend_rest_angle > 0 && bend_rest_angle < 2 * M_PI))
-    return fail("bend_rest_angle must lie in (0, 2 pi)");
-  return true;
+  std::string why;
+  if (calibrator->check(*this, &why)) return true;
+  if (error) *error = calibrator->name() + ": " + why;
+  return false;
 }
 
 namespace {
@@ -216,10 +247,10 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     if (!std::isnan(h.rest_angle)) {
       e.theta0 = h.rest_angle;
       e.rest_from_geometry = false;
-    } else if (h.family == "bend" && !std::isnan(options.bend_rest_angle)) {
-      e.theta0 = options.bend_rest_angle;
+    } else if (h.family == "bend" && options.bend_rest == BendRest::Angle) {
+      e.theta0 = options.bend_rest_angle * M_PI / 180;
       e.rest_from_geometry = false;
-    } else if (h.family == "bend" && options.bend_rest_flat) {
+    } else if (h.family == "bend" && options.bend_rest == BendRest::Flat) {
       e.theta0 = M_PI;
       e.rest_from_geometry = false;
     }

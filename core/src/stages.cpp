@@ -28,9 +28,26 @@ double StageSchedule::value(const ScheduleEntry& e, int k, int M) {
   return e.final;
 }
 
+const OptionSpecList<StageSchedule>& StageSchedule::Declared() {
+  static const OptionSpecList<StageSchedule> d = [] {
+    OptionSpecList<StageSchedule> o;
+    o.integer("count", &StageSchedule::M, "M: stages k = 0 .. M, each an optimization warm-started from the last")
+        .at_least(0).at_most(1000).required();
+    o.choice("law", &StageSchedule::law,
+             std::vector<std::pair<std::string, ScheduleLaw>>{{"cubic", ScheduleLaw::Cubic},
+                                                              {"linear", ScheduleLaw::Linear},
+                                                              {"geometric", ScheduleLaw::Geometric}},
+             "how scheduled values move from initial to final: cubic (eq. 26-27), linear, geometric; "
+             "an entry may name its own")
+        .noun("schedule law");
+    return o;
+  }();
+  return d;
+}
+
 bool StageSchedule::IsValid(std::string* error) const {
   auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
-  if (M < 0) return fail("stages.count must be >= 0");
+  if (!Declared().check(*this, error)) return false;
   for (const auto& e : entries) {
     if (!std::isfinite(e.initial) || !std::isfinite(e.final)) return fail(e.where + ": initial and final must be finite");
     if (e.law == ScheduleLaw::Geometric && !(e.initial * e.final > 0))
@@ -45,18 +62,15 @@ bool StageSchedule::IsValid(std::string* error) const {
 }
 
 double energy_barrier(const PathResult& path, int* peak, int* valley) {
-  const auto& st = path.states;
-  const int n = static_cast<int>(st.size());
-  int pk = -1, vl = -1, jmin = n - 1;
-  double best = 0;
-  for (int k = n - 2; k >= 1; --k) {
-    if (st[k + 1].energy.total() < st[jmin].energy.total()) jmin = k + 1;
-    const double drop = st[k].energy.total() - st[jmin].energy.total();
-    if (drop > best) { best = drop; pk = k; vl = jmin; }
+  std::vector<double> E, R;
+  for (const auto& s : path.states) {
+    E.push_back(s.energy.total());
+    R.push_back(s.reaction);
   }
-  if (peak) *peak = pk;
-  if (valley) *valley = vl;
-  return best;
+  const EnergyBarrier b = find_energy_barrier(E, R, 1);
+  if (peak) *peak = b.peak;
+  if (valley) *valley = b.valley;
+  return b.value;
 }
 
 BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResult& path) {
@@ -134,7 +148,8 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
 }
 
 StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, const StageSchedule& schedule,
-                         StageCallback on_stage, StageIterationCallback on_iteration) {
+                         StageCallback on_stage, StageIterationCallback on_iteration,
+                         const std::vector<OptimizationSummary>& finished) {
   StagedSummary out;
   const auto t0 = std::chrono::steady_clock::now();
   std::string err;
@@ -167,9 +182,12 @@ StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, cons
         }
       }
     }
-    r.optimization = optimize_design(scene, P, [&](const IterationRecord& it) {
-      if (on_iteration) on_iteration(k, it);
-    });
+    if (static_cast<size_t>(k) < finished.size())
+      r.optimization = finished[k];  // resumed: optimized by an earlier run
+    else
+      r.optimization = optimize_design(scene, P, [&](const IterationRecord& it) {
+        if (on_iteration) on_iteration(k, it);
+      });
     const Termination t = r.optimization.termination;
     if (t != Termination::Converged && t != Termination::StepLimit) {
       out.termination = t;

@@ -32,7 +32,7 @@ ModelOptions merlin2(double length_scale = 2.0, bool merlin2_order = true) {
   ModelOptions o;
   o.panels = PanelScheme::N5B8;
   o.centre = PanelCentre::ShorterDiagonal;
-  o.bend_rest_flat = false;
+  o.bend_rest = BendRest::AsIs;
   o.fold_every_shared_edge = true;
   o.calibrator = std::make_shared<Merlin2Auto>(Merlin2AutoOptions{kE, kNu, kT, length_scale, merlin2_order});
   return o;

@@ -40,11 +40,17 @@ struct WeightedObjective {
   std::string name;
   double weight = 1;
   std::shared_ptr<const Objective> objective;
+  std::string where;  ///< "file:line:col: key.path" of its declaration, for messages (may be empty)
 };
 
 struct DesignEvaluation {
   bool ok = false;
   std::string message;
+  /// !ok because an objective cannot be evaluated as configured (ObjectiveStatus::Error), at
+  /// any design: the optimizer stops instead of trying another design. An objective that is
+  /// undefined at this design (ObjectiveStatus::Undefined) leaves this false: the design is
+  /// infeasible and the optimizer steps back.
+  bool objective_error = false;
   double objective = 0;
   Eigen::VectorXd gradient;   ///< dJ/dp, size #variables (when requested and ok)
   Eigen::VectorXd dJ_dX0;     ///< dJ/dX0 over the model dofs (when requested and ok)
@@ -90,6 +96,9 @@ struct OptimizerOptions {
   bool move_limit = false;
   int move_limit_iterations = 20;
   double move_limit_min = 0.01;
+
+  static const OptionSpecList<OptimizerOptions>& Declared();
+  /// Checks every declared option; false with "key: why".
   bool IsValid(std::string* error) const;
 };
 
@@ -128,6 +137,10 @@ struct OptimizationSummary {
 
 using IterationCallback = std::function<void(const IterationRecord&)>;
 
+/// Minimizes the weighted objectives over the design variables with NLopt (problem.optimizer).
+/// An exception thrown during an evaluation (by `on_iteration`, by problem.path.progress, e.g. to
+/// cancel a run at an increment or iteration boundary, or by a plugin) stops NLopt and is
+/// rethrown from here; it never unwinds through NLopt's C code.
 OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProblem& problem,
                                     IterationCallback on_iteration = nullptr);
 

@@ -2,7 +2,6 @@
 // From a Pattern and a law per material family to a Model: triangulation of panels (3D), rest
 // lengths and rest angles from the undeformed geometry.
 #include <array>
-#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -10,6 +9,7 @@
 
 #include "oristudio/law.h"
 #include "oristudio/model.h"
+#include "oristudio/options.h"
 #include "oristudio/pattern.h"
 
 namespace oristudio {
@@ -36,6 +36,9 @@ struct BarAreaCalibration {
   double thickness = 0;
   double nu = 0.3;
 };
+
+/// Where bending hinges rest (ModelOptions::bend_rest).
+enum class BendRest { Flat, AsIs, Angle };
 
 /// Where N5B8 puts the centre node of a quad.
 enum class PanelCentre {
@@ -91,19 +94,23 @@ class SheetCalibrator {
 struct ModelOptions {
   PanelScheme panels = PanelScheme::N4B5;
   PanelCentre centre = PanelCentre::DiagonalCrossing;  ///< N5B8 only
-  /// Bending hinges rest flat (theta0 = pi, MERLIN v1) or at their initial angle (MERLIN2 "as is").
-  bool bend_rest_flat = true;
-  /// When finite: every bending hinge rests at this angle (radians; MERLIN2's ZeroBend = value),
-  /// whatever bend_rest_flat says.
-  double bend_rest_angle = std::numeric_limits<double>::quiet_NaN();
+  /// Where bending hinges rest: flat (theta0 = pi, MERLIN v1), at their initial angle (MERLIN2's
+  /// ZeroBend 'AsIs'), or all at bend_rest_angle (MERLIN2's ZeroBend = a value).
+  BendRest bend_rest = BendRest::Flat;
+  double bend_rest_angle = 180;  ///< degrees, with BendRest::Angle
   BarAreaCalibration bar_areas;
   /// Calibrated bar areas and hinge stiffnesses (SheetCalibrator); exclusive with bar_areas.
+  /// Not a declared option: the studio sets it from a calibration preset (model.calibration).
   std::shared_ptr<const SheetCalibrator> calibrator;
   /// Every edge two panels share folds, 'F' and 'J' edges too (MERLIN2 knows no assignments).
   bool fold_every_shared_edge = false;
   /// Added to the diagonal of the free-dof tangent where it is assembled (Model::tangent_shift;
   /// MERLIN2 adds 1e-8 I).
   double tangent_shift = 0;
+
+  static const OptionSpecList<ModelOptions>& Declared();
+  /// Checks every declared option, then the calibrator (exclusive with bar_areas, and its own
+  /// SheetCalibrator::check); false with "key: why".
   bool IsValid(std::string* error) const;
 };
 
@@ -138,7 +145,14 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme,
 Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws,
                   const ModelOptions& options);
 
-/// Families a pattern produces (its declared ones, or bar/fold/bend for face-based ones).
+/// Families a pattern produces: its declared ones; else, for a face-based pattern, bar and fold,
+/// and bend only where panels get bending hinges (a panel with more than three vertices, or an
+/// 'F' / 'J' edge between two panels: an all-triangle pattern has no bend family); plus the
+/// families of its explicit elements.
 std::vector<std::string> pattern_families(const Pattern& pattern);
+
+/// A warning when `options` asks for something that changes nothing on `pattern` (N5B8 on a
+/// pattern without quadrilateral panels), else "".
+std::string panel_scheme_note(const Pattern& pattern, const ModelOptions& options);
 
 }  // namespace oristudio

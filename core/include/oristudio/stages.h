@@ -29,9 +29,15 @@ struct ScheduleEntry {
 
 struct StageSchedule {
   int M = 10;  ///< stages k = 0..M (M + 1 optimizations)
+  /// The law of entries that name none (the studio copies it into each entry it reads).
+  ScheduleLaw law = ScheduleLaw::Cubic;
   std::vector<ScheduleEntry> entries;
   /// Value of entry e at stage k.
   static double value(const ScheduleEntry& e, int k, int M);
+  /// The declared options (count, law); the entries are a list of their own.
+  static const OptionSpecList<StageSchedule>& Declared();
+  /// The declared options, then every entry (finite ends, a key that can be scheduled, a
+  /// geometric law between values of one sign).
   bool IsValid(std::string* error) const;
 };
 
@@ -53,8 +59,9 @@ struct BistabilityVerdict {
 /// undeformed configuration.
 BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResult& path);
 
-/// The energy barrier of a profile: max_k (E_k - min_{j>k} E_j) over states k >= 1; 0 if the
-/// profile is monotone. `peak`/`valley` receive the state indices (or -1).
+/// The energy barrier of a profile (find_energy_barrier, objective.h) with peaks from state 1
+/// on; 0 if the profile has no local minimum after a peak. `peak`/`valley` receive the state
+/// indices (or -1).
 double energy_barrier(const PathResult& path, int* peak = nullptr, int* valley = nullptr);
 
 struct StageResult {
@@ -79,8 +86,16 @@ using StageIterationCallback = std::function<void(int stage, const IterationReco
 
 /// Runs the stages. `scene` is modified (material parameters set per stage). A stage whose
 /// optimization fails (infeasible, diverged) stops the run: the summary names the stage and why,
-/// and `on_stage` has already been called for every stage that finished.
+/// and `on_stage` has already been called for every stage that finished. An exception thrown by a
+/// callback (on_stage, on_iteration, problem.path.progress) ends the run and propagates, after
+/// on_stage was called for the stages that finished before it.
+/// Resuming a run: `finished` holds the optimizations of stages 0 .. n-1 from an earlier run of
+/// the same problem and schedule (e.g. read back from a checkpoint). They are not optimized
+/// again: each is re-analysed at its stage's parameters (its evaluation, bistability verdict and
+/// barrier are recomputed, bitwise as the first time) and passed to on_stage; the run goes on at
+/// stage n, warm-started from stage n-1's optimum, and gives what an uninterrupted run gives.
 StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, const StageSchedule& schedule,
-                         StageCallback on_stage = nullptr, StageIterationCallback on_iteration = nullptr);
+                         StageCallback on_stage = nullptr, StageIterationCallback on_iteration = nullptr,
+                         const std::vector<OptimizationSummary>& finished = {});
 
 }  // namespace oristudio
