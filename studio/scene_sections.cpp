@@ -240,9 +240,11 @@ void read_calibration(LoadState& s) {
   const bool in_model = model && model.IsMap();
   const CalibrationPreset& c = s.w.calibration;
   if (!c.enabled()) {
-    if (!s.root["materials"])
+    // A calibration named but refused above (an unknown name) is not a missing one.
+    const YAML::Node named = in_model ? model["calibration"] : YAML::Node();
+    if (!s.root["materials"] && !(named && named.IsScalar() && named.Scalar() != "none"))
       s.r.error(s.root, "materials", "missing required key 'materials' (or a model.calibration, which binds the laws)");
-    if (in_model)
+    if (in_model && s.r.ok())  // a parameter refused for its value is not reported twice
       for (const char* k : {"E", "nu", "thickness", "length_scale"})
         if (model[k]) s.r.error(model[k], std::string("model.") + k, "is a parameter of model.calibration, which is not given");
     return;

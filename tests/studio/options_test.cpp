@@ -60,8 +60,9 @@ std::vector<Outside> outside(const OptionInfo& o) {
 // IsValid() of the struct that owns the workflow key, on w.
 bool owner_is_valid(const Workflow& w, const std::string& key, std::string* err) {
   auto under = [&](const char* p) { return key.rfind(p, 0) == 0; };
-  if (under("analysis.load.monitor.") || key == "fidelity") return workflow_options().check(w, err);
+  if (under("analysis.load.monitor.") || key == "fidelity" || key == "analysis.merlin2_steps") return workflow_options().check(w, err);
   if (under("analysis.")) return w.path.IsValid(err);
+  if (under("model.") && CalibrationPreset::Declared().find(key.substr(6))) return w.calibration.IsValid(err);
   if (under("model.")) return w.scene.model_options.IsValid(err);
   if (under("optimizer.")) return w.optimizer.IsValid(err);
   if (under("stages.")) return w.stages.IsValid(err);
@@ -106,6 +107,7 @@ TEST_CASE("options: the defaults of every declaration are admitted by it", "[opt
   CHECK(BifurcationOptions().IsValid(&err));
   CHECK(StageSchedule().IsValid(&err));
   CHECK(ModelOptions().IsValid(&err));
+  CHECK(CalibrationPreset().IsValid(&err));
   CHECK(OutputOptions().IsValid(&err));
   // The defaults are the structs' own member values, not restated.
   CHECK(std::get<long>(*PathOptions::Declared().find("increments")->spec.default_value) == PathOptions().increments);
