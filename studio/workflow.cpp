@@ -72,7 +72,7 @@ void check_combinations(LoadState& s) {
   if (w.staged && !w.optimize) r.error(root["stages"], "stages", "stages need design variables (a design block)");
   if (!w.constraints.empty() && !w.optimize)
     r.error(root["constraints"], "constraints", "constraints need design variables (a design block)");
-  if (root["output"].IsMap() && root["output"]["dir"]) {
+  if (root["output"] && root["output"].IsMap() && root["output"]["dir"]) {  // absent: an invalid node, not a map
     const std::string bad = output_path_problem(w.output.dir);  // "" and "/" (output_folder.h)
     if (!bad.empty()) r.error(root["output"]["dir"], "output.dir", bad);
   }

@@ -121,6 +121,24 @@ std::string bucket_for(ElementKind kind, const std::string& family) {
   if (kind == ElementKind::PlanarSpring) return "spring";
   return family == "bend" ? "bend" : "fold";
 }
+// An element's factor from a SheetCalibrator: its calibrated value over the family law's own
+// (BarLaw::area() or SpringLaw::stiffness(); `what` names it), with its derivatives. Elements the
+// calibrator gives no value keep factor 1. Throws when the law has no such value (`use` says
+// which laws have).
+void calibrated_factor(const std::map<EdgeKey, CalibratedValue>& values, EdgeKey key, const SheetCalibrator& calibrator,
+                       const Family& family, const char* what, const char* use, double* factor, FactorGradient* d,
+                       double* d_scale) {
+  const auto it = values.find(key);
+  if (it == values.end()) return;
+  const double own = family.kind == ElementKind::Bar ? family.bar_law->area() : family.spring_law->stiffness();
+  if (!(own > 0))
+    throw std::invalid_argument(calibrator.name() + ": the law '" + family.law_name + "' of family '" + family.name + "' has no " +
+                                what + " to calibrate (use " + use + ")");
+  *factor = it->second.value / own;
+  for (const auto& [dof, v] : it->second.d) d->emplace_back(dof, v / own);
+  *d_scale = it->second.d_scale / own;
+}
+
 }  // namespace
 
 Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws,
@@ -210,15 +228,9 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     if (f < 0) continue;
     Bar bar{{b.a, b.b}, f, 0.0};
     if (calibrator && !m.families[f].is_null()) {
-      auto it = sheet.bar_area.find(edge_key(b.a, b.b));
-      if (it != sheet.bar_area.end()) {
-        const double law_area = m.families[f].bar_law->area();
-        if (!(law_area > 0))
-          throw std::invalid_argument(calibrator->name() + ": the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
-                                      "' has no cross-section area to calibrate (use a law such as ogden-bar)");
-        bar.area_factor = it->second.value / law_area;
-        for (const auto& [dof, v] : it->second.d) bar.area_factor_dX0.emplace_back(dof, v / law_area);
-      }
+      double unused = 0;
+      calibrated_factor(sheet.bar_area, edge_key(b.a, b.b), *calibrator, m.families[f], "cross-section area",
+                        "a law such as ogden-bar", &bar.area_factor, &bar.area_factor_dX0, &unused);
     } else if (options.bar_areas.enabled) {
       auto it = areas.find(edge_key(b.a, b.b));
       if (it != areas.end()) {
@@ -254,18 +266,10 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
       e.theta0 = M_PI;
       e.rest_from_geometry = false;
     }
-    if (calibrator && !m.families[f].is_null()) {
-      auto it = sheet.hinge_stiffness.find(edge_key(h.j, h.k));
-      if (it != sheet.hinge_stiffness.end()) {
-        const double law_k = m.families[f].spring_law->stiffness();
-        if (!(law_k > 0))
-          throw std::invalid_argument(calibrator->name() + ": the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
-                                      "' has no stiffness k to calibrate (use enhanced-linear-spring or superlinear-bend)");
-        e.stiffness_factor = it->second.value / law_k;
-        for (const auto& [dof, v] : it->second.d) e.stiffness_factor_dX0.emplace_back(dof, v / law_k);
-        e.stiffness_factor_dscale = it->second.d_scale / law_k;
-      }
-    }
+    if (calibrator && !m.families[f].is_null())
+      calibrated_factor(sheet.hinge_stiffness, edge_key(h.j, h.k), *calibrator, m.families[f], "stiffness k",
+                        "enhanced-linear-spring or superlinear-bend", &e.stiffness_factor, &e.stiffness_factor_dX0,
+                        &e.stiffness_factor_dscale);
     m.hinges.push_back(e);
   }
   m.tangent_shift = options.tangent_shift;

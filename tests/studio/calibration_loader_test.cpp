@@ -3,6 +3,9 @@
 // work is refused naming the key (exit 2 in the CLI).
 #include <catch2/catch.hpp>
 
+#include <filesystem>
+#include <fstream>
+
 #include "workflow.h"
 #include "workflow_options.h"
 
@@ -116,4 +119,18 @@ TEST_CASE("calibration: analysis.merlin2_steps takes MERLIN2's n + 1 steps where
   CHECK(w.path.increments == 81);
   REQUIRE(w.scene.displacements.size() == 1);
   CHECK(w.scene.displacements[0].value[2] == -0.75 * 81 / 80);
+}
+
+TEST_CASE("calibration: the shortest MERLIN2 workflow (pattern, model, displacements; no materials, no output) loads",
+          "[calibration][loader]") {
+  const auto file = std::filesystem::temp_directory_path() / "oristudio-calibration-shortest.yaml";
+  std::ofstream(file) << "pattern: {name: miura-unit, params: {theta: 60, a: 2, b: 2, gamma: 30}}\n"
+                         "model: {calibration: merlin2-auto, E: 1.0e3, nu: 0.3, thickness: 0.25}\n"
+                         "supports: [{nodes: [0], fix: [x, y, z]}]\n"
+                         "displacements: [{nodes: centre, value: {z: -0.75}}]\n";
+  PluginLoader loader;
+  const Workflow w = load_workflow(file.string(), {}, loader);
+  CHECK(w.scene.materials.size() == 3);
+  CHECK(w.output.dir == "out");
+  std::filesystem::remove(file);
 }
