@@ -4,6 +4,8 @@
 add_library(oristudio_studio STATIC
   workflow.cpp
   workflow_options.cpp
+  calibration.cpp
+  merlin2_auto.cpp
   options_reference.cpp
   yaml_reader.cpp
   scene_sections.cpp

@@ -235,6 +235,33 @@ void read_boundary(LoadState& s) {
   });
 }
 
+void read_calibration(LoadState& s) {
+  const YAML::Node model = s.root["model"];
+  const bool in_model = model && model.IsMap();
+  const CalibrationPreset& c = s.w.calibration;
+  if (!c.enabled()) {
+    // A calibration named but refused above (an unknown name) is not a missing one.
+    const YAML::Node named = in_model ? model["calibration"] : YAML::Node();
+    if (!s.root["materials"] && !(named && named.IsScalar() && named.Scalar() != "none"))
+      s.r.error(s.root, "materials", "missing required key 'materials' (or a model.calibration, which binds the laws)");
+    if (in_model && s.r.ok())  // a parameter refused for its value is not reported twice
+      for (const char* k : {"E", "nu", "thickness", "length_scale"})
+        if (model[k]) s.r.error(model[k], std::string("model.") + k, "is a parameter of model.calibration, which is not given");
+    return;
+  }
+  if (!s.r.ok()) return;  // the laws it binds need the pattern and the materials as read
+  const auto given = [&](const std::string& key) { return in_model && static_cast<bool>(model[key]); };
+  const std::string err = apply_calibration(c, given, s.loader, &s.w.scene);
+  if (!err.empty()) s.r.error(model["calibration"], "model.calibration", c.name + ": " + err);
+}
+
+void read_merlin2_steps(LoadState& s) {
+  if (!s.w.merlin2_steps) return;
+  if (s.w.path.control != PathControl::Displacement)
+    s.r.error(s.root["analysis"]["merlin2_steps"], "analysis.merlin2_steps", "MERLIN2's step count is that of displacement control");
+  else apply_merlin2_steps(&s.w.scene, &s.w.path);
+}
+
 void check_indices(LoadState& s, const Pattern& pattern) {
   const long n = pattern.num_nodes();
   for (const auto& i : s.indices)

@@ -63,8 +63,8 @@ void check_combinations(LoadState& s) {
   if (drive(w) == PathDrive::Displacements && root["loads"] && !w.scene.loads.empty())
     w.warnings.push_back(r.where(root["loads"], "loads") +
                          ": loads have no effect under displacement control (analysis.control: load uses them)");
-  if (w.optimize && w.scene.model_options.bar_areas.enabled)
-    r.error(root["model"]["bar_areas"], "model.bar_areas",
+  if (w.optimize && w.scene.model_options.bar_areas.enabled)  // given, or set by a minimum-norm calibration
+    r.error(root["model"][w.calibration.enabled() ? "calibration" : "bar_areas"], w.calibration.enabled() ? "model.calibration" : "model.bar_areas",
             "calibrated bar areas follow the panel geometry, which a shape design changes, and the design "
             "gradient does not differentiate them: give the bar law's area (e.g. ogden-bar A) for an optimization");
   if (w.optimize && w.objective_names.empty() && !root["objective"])
@@ -72,7 +72,7 @@ void check_combinations(LoadState& s) {
   if (w.staged && !w.optimize) r.error(root["stages"], "stages", "stages need design variables (a design block)");
   if (!w.constraints.empty() && !w.optimize)
     r.error(root["constraints"], "constraints", "constraints need design variables (a design block)");
-  if (root["output"].IsMap() && root["output"]["dir"]) {
+  if (root["output"] && root["output"].IsMap() && root["output"]["dir"]) {  // absent: an invalid node, not a map
     const std::string bad = output_path_problem(w.output.dir);  // "" and "/" (output_folder.h)
     if (!bad.empty()) r.error(root["output"]["dir"], "output.dir", bad);
   }
@@ -176,6 +176,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   read_pattern(s);
   read_materials(s);
   read_boundary(s);
+  read_calibration(s);
+  read_merlin2_steps(s);
   read_objective(s);
   read_design(s);
   read_constraints(s);

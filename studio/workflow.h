@@ -15,6 +15,8 @@
 #include <oristudio/solver.h>
 #include <oristudio/stages.h>
 
+#include "calibration.h"
+
 namespace oristudio::studio {
 
 /// Bad input: carries every message found (each already `file:line:col: key: message`).
@@ -51,8 +53,14 @@ struct Workflow {
   /// How the pattern plugin made the pattern (an importer's summary; empty for generators).
   PatternReport pattern_report;
   SceneDescription scene;
+  /// model.calibration and its parameters: applied to scene (its model options and the laws it
+  /// binds) once the workflow is read.
+  CalibrationPreset calibration;
   bool has_panels = false;      ///< the pattern has faces: the model options apply
   PathOptions path;
+  /// analysis.merlin2_steps: MERLIN2's step count (apply_merlin2_steps, calibration.h), applied
+  /// to path and the prescribed displacements once the workflow is read.
+  bool merlin2_steps = false;
   /// analysis.load.monitor: the node and component (0, 1, 2) reported under load control
   /// (path.load.monitored_dof is set from them); node -1: the dof of the largest load.
   int monitor_node = -1;

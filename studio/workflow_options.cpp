@@ -49,7 +49,13 @@ const OptionSpecList<Workflow>& workflow_options() {
         .noun("fidelity preset");
     o.include("model.", [](Workflow& w) -> ModelOptions& { return w.scene.model_options; }, ModelOptions::Declared(),
               [](const Workflow& w) { return w.has_panels; }, "a pattern with panels");
+    o.include("model.", &Workflow::calibration, CalibrationPreset::Declared(), [](const Workflow& w) { return w.has_panels; },
+              "a pattern with panels");
     o.include("analysis.", &Workflow::path, PathOptions::Declared());
+    o.boolean("analysis.merlin2_steps", &Workflow::merlin2_steps,
+              "take MERLIN2's step count: n + 1 steps (each of the same size, the target moved by (n + 1)/n) where MERLIN2's n "
+              "steps of 1/n sum below 1")
+        .when([](const Workflow& w) { return w.path.control == PathControl::Displacement; }, "control: displacement");
     const auto load = [](const Workflow& w) { return w.path.control == PathControl::Load; };
     o.integer("analysis.load.monitor.node", &Workflow::monitor_node,
               "node whose displacement is reported (-1: the dof of the largest load)")
@@ -81,7 +87,8 @@ const std::vector<StructuredKey>& structured_keys() {
       {"pattern", "mapping {name, params}", true, "the pattern generator and its parameters"},
       {"pattern.name", "string", true, "a pattern plugin (`oristudio plugins` lists them)"},
       {"pattern.params", "mapping", false, "the pattern's declared parameters (defaults for the others)"},
-      {"materials", "mapping FAMILY: {law, parameters...}", true, "one law per element family of the pattern"},
+      {"materials", "mapping FAMILY: {law, parameters...}", false,
+       "one law per element family of the pattern (required unless model.calibration binds the laws)"},
       {"materials.FAMILY.law", "string", true, "a bar-law or spring-law plugin; the other keys are its parameters"},
       {"supports", "list of {nodes, fix}", false, "components held fixed"},
       {"supports[].nodes", nodes, true, "the nodes held"},

@@ -58,6 +58,11 @@ void read_pattern(LoadState& s);
 void read_materials(LoadState& s);
 /// supports, displacements, loads
 void read_boundary(LoadState& s);
+/// model.calibration: applied to the scene (model options, the laws of the families the
+/// materials do not bind); without it, materials are required and its parameters refused.
+void read_calibration(LoadState& s);
+/// analysis.merlin2_steps: MERLIN2's step count applied to the path and the displacements.
+void read_merlin2_steps(LoadState& s);
 void read_objective(LoadState& s);
 void read_design(LoadState& s);
 void read_constraints(LoadState& s);

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "element_local.h"
 #include "oristudio/elements.h"
 
 namespace oristudio {
@@ -26,102 +27,6 @@ int Model::find_family(const std::string& name) const {
 }
 
 namespace {
-
-// Element-local quantities: dofs, energy, gradient/Hessian in x, and X0 sensitivities.
-struct Local {
-  int ndof = 0;
-  int dofs[12];
-  double U = 0;
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 12, 1> g, gX;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 12, 12> K, KuX;
-  // Scratch of the bar kernel, reused from element to element (no allocation per bar).
-  Eigen::VectorXd bar_g, bar_gL;
-  Eigen::MatrixXd bar_H;
-};
-
-enum Want { kEnergy = 1, kGrad = 2, kHess = 4, kRefGrad = 8, kMixed = 16 };
-
-void set_dofs(Local& L, const int* nodes, int nn, int dim) {
-  L.ndof = nn * dim;
-  for (int a = 0; a < nn; ++a)
-    for (int c = 0; c < dim; ++c) L.dofs[a * dim + c] = nodes[a] * dim + c;
-}
-
-void bar_local(const Model& m, const Bar& b, const Eigen::VectorXd& x, int want, Local& L) {
-  const int dim = m.dim;
-  set_dofs(L, b.n, 2, dim);
-  const BarLaw& law = *m.families[b.family].bar_law;
-  Eigen::VectorXd& gl = L.bar_g;
-  Eigen::MatrixXd& Hl = L.bar_H;
-  const bool need_h = want & (kHess | kMixed);
-  const double l = bar_length(&x[b.n[0] * dim], &x[b.n[1] * dim], dim, &gl, need_h ? &Hl : nullptr);
-  BarLawEval e = law.evaluate(l, b.L0);
-  if (b.area_factor != 1.0) {
-    e.U *= b.area_factor;
-    e.U_l *= b.area_factor;
-    e.U_ll *= b.area_factor;
-    e.U_L *= b.area_factor;
-    e.U_lL *= b.area_factor;
-  }
-  L.U = e.U;
-  if (want & (kGrad | kRefGrad)) L.g = e.U_l * gl;
-  if (want & (kHess | kMixed)) L.K = e.U_ll * gl * gl.transpose() + e.U_l * Hl;
-  if (want & (kRefGrad | kMixed)) {
-    Eigen::VectorXd& gL = L.bar_gL;
-    bar_length(&m.X0[b.n[0] * dim], &m.X0[b.n[1] * dim], dim, &gL, nullptr);
-    if (want & kRefGrad) L.gX = L.g + e.U_L * gL;
-    if (want & kMixed) L.KuX = L.K + e.U_lL * gl * gL.transpose();
-  }
-}
-
-void spring_local(const Model& m, const PlanarSpring& s, const Eigen::VectorXd& x, int want, Local& L) {
-  set_dofs(L, s.n, 3, 2);
-  const SpringLaw& law = *m.families[s.family].spring_law;
-  Eigen::Matrix<double, 6, 1> gp;
-  Eigen::Matrix<double, 6, 6> Hp;
-  auto P = [&](const Eigen::VectorXd& v, int n) { return Eigen::Vector2d(v[2 * n], v[2 * n + 1]); };
-  const bool need_h = want & (kHess | kMixed);
-  const double phi = planar_angle(P(x, s.n[0]), P(x, s.n[1]), P(x, s.n[2]), s.theta0, &gp,
-                                  need_h ? &Hp : nullptr);
-  // Planar springs carry their stiffness directly: length scale 1.
-  const SpringLawEval e = law.evaluate(phi, s.theta0, 1.0);
-  L.U = e.U;
-  if (want & (kGrad | kRefGrad)) L.g = e.U_t * gp;
-  if (want & (kHess | kMixed)) L.K = e.U_tt * gp * gp.transpose() + e.U_t * Hp;
-  if (want & (kRefGrad | kMixed)) {
-    Eigen::Matrix<double, 6, 1> g0;
-    planar_angle(P(m.X0, s.n[0]), P(m.X0, s.n[1]), P(m.X0, s.n[2]), s.theta0, &g0, nullptr);
-    if (want & kRefGrad) L.gX = L.g + e.U_r * g0;
-    if (want & kMixed) L.KuX = L.K + e.U_tr * gp * g0.transpose();
-  }
-}
-
-void hinge_local(const Model& m, const Hinge& h, const Eigen::VectorXd& x, int want, Local& L) {
-  set_dofs(L, h.n, 4, 3);
-  const SpringLaw& law = *m.families[h.family].spring_law;
-  Eigen::Matrix<double, 12, 1> gt;
-  Eigen::Matrix<double, 12, 12> Ht;
-  auto P = [&](const Eigen::VectorXd& v, int n) { return Eigen::Vector3d(v[3 * n], v[3 * n + 1], v[3 * n + 2]); };
-  const bool need_h = want & (kHess | kMixed);
-  const double th = dihedral_angle(P(x, h.n[0]), P(x, h.n[1]), P(x, h.n[2]), P(x, h.n[3]), &gt,
-                                   need_h ? &Ht : nullptr);
-  const SpringLawEval e = law.evaluate(th, h.theta0, h.L0);
-  L.U = e.U;
-  if (want & (kGrad | kRefGrad)) L.g = e.U_t * gt;
-  if (want & (kHess | kMixed)) L.K = e.U_tt * gt * gt.transpose() + e.U_t * Ht;
-  if (want & (kRefGrad | kMixed)) {
-    // The rest angle (folds) and the axis length depend on X0.
-    Eigen::Matrix<double, 12, 1> g0 = Eigen::Matrix<double, 12, 1>::Zero();
-    if (h.rest_from_geometry)
-      dihedral_angle(P(m.X0, h.n[0]), P(m.X0, h.n[1]), P(m.X0, h.n[2]), P(m.X0, h.n[3]), &g0, nullptr);
-    Eigen::VectorXd& gL = L.bar_gL;
-    bar_length(&m.X0[h.n[0] * 3], &m.X0[h.n[1] * 3], 3, &gL, nullptr);
-    Eigen::Matrix<double, 12, 1> gL12 = Eigen::Matrix<double, 12, 1>::Zero();
-    gL12.head<6>() = gL;
-    if (want & kRefGrad) L.gX = L.g + e.U_r * g0 + e.U_L * gL12;
-    if (want & kMixed) L.KuX = L.K + gt * (e.U_tr * g0 + e.U_tL * gL12).transpose();
-  }
-}
 
 // Bucket index of a family: 0 bar, 1 spring, 2 fold, 3 bend (add_bucket's rule).
 int bucket_index(const std::string& bucket) {
@@ -267,6 +172,45 @@ double Model::energy_gradient_hessian(const Eigen::VectorXd& u, Eigen::VectorXd*
   return E;
 }
 
+namespace {
+// Element factors that follow X0 (calibrated areas and stiffnesses): an element stores
+// f_e(X0) U1_e(u, X0), so dE/dX0 gains U1_e df_e/dX0 and dR/dX0 gains g1_e df_e/dX0^T, where
+// df_e/dX0 includes df_e/ds ds/dX0 for the model's length scale s: summed over the elements
+// first, that chain is one rank-one term.
+void add_factor_sensitivities(const Model& m, const Eigen::VectorXd& x, Eigen::VectorXd* gX,
+                              std::vector<Eigen::Triplet<double>>* trip) {
+  Local L;
+  double sU = 0;
+  Eigen::VectorXd sg;
+  if (trip) sg.setZero(m.num_dofs());
+  auto add = [&](const FactorGradient& d, double d_scale) {
+    for (const auto& [dof, v] : d) {
+      if (gX) (*gX)[dof] += L.U1 * v;
+      if (trip) for (int a = 0; a < L.ndof; ++a) trip->emplace_back(L.dofs[a], dof, L.g1[a] * v);
+    }
+    if (d_scale == 0) return;
+    sU += L.U1 * d_scale;
+    if (trip) for (int a = 0; a < L.ndof; ++a) sg[L.dofs[a]] += L.g1[a] * d_scale;
+  };
+  for (const auto& b : m.bars) {
+    if (b.area_factor_dX0.empty() || m.families[b.family].is_null()) continue;
+    bar_local(m, b, x, kEnergy | kUnit, L);
+    add(b.area_factor_dX0, 0);
+  }
+  for (const auto& h : m.hinges) {
+    if ((h.stiffness_factor_dX0.empty() && h.stiffness_factor_dscale == 0) || m.families[h.family].is_null()) continue;
+    hinge_local(m, h, x, kEnergy | kUnit, L);
+    add(h.stiffness_factor_dX0, h.stiffness_factor_dscale);
+  }
+  for (const auto& [dof, v] : m.length_scale_dX0) {
+    if (gX) (*gX)[dof] += sU * v;
+    if (trip)
+      for (int r = 0; r < sg.size(); ++r)
+        if (sg[r] != 0) trip->emplace_back(r, dof, sg[r] * v);
+  }
+}
+}  // namespace
+
 void Model::reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* gX,
                                     Eigen::SparseMatrix<double>* KuX) const {
   const Eigen::VectorXd x = X0 + u;
@@ -281,6 +225,7 @@ void Model::reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* g
       for (int a = 0; a < L.ndof; ++a)
         for (int b = 0; b < L.ndof; ++b) trip.emplace_back(L.dofs[a], L.dofs[b], L.KuX(a, b));
   });
+  add_factor_sensitivities(*this, x, gX, KuX ? &trip : nullptr);
   if (KuX) {
     KuX->resize(n, n);
     KuX->setFromTriplets(trip.begin(), trip.end());
@@ -291,7 +236,7 @@ void Model::reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* g
 // Assembler: pattern once, scatter into values.
 
 Assembler::Assembler(const Model& model, std::vector<int> free_dofs, int threads)
-    : model_(model), free_(std::move(free_dofs)) {
+    : model_(model), free_(std::move(free_dofs)), shift_(model.tangent_shift) {
   const Model& m = model_;
   const int dim = m.dim, nn = m.num_nodes(), n = m.num_dofs();
   if (dim != 2 && dim != 3) throw std::invalid_argument("Assembler: model dimension must be 2 or 3");
@@ -543,6 +488,8 @@ double Assembler::evaluate(const Eigen::VectorXd& u, Eigen::VectorXd* g, bool he
     double* fv = Kff_.valuePtr();
     const long nf = Kff_.nonZeros();
     for (long k = 0; k < nf; ++k) fv[k] = ff_from_[k] >= 0 ? Kv[ff_from_[k]] : 0.0;
+    if (shift_ != 0)
+      for (int k : ff_diag_) fv[k] += shift_;
     ++hessians_;
   }
   ++evaluations_;

@@ -10,26 +10,55 @@ namespace oristudio {
 
 const OptionSpecList<ModelOptions>& ModelOptions::Declared() {
   static const OptionSpecList<ModelOptions> d = [] {
-    OptionSpecList<ModelOptions> o;
-    o.choice("panels", &ModelOptions::panels,
+    using M = ModelOptions;
+    OptionSpecList<M> o;
+    o.choice("panels", &M::panels,
              std::vector<std::pair<std::string, PanelScheme>>{{"N4B5", PanelScheme::N4B5}, {"N5B8", PanelScheme::N5B8}},
              "panel discretisation: N4B5 (shorter diagonal, MERLIN v1) or N5B8 (centre node, MERLIN2)")
         .noun("panel scheme");
-    o.choice("bend_rest", &ModelOptions::bend_rest_flat, std::vector<std::pair<std::string, bool>>{{"flat", true}, {"as-is", false}},
-             "bending hinges rest flat (theta0 = pi) or at their initial angle")
+    o.choice("centre", &M::centre,
+             std::vector<std::pair<std::string, PanelCentre>>{{"crossing", PanelCentre::DiagonalCrossing},
+                                                              {"shorter-diagonal", PanelCentre::ShorterDiagonal}},
+             "N5B8 centre node: where the diagonals cross, or on the shorter diagonal (MERLIN2: a non-planar quad bends "
+             "along it)")
+        .noun("panel centre")
+        .when([](const M& m) { return m.panels == PanelScheme::N5B8; }, "panels: N5B8");
+    o.choice("bend_rest", &M::bend_rest,
+             std::vector<std::pair<std::string, BendRest>>{{"flat", BendRest::Flat}, {"as-is", BendRest::AsIs}, {"angle", BendRest::Angle}},
+             "bending hinges rest flat (theta0 = pi), at their initial angle, or at bend_rest_angle (MERLIN2's ZeroBend)")
         .noun("bend rest");
-    o.boolean("bar_areas", [](ModelOptions& m) -> bool& { return m.bar_areas.enabled; },
-              "bar areas calibrated from the sheet (MERLIN2's 'auto'): a mapping {thickness, nu}");
-    o.real("bar_areas.thickness", [](ModelOptions& m) -> double& { return m.bar_areas.thickness; }, "sheet thickness t")
+    o.real("bend_rest_angle", &M::bend_rest_angle, "rest angle of every bending hinge, degrees (MERLIN2's ZeroBend value)")
+        .greater_than(0).less_than(360)
+        .when([](const M& m) { return m.bend_rest == BendRest::Angle; }, "bend_rest: angle");
+    o.boolean("bar_areas", [](M& m) -> bool& { return m.bar_areas.enabled; },
+              "bar areas calibrated from the sheet (minimum-norm, after Filipov et al.): a mapping {thickness, nu}");
+    o.real("bar_areas.thickness", [](M& m) -> double& { return m.bar_areas.thickness; }, "sheet thickness t")
         .greater_than(0).required();
-    o.real("bar_areas.nu", [](ModelOptions& m) -> double& { return m.bar_areas.nu; }, "Poisson's ratio of the sheet")
+    o.real("bar_areas.nu", [](M& m) -> double& { return m.bar_areas.nu; }, "Poisson's ratio of the sheet")
         .at_least(0).less_than(0.5);
+    o.boolean("fold_every_shared_edge", &M::fold_every_shared_edge,
+              "every edge two panels share is a fold hinge, 'F' and 'J' edges too (MERLIN2 knows no assignments)");
+    o.real("tangent_shift", &M::tangent_shift,
+           "added to every diagonal entry of the free-dof tangent Newton factors (MERLIN2: 1e-8); energies, forces and "
+           "the adjoint do not see it")
+        .at_least(0);
     return o;
   }();
   return d;
 }
 
-bool ModelOptions::IsValid(std::string* error) const { return Declared().check(*this, error); }
+bool ModelOptions::IsValid(std::string* error) const {
+  if (!Declared().check(*this, error)) return false;
+  if (!calibrator) return true;
+  if (bar_areas.enabled) {
+    if (error) *error = "bar_areas: a sheet calibrator (" + calibrator->name() + ") and bar_areas are two calibrations of the bar areas: choose one";
+    return false;
+  }
+  std::string why;
+  if (calibrator->check(*this, &why)) return true;
+  if (error) *error = calibrator->name() + ": " + why;
+  return false;
+}
 
 namespace {
 
@@ -92,6 +121,24 @@ std::string bucket_for(ElementKind kind, const std::string& family) {
   if (kind == ElementKind::PlanarSpring) return "spring";
   return family == "bend" ? "bend" : "fold";
 }
+// An element's factor from a SheetCalibrator: its calibrated value over the family law's own
+// (BarLaw::area() or SpringLaw::stiffness(); `what` names it), with its derivatives. Elements the
+// calibrator gives no value keep factor 1. Throws when the law has no such value (`use` says
+// which laws have).
+void calibrated_factor(const std::map<EdgeKey, CalibratedValue>& values, EdgeKey key, const SheetCalibrator& calibrator,
+                       const Family& family, const char* what, const char* use, double* factor, FactorGradient* d,
+                       double* d_scale) {
+  const auto it = values.find(key);
+  if (it == values.end()) return;
+  const double own = family.kind == ElementKind::Bar ? family.bar_law->area() : family.spring_law->stiffness();
+  if (!(own > 0))
+    throw std::invalid_argument(calibrator.name() + ": the law '" + family.law_name + "' of family '" + family.name + "' has no " +
+                                what + " to calibrate (use " + use + ")");
+  *factor = it->second.value / own;
+  for (const auto& [dof, v] : it->second.d) d->emplace_back(dof, v / own);
+  *d_scale = it->second.d_scale / own;
+}
+
 }  // namespace
 
 Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws,
@@ -108,11 +155,27 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
   std::vector<BarSpec> bars = pattern.bars;
   std::vector<HingeSpec> hinges = pattern.hinges;
   std::map<EdgeKey, double> areas;
-  if (options.bar_areas.enabled && pattern.faces.empty())
-    throw std::invalid_argument("bar_areas: calibrated bar areas need a pattern with faces (panels)");
+  SheetCalibration sheet;
+  const SheetCalibrator* calibrator = options.calibrator.get();
+  if ((options.bar_areas.enabled || calibrator) && pattern.faces.empty())
+    throw std::invalid_argument((calibrator ? calibrator->name() : std::string("bar_areas")) +
+                                ": calibrated bar areas need a pattern with faces (panels)");
   if (!pattern.faces.empty()) {
     if (m.dim != 3) throw std::invalid_argument("faces (panels) need a 3D pattern; planar patterns list bars and springs");
-    Triangulation tri = triangulate(pattern, options.panels);
+    Triangulation tri;
+    if (options.fold_every_shared_edge) {
+      Pattern p = pattern;
+      for (auto& e : p.edges)
+        if (e.assignment == 'F' || e.assignment == 'J') e.assignment = 'U';
+      tri = triangulate(p, options.panels, options.centre);
+    } else {
+      tri = triangulate(pattern, options.panels, options.centre);
+    }
+    if (calibrator) {
+      sheet = calibrator->calibrate(tri, pattern.faces);
+      m.length_scale = sheet.length_scale;
+      m.length_scale_dX0 = sheet.length_scale_dX0;
+    }
     if (options.bar_areas.enabled) areas = calibrated_areas(tri, pattern.faces, options.bar_areas);
     nodes = tri.nodes;
     bars.insert(bars.end(), tri.bars.begin(), tri.bars.end());
@@ -164,7 +227,11 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     const int f = family_index(b.family, ElementKind::Bar);
     if (f < 0) continue;
     Bar bar{{b.a, b.b}, f, 0.0};
-    if (options.bar_areas.enabled) {
+    if (calibrator && !m.families[f].is_null()) {
+      double unused = 0;
+      calibrated_factor(sheet.bar_area, edge_key(b.a, b.b), *calibrator, m.families[f], "cross-section area",
+                        "a law such as ogden-bar", &bar.area_factor, &bar.area_factor_dX0, &unused);
+    } else if (options.bar_areas.enabled) {
       auto it = areas.find(edge_key(b.a, b.b));
       if (it != areas.end()) {
         const double law_area = m.families[f].bar_law->area();
@@ -192,12 +259,20 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     if (!std::isnan(h.rest_angle)) {
       e.theta0 = h.rest_angle;
       e.rest_from_geometry = false;
-    } else if (h.family == "bend" && options.bend_rest_flat) {
+    } else if (h.family == "bend" && options.bend_rest == BendRest::Angle) {
+      e.theta0 = options.bend_rest_angle * M_PI / 180;
+      e.rest_from_geometry = false;
+    } else if (h.family == "bend" && options.bend_rest == BendRest::Flat) {
       e.theta0 = M_PI;
       e.rest_from_geometry = false;
     }
+    if (calibrator && !m.families[f].is_null())
+      calibrated_factor(sheet.hinge_stiffness, edge_key(h.j, h.k), *calibrator, m.families[f], "stiffness k",
+                        "enhanced-linear-spring or superlinear-bend", &e.stiffness_factor, &e.stiffness_factor_dX0,
+                        &e.stiffness_factor_dscale);
     m.hinges.push_back(e);
   }
+  m.tangent_shift = options.tangent_shift;
   m.update_rest_state();
   std::string err;
   if (!m.check(&err)) throw std::invalid_argument("degenerate pattern: " + err);

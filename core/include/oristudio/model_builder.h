@@ -37,14 +37,80 @@ struct BarAreaCalibration {
   double nu = 0.3;
 };
 
+/// Where bending hinges rest (ModelOptions::bend_rest).
+enum class BendRest { Flat, AsIs, Angle };
+
+/// Where N5B8 puts the centre node of a quad.
+enum class PanelCentre {
+  /// Where the diagonals cross (the midpoint of their common perpendicular when a non-planar
+  /// quad's diagonals are skew); a non-convex quad is split as in N4B5 instead.
+  DiagonalCrossing,
+  /// MERLIN2 (PrepareData.m, findbend): the point of the shorter diagonal nearest the other one
+  /// (the crossing for a planar quad), so a non-planar quad bends along its shorter diagonal;
+  /// ties go to the second diagonal (p1-p3). Every quad gets a centre, as in MERLIN2.
+  ShorterDiagonal
+};
+
+/// One value a SheetCalibrator computes for an element (a bar's cross-section area, a hinge's
+/// stiffness per unit length): its derivative in the triangulation's coordinates (dof = 3 node +
+/// component) at a fixed Model::length_scale, and its derivative in that length scale.
+struct CalibratedValue {
+  double value = 0;
+  FactorGradient d;
+  double d_scale = 0;
+};
+
+/// What a SheetCalibrator computes. Keys are node pairs, smaller id first: a bar's ends, a
+/// hinge's axis. Elements without a key keep their family law's own value.
+struct SheetCalibration {
+  std::map<std::pair<int, int>, CalibratedValue> bar_area;
+  std::map<std::pair<int, int>, CalibratedValue> hinge_stiffness;
+  /// A length the values depend on (e.g. a default computed from the fold lengths) and its
+  /// derivative in X0; d_scale of each value is taken at fixed length_scale.
+  double length_scale = 0;
+  FactorGradient length_scale_dX0;
+};
+
+struct ModelOptions;
+struct Triangulation;
+
+/// A material model calibrated from the sheet: bar areas and hinge stiffnesses computed from the
+/// triangulated geometry (MERLIN2's 'auto' model is one: studio/merlin2_auto.h). build_model
+/// scales each element's family law by value / BarLaw::area() or value / SpringLaw::stiffness()
+/// and keeps the derivatives, so a shape design differentiates them (the values are recomputed
+/// whenever the model is rebuilt from a new geometry; Model::reference_sensitivities).
+class SheetCalibrator {
+ public:
+  virtual ~SheetCalibrator() = default;
+  virtual std::string name() const = 0;
+  /// False, with *error saying why, when `options` do not fit (e.g. it needs N5B8).
+  virtual bool check(const ModelOptions& options, std::string* error) const = 0;
+  /// Inputs: tri   the triangulated sheet (tri.nodes: #nodes x 3, the model's X0)
+  ///         faces the pattern's faces (tri.face_centre is indexed like them)
+  /// Throws std::invalid_argument naming a face it cannot calibrate.
+  virtual SheetCalibration calibrate(const Triangulation& tri, const std::vector<std::vector<int>>& faces) const = 0;
+};
+
 struct ModelOptions {
   PanelScheme panels = PanelScheme::N4B5;
-  /// Bending hinges rest flat (theta0 = pi, MERLIN v1) or at their initial angle (MERLIN2 "as is").
-  bool bend_rest_flat = true;
+  PanelCentre centre = PanelCentre::DiagonalCrossing;  ///< N5B8 only
+  /// Where bending hinges rest: flat (theta0 = pi, MERLIN v1), at their initial angle (MERLIN2's
+  /// ZeroBend 'AsIs'), or all at bend_rest_angle (MERLIN2's ZeroBend = a value).
+  BendRest bend_rest = BendRest::Flat;
+  double bend_rest_angle = 180;  ///< degrees, with BendRest::Angle
   BarAreaCalibration bar_areas;
+  /// Calibrated bar areas and hinge stiffnesses (SheetCalibrator); exclusive with bar_areas.
+  /// Not a declared option: the studio sets it from a calibration preset (model.calibration).
+  std::shared_ptr<const SheetCalibrator> calibrator;
+  /// Every edge two panels share folds, 'F' and 'J' edges too (MERLIN2 knows no assignments).
+  bool fold_every_shared_edge = false;
+  /// Added to the diagonal of the free-dof tangent where it is assembled (Model::tangent_shift;
+  /// MERLIN2 adds 1e-8 I).
+  double tangent_shift = 0;
 
   static const OptionSpecList<ModelOptions>& Declared();
-  /// Checks every declared option; false with "key: why".
+  /// Checks every declared option, then the calibrator (exclusive with bar_areas, and its own
+  /// SheetCalibrator::check); false with "key: why".
   bool IsValid(std::string* error) const;
 };
 
@@ -62,6 +128,7 @@ struct Triangulation {
   std::vector<HingeSpec> hinges;    ///< family "fold" (creases) or "bend" (panel diagonals)
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> triangle_face;   ///< the pattern face each triangle comes from
+  std::vector<int> face_centre;     ///< per pattern face: its N5B8 centre node, -1 if none
 };
 
 /// Triangulates the faces of a 3D pattern and creates bars and hinges (see bar-and-hinge.md):
@@ -69,7 +136,8 @@ struct Triangulation {
 /// triangles becomes a hinge (fold if it is a crease M/V/U/C/J of the pattern's edges, bend if
 /// it is a diagonal inside a panel or an 'F' edge). Throws std::invalid_argument naming the face
 /// on degenerate input.
-Triangulation triangulate(const Pattern& pattern, PanelScheme scheme);
+Triangulation triangulate(const Pattern& pattern, PanelScheme scheme,
+                          PanelCentre centre = PanelCentre::DiagonalCrossing);
 
 /// Builds the model. `laws` maps each family the pattern uses to its law; a family absent
 /// from `laws` or bound to a null law is dropped from assembly (it costs nothing).
