@@ -14,6 +14,8 @@ add_library(oristudio_studio STATIC
   summary_json.cpp
   writers.cpp
   csv_writer.cpp
+  export_mesh.cpp
+  export_writer.cpp
   csv.cpp
   log.cpp
   interrupt.cpp

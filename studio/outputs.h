@@ -102,6 +102,8 @@ Writers make_writers(const OutputOptions& options, OutputFiles& out);
 
 /// The CSV writer (csv_writer.cpp).
 std::unique_ptr<OutputWriter> make_csv_writer();
+/// The export writer: FOLD, OBJ, STL (export_writer.cpp).
+std::unique_ptr<OutputWriter> make_export_writer();
 /// The writers backed by the render layer (VTU, PNG frames, plots; render_writers.cpp), which is
 /// compiled only when the render layer is built.
 void add_render_writers(const OutputOptions& options, Writers& writers);

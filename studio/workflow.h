@@ -35,6 +35,14 @@ struct OutputOptions {
   int width = 800, height = 600;
   bool plots = true;
   bool csv = true;
+  /// Exports (docs/outputs.md, "Exports"): FOLD with frames, OBJ and binary STL of chosen states.
+  bool fold = false;
+  int fold_every = 1;
+  bool obj = false;
+  bool stl = false;
+  std::string mesh_states = "final";  ///< final | ends | every
+  int mesh_every = 10;
+  double mesh_thickness = 0;
   /// Declared in studio/workflow_options.cpp, with the same machinery as the core's options.
   static const OptionSpecList<OutputOptions>& Declared();
   bool IsValid(std::string* error) const { return Declared().check(*this, error); }

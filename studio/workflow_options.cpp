@@ -21,6 +21,24 @@ const OptionSpecList<OutputOptions>& OutputOptions::Declared() {
     o.integer("png.width", &O::width, "snapshot width, pixels").at_least(16).at_most(8192);
     o.integer("png.height", &O::height, "snapshot height, pixels").at_least(16).at_most(8192);
     o.boolean("plots", &O::plots, "energy profiles and convergence plots as PNG");
+    o.boolean("fold", &O::fold,
+              "a FOLD 1.2 file per design: the crease pattern and its folded states as file_frames (FOLD viewer, "
+              "Origami Simulator, fold-file)");
+    o.integer("fold.every", &O::fold_every, "a folded frame every this many increments (and the last)").at_least(1);
+    o.boolean("obj", &O::obj, "Wavefront OBJ of the sheet at the output.mesh.states, one group per panel (Blender)");
+    o.boolean("stl", &O::stl, "binary STL of the sheet at the output.mesh.states (slicers: give output.mesh.thickness)");
+    const auto mesh = [](const O& s) { return s.obj || s.stl; };
+    o.choice("mesh.states", &O::mesh_states,
+             std::vector<std::pair<std::string, std::string>>{{"final", "final"}, {"ends", "ends"}, {"every", "every"}},
+             "states exported as OBJ / STL: final, ends (initial and final), every (every mesh.every-th increment "
+             "and the last); staged runs also export each stage's optimum")
+        .noun("state selection").when(mesh, "obj or stl");
+    o.integer("mesh.every", &O::mesh_every, "with states: every, a mesh every this many increments (and the last)")
+        .at_least(1).when([](const O& s) { return (s.obj || s.stl) && s.mesh_states == "every"; }, "states: every");
+    o.real("mesh.thickness", &O::mesh_thickness,
+           "sheet thickness: 0 = the mid-surface; t > 0 = a closed solid, the surface offset by +-t/2 along the "
+           "vertex normals with side walls")
+        .at_least(0).when(mesh, "obj or stl");
     return o;
   }();
   return d;

@@ -6,7 +6,7 @@ endif()
 # The VTK targets imported in render/ are not visible here, so the tests import their own.
 find_package(MPI QUIET COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel IOXML IOXMLParser IOImage RenderingCore RenderingOpenGL2)
+  CommonCore CommonDataModel IOXML IOXMLParser IOImage IOGeometry FiltersCore RenderingCore RenderingOpenGL2)
 
 add_executable(render_tests
   main_test.cpp
@@ -14,8 +14,10 @@ add_executable(render_tests
   snapshot_test.cpp
   plot_test.cpp
   display_test.cpp
-  atomic_test.cpp)
-target_link_libraries(render_tests PRIVATE oristudio_render Catch2::Catch2 ${VTK_LIBRARIES})
+  atomic_test.cpp
+  export_read_test.cpp)
+# The exports are the studio's (studio/export_mesh.h); VTK's readers check them here.
+target_link_libraries(render_tests PRIVATE oristudio_render oristudio_studio Catch2::Catch2 ${VTK_LIBRARIES})
 # The no-display test asks the vtkRenderWindow factory which implementation it would get.
 vtk_module_autoinit(TARGETS render_tests MODULES ${VTK_LIBRARIES})
 
