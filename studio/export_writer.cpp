@@ -74,7 +74,7 @@ class ExportWriter : public OutputWriter {
         const PathState& s = path.states[k];
         nlohmann::json extra = {{"oristudio:increment", k},
                                 {"oristudio:load_factor", s.load_factor},
-                                {"oristudio:" + run.axis.short_label(), run.axis.at(s)},
+                                {"oristudio:displacement", run.axis.at(s)},  // what the profiles show
                                 {"oristudio:energy", s.energy.total()},
                                 {"oristudio:stable", s.stable}};
         frames.push_back({coords(k), state_title(run, s, k), extra});

@@ -209,7 +209,9 @@ TEST_CASE("the OBJ reads back through obj-file with one group per panel", "[expo
   const Eigen::Vector3d mid(c[0], c[1], c[2]);
   const Eigen::Vector3d top = back.nodes.row(120).transpose(), bottom = back.nodes.row(241).transpose();
   CHECK((0.5 * (top + bottom) - mid).norm() == Approx(0).margin(1e-12));
-  CHECK((top - bottom).norm() == Approx(0.05).epsilon(1e-12));
+  // t, up to 1/cos(half the corner panel's bend along its diagonal), which is tiny.
+  CHECK((top - bottom).norm() == Approx(0.05).epsilon(1e-6));
+  CHECK((top - bottom).norm() >= 0.05 * (1 - 1e-15));
 }
 
 TEST_CASE("the thick STL is a closed, outward-oriented solid of the sheet's volume", "[exports]") {
@@ -245,7 +247,8 @@ TEST_CASE("a thick sheet of one square is a closed box of volume area x t", "[ex
   CHECK(m.F.size() == 4 + 8);
   CHECK(closed_and_oriented(m.F));
   double v = 0;
-  for (const auto& t : m.F) v += m.V.row(t[0]).dot(m.V.row(t[1]).cross(m.V.row(t[2]))) / 6;
+  const auto x = [&](int i) -> Eigen::Vector3d { return m.V.row(i).transpose(); };
+  for (const auto& t : m.F) v += x(t[0]).dot(x(t[1]).cross(x(t[2]))) / 6;
   CHECK(v == Approx(0.6).epsilon(1e-12));
   CHECK(m.V.row(0).z() == Approx(0.05));
   CHECK(m.group_names == std::vector<std::string>{"panel_0", "side"});
@@ -283,4 +286,49 @@ TEST_CASE("fold angles follow FOLD's sign: a valley folds towards the normal sid
   X(2, 2) = X(3, 2) = -std::sin(a);
   CHECK(fold_angles_deg(s, edges, X)[0] == Approx(-2 * a * 180 / M_PI).epsilon(1e-12));
   CHECK(fold_angles_deg(s, edges, p.nodes)[0] == 0);
+}
+
+TEST_CASE("a staged run exports each stage's optimum as the stage ends", "[exports]") {
+  const fs::path dir = scratch("exports_staged");
+  const fs::path o = dir / "out";
+  const int rc = run(args({"run", workflow("miura-unit-staged.yaml").string(), "-o", o.string(), "--set",
+                           "stages.count=1", "--set", "analysis.increments=20",
+                           "--set", "output.fold=true", "--set", "output.stl=true"}),
+                     dir);
+  REQUIRE(rc == 0);
+  const json s = json::parse(slurp(o / "summary.json"));
+  std::vector<std::string> files = s["files"];
+  for (const char* f : {"stage_00/export_optimal/optimal.fold", "stage_00/export_optimal/optimal_0020.stl",
+                        "stage_01/export_optimal/optimal.fold", "stage_01/export_optimal/optimal_0020.stl",
+                        "export_initial/initial.fold", "export_optimal/optimal_0020.stl"}) {
+    INFO(f);
+    CHECK(std::find(files.begin(), files.end(), f) != files.end());
+    CHECK(fs::exists(o / f));
+  }
+  // The last stage's optimum is the run's optimum: the same sheet.
+  CHECK(slurp(o / "stage_01/export_optimal/optimal_0020.stl").substr(84) == slurp(o / "export_optimal/optimal_0020.stl").substr(84));
+}
+
+TEST_CASE("a truss pattern has no sheet to export: a warning, and every other output", "[exports]") {
+  const fs::path dir = scratch("exports_truss");
+  const fs::path o = dir / "out";
+  const int rc = run(args({"run", workflow("three-crease.yaml").string(), "-o", o.string(), "--set", "output.fold=true",
+                           "--set", "output.stl=true"}),
+                     dir);
+  REQUIRE(rc == 0);
+  const json s = json::parse(slurp(o / "summary.json"));
+  REQUIRE(s["warnings"].size() == 1);
+  CHECK_THAT(s["warnings"][0].get<std::string>(), Catch::Contains("no FOLD, OBJ or STL export: the pattern has no panels"));
+  CHECK(fs::exists(o / "profile_initial.csv"));
+  CHECK(!fs::exists(o / "export_initial"));
+}
+
+TEST_CASE("export options are checked like every other key", "[exports]") {
+  const fs::path dir = scratch("exports_bad");
+  const Child c = spawn({"validate", workflow("merlin-folding.yaml").string(), "--set", "output.mesh.thickness=-1"}, dir);
+  CHECK(wait_for(c) == 2);
+  CHECK_THAT(c.err(), Catch::Contains("output.mesh.thickness"));
+  const Child d = spawn({"validate", workflow("merlin-folding.yaml").string(), "--set", "output.mesh.states=some"}, dir);
+  CHECK(wait_for(d) == 2);
+  CHECK_THAT(d.err(), Catch::Contains("output.mesh.states"));
 }
