@@ -64,9 +64,10 @@ TEST_CASE("VTK reads the binary STL of a thick sheet as a closed solid of volume
   vtkNew<vtkMassProperties> mp;
   mp->SetInputData(p);
   mp->Update();
-  // The sheet is 4 x 4, folded along a line of nodes (isometric): area 16; the offset surfaces
-  // at the fold differ from the mid-surface by O(t^2).
-  CHECK(mp->GetVolume() == Approx(16 * t).epsilon(1e-3));
+  // The sheet is 4 x 4, folded along a line of nodes (isometric): area 16. At the fold the
+  // offset keeps both panels t thick (the mitre of two slabs), so the volume is exact up to
+  // the float32 coordinates of STL.
+  CHECK(mp->GetVolume() == Approx(16 * t).epsilon(1e-5));
 
   vtkNew<vtkSTLReader> thin;
   thin->SetFileName((dir / "thin.stl").c_str());

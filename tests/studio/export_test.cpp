@@ -229,6 +229,9 @@ TEST_CASE("the thick STL is a closed, outward-oriented solid of the sheet's volu
     const double V = signed_volume(m);
     CHECK(V > 0);
     CHECK(V == Approx(0.05 * surfaces / 2).epsilon(0.02));
+    // ... and t times the sheet's area, 100 parallelograms 2 x 2 at 60 degrees (MERLIN's
+    // ConfigMiura(5, 5, 60, 2, 2, 15)): the bars barely stretch, the offset keeps the panels t thick.
+    CHECK(V == Approx(0.05 * 100 * 4 * std::sin(M_PI / 3)).epsilon(1e-4));
     // The normals written are the triangles' own (outward).
     for (size_t t = 0; t < m.tris.size(); ++t)
       CHECK(m.normals[t].dot((m.tris[t][1] - m.tris[t][0]).cross(m.tris[t][2] - m.tris[t][0]).normalized()) ==
