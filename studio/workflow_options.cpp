@@ -36,8 +36,8 @@ const OptionSpecList<OutputOptions>& OutputOptions::Declared() {
     o.integer("mesh.every", &O::mesh_every, "with states: every, a mesh every this many increments (and the last)")
         .at_least(1).when([](const O& s) { return (s.obj || s.stl) && s.mesh_states == "every"; }, "states: every");
     o.real("mesh.thickness", &O::mesh_thickness,
-           "sheet thickness: 0 = the mid-surface; t > 0 = a closed solid, the surface offset by +-t/2 along the "
-           "vertex normals with side walls")
+           "sheet thickness: 0 = the mid-surface; t > 0 = a closed solid for 3D printing, the surface offset by "
+           "+-t/2 (every panel t thick) with side walls")
         .at_least(0).when(mesh, "obj or stl");
     return o;
   }();
