@@ -28,3 +28,14 @@ foreach(_p ori-miura ori-ogden-bar ori-enhanced-linear-spring)
     add_dependencies(oristudio_bench_merlin ${_p})
   endif()
 endforeach()
+
+# Frames per second of the PNG frame writer (issue 14, docs/outputs.md); its Miura scenes need
+# the same plugins as the MERLIN comparison.
+if(TARGET oristudio_render)
+  add_executable(oristudio_bench_render render_sequence.cpp)
+  target_link_libraries(oristudio_bench_render PRIVATE oristudio_studio)
+  get_target_property(_merlin_deps oristudio_bench_merlin MANUALLY_ADDED_DEPENDENCIES)
+  if(_merlin_deps)
+    add_dependencies(oristudio_bench_render ${_merlin_deps})
+  endif()
+endif()

@@ -5,6 +5,9 @@
 #include <sys/resource.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <string>
 #include <initializer_list>
 #include <utility>
 #include <vector>
@@ -26,6 +29,21 @@ inline SceneDescription miura_sheet(int n, double theta, double a, double b, dou
   d.pattern_params.set("b", b);
   d.pattern_params.set("gamma", gamma);
   return d;
+}
+
+/// "5,10,20" as {5, 10, 20} (the --n argument of the benchmarks); false if an entry is not an
+/// integer >= 1.
+inline bool size_list(const std::string& text, std::vector<int>* sizes) {
+  sizes->clear();
+  std::stringstream ss(text);
+  std::string t;
+  while (std::getline(ss, t, ',')) {
+    char* end = nullptr;
+    const long n = std::strtol(t.c_str(), &end, 10);
+    if (t.empty() || *end != '\0' || n < 1 || n > 100000) return false;
+    sizes->push_back(static_cast<int>(n));
+  }
+  return !sizes->empty();
 }
 
 inline int miura_node(int n, int i, int j) { return i * (2 * n + 1) + j; }

@@ -12,6 +12,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOImage
   RenderingCore
   RenderingOpenGL2
+  RenderingAnnotation
   RenderingFreeType
   RenderingContext2D
   RenderingContextOpenGL2
@@ -21,6 +22,8 @@ add_library(oristudio_render SHARED
   src/frame_check.cpp
   src/vtu.cpp
   src/offscreen.cpp
+  src/camera.cpp
+  src/sequence.cpp
   src/snapshot.cpp
   src/plot.cpp
   src/display.cpp)

@@ -13,6 +13,7 @@ PKGS=(
   libsvgpp-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev libtinyobjloader-dev
   mpi-default-dev
   xvfb xauth mesa-utils libgl1-mesa-dri
+  ffmpeg
   clang libclang-rt-14-dev llvm
 )
 missing=()

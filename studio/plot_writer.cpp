@@ -9,6 +9,78 @@
 
 namespace oristudio::studio {
 
+// The families' energies, the total split into stable (solid) and unstable (dashed)
+// stretches, the located critical points, the branch switches and the states drawn as frames.
+std::vector<render::Series> energy_profile_series(const DesignOutput& d, const RunResults& run) {
+  const DisplacementAxis& axis = run.axis;
+  const auto& states = d.path->states;
+  std::vector<render::Series> series(3);
+  series[0].name = "bars";
+  series[1].name = "springs / folds";
+  series[2].name = "bending";
+  for (const auto& s : states) {
+    for (auto& se : series) se.x.push_back(axis.at(s));
+    series[0].y.push_back(s.energy.bar);
+    series[1].y.push_back(s.energy.spring + s.energy.fold);
+    series[2].y.push_back(s.energy.bend);
+  }
+  if (d.scene->model.hinges.empty()) series.erase(series.begin() + 2);
+  bool named[2] = {false, false};
+  for (size_t i = 0; i < states.size();) {
+    size_t j = i;
+    while (j + 1 < states.size() && states[j + 1].stable == states[i].stable) ++j;
+    render::Series t;
+    const bool stable = states[i].stable;
+    t.name = named[stable] ? "" : !run.workflow->path.stability ? "total" : (stable ? "total, stable" : "total, unstable");
+    named[stable] = true;
+    t.style = stable ? "line" : "dashed";
+    t.color = {0.1, 0.1, 0.1};
+    // Each stretch reaches to the next state, so the curve is unbroken.
+    for (size_t k = i; k <= std::min(j + 1, states.size() - 1); ++k) {
+      t.x.push_back(axis.at(states[k]));
+      t.y.push_back(states[k].energy.total());
+    }
+    series.push_back(t);
+    i = j + 1;
+  }
+  // Markers: frames small grey dots, critical points red diamonds, branch switches purple squares.
+  render::Series crit, branch, frames;
+  crit.name = "critical points";
+  crit.color = {0.84, 0.1, 0.1}, crit.marker = "diamond", crit.marker_size = 13;
+  branch.name = "branch switches";
+  branch.color = {0.5, 0.2, 0.7}, branch.marker = "square", branch.marker_size = 11;
+  frames.color = {0.4, 0.4, 0.4}, frames.marker_size = 8;
+  for (const PathEvent& e : d.path->events) {
+    if (e.step < 1 || e.step >= static_cast<int>(states.size())) continue;
+    if (e.kind == "critical-point") {
+      crit.x.push_back(axis.at(e, *d.scene));
+      // Between the two increments that bracket it, unless it was located by re-solving.
+      const double a = states[e.step - 1].energy.total(), b = states[e.step].energy.total();
+      const double x0 = axis.at(states[e.step - 1]), x1 = axis.at(states[e.step]);
+      const double w = x1 != x0 ? std::clamp((crit.x.back() - x0) / (x1 - x0), 0.0, 1.0) : 1.0;
+      crit.y.push_back(e.refined ? e.energy_at : a + w * (b - a));
+    } else if (e.kind == "branch-switch") {
+      branch.x.push_back(axis.at(states[e.step]));
+      branch.y.push_back(states[e.step].energy.total());
+    }
+  }
+  const OutputOptions& o = run.workflow->output;
+  if (o.png) {
+    frames.name = "frames drawn";
+    for (size_t k : frame_selection(states.size(), o.png_every, o.png_frames)) {
+      frames.x.push_back(axis.at(states[k]));
+      frames.y.push_back(states[k].energy.total());
+    }
+  }
+  for (render::Series* m : {&frames, &crit, &branch}) {
+    if (m->x.empty()) continue;
+    m->style = "points";
+    series.push_back(*m);
+  }
+  return series;
+}
+
+
 namespace {
 
 using Series = std::vector<render::Series>;
@@ -21,7 +93,7 @@ class PlotWriter : public OutputWriter {
   void write(const RunResults& run, OutputFiles& out) override {
     const bool any = !run.designs().empty() || !run.history.empty() || !run.stages.empty() || run.bifurcation;
     if (!any || !session_->available(out)) return;
-    for (const DesignOutput& d : run.designs()) energy_profile(d, run.axis, out);
+    for (const DesignOutput& d : run.designs()) energy_profile(d, run, out);
     if (!run.history.empty()) convergence(run.history, out);
     if (!run.stages.empty()) stages(run, out);
     if (run.bifurcation) bifurcation(*run.bifurcation, run, out);
@@ -42,21 +114,9 @@ class PlotWriter : public OutputWriter {
     out.add(file);
   }
 
-  static void energy_profile(const DesignOutput& d, const DisplacementAxis& axis, OutputFiles& out) {
-    Series series(4);
-    series[0].name = "bars";
-    series[1].name = "springs / folds";
-    series[2].name = "bending";
-    series[3].name = "total";
-    for (const auto& s : d.path->states) {
-      for (auto& se : series) se.x.push_back(axis.at(s));
-      series[0].y.push_back(s.energy.bar);
-      series[1].y.push_back(s.energy.spring + s.energy.fold);
-      series[2].y.push_back(s.energy.bend);
-      series[3].y.push_back(s.energy.total());
-    }
-    if (d.scene->model.hinges.empty()) series.erase(series.begin() + 2);
-    plot(series, "Energy profile, " + d.tag + " design", axis.label(), "stored energy", "energy_" + d.tag + ".png", out);
+  static void energy_profile(const DesignOutput& d, const RunResults& run, OutputFiles& out) {
+    plot(energy_profile_series(d, run), "Energy profile, " + d.tag + " design", run.axis.label(), "stored energy",
+         "energy_" + d.tag + ".png", out);
   }
 
   // Stages follow each other along one iteration axis (stage k starts after stage k-1's last

@@ -31,8 +31,19 @@ struct OutputOptions {
   std::string dir = "out";
   bool vtu = true;
   bool png = true;
-  int png_every = 1;
+  int png_every = 0;   ///< 0: png_frames spread over the path
+  int png_frames = 30;
   int width = 800, height = 600;
+  std::string png_color_by = "none";
+  bool png_creases = true;
+  bool png_ghost = false;
+  bool png_profile = false;
+  std::string png_view = "auto";
+  double png_azimuth = 40, png_elevation = 35;
+  bool animation = false;
+  std::string animation_format = "gif";
+  double animation_fps = 10;
+  int animation_width = 0;  ///< 0: the frames' width
   bool plots = true;
   bool csv = true;
   /// Declared in studio/workflow_options.cpp, with the same machinery as the core's options.

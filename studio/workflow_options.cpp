@@ -17,10 +17,37 @@ const OptionSpecList<OutputOptions>& OutputOptions::Declared() {
     o.boolean("csv", &O::csv, "energy profiles, optimization history and stages as CSV");
     o.boolean("vtu", &O::vtu, "one VTU per increment and a PVD series per analysed design (ParaView)");
     o.boolean("png", &O::png, "PNG snapshots of the deformation: true / false, or a mapping of their settings");
-    o.integer("png.every", &O::png_every, "a snapshot every this many increments (and the last)").at_least(1);
+    o.integer("png.every", &O::png_every, "a snapshot every this many increments (and the last); 0: png.frames spread over the path")
+        .at_least(0);
+    o.integer("png.frames", &O::png_frames, "with png.every 0: at most this many snapshots, spread evenly over the path (first and last included)")
+        .at_least(2);
     o.integer("png.width", &O::width, "snapshot width, pixels").at_least(16).at_most(8192);
     o.integer("png.height", &O::height, "snapshot height, pixels").at_least(16).at_most(8192);
+    o.choice("png.color_by", &O::png_color_by,
+             std::vector<std::pair<std::string, std::string>>{{"none", "none"}, {"strain_energy_density", "strain_energy_density"},
+                                                              {"fold_energy", "fold_energy"}, {"bar_strain", "bar_strain"},
+                                                              {"displacement", "displacement"}},
+             "colour the panels by strain energy density (bars + bending, per area) or displacement magnitude, or the bars by fold energy or strain; one colour range over the sequence, with a colour bar")
+        .noun("field");
+    o.boolean("png.creases", &O::png_creases, "crease colours: mountain red, valley blue, flat and facet grey, boundary black");
+    o.boolean("png.ghost", &O::png_ghost, "the undeformed shape as a light outline behind each frame");
+    o.boolean("png.profile", &O::png_profile, "each frame side by side with the energy profile, a marker at its state");
+    o.choice("png.view", &O::png_view,
+             std::vector<std::pair<std::string, std::string>>{{"auto", "auto"}, {"top", "top"}, {"front", "front"},
+                                                              {"iso", "iso"}, {"angles", "angles"}},
+             "camera, fixed over the sequence: auto (top for a flat path, else iso), top, front, iso, or angles (png.azimuth, png.elevation)")
+        .noun("view");
+    const auto angles = [](const O& x) { return x.png_view == "angles"; };
+    o.real("png.azimuth", &O::png_azimuth, "degrees about z, from the front (-y) towards +x").when(angles, "png.view: angles");
+    o.real("png.elevation", &O::png_elevation, "degrees above the xy plane").at_least(-90).at_most(90).when(angles, "png.view: angles");
     o.boolean("plots", &O::plots, "energy profiles and convergence plots as PNG");
+    o.boolean("animation", &O::animation, "an animation of each design's PNG frames (needs png and the ffmpeg program): true / false, or a mapping of its settings");
+    o.choice("animation.format", &O::animation_format,
+             std::vector<std::pair<std::string, std::string>>{{"gif", "gif"}, {"mp4", "mp4"}, {"both", "both"}},
+             "gif, mp4 (H.264) or both").noun("format");
+    o.real("animation.fps", &O::animation_fps, "frames per second").greater_than(0).at_most(120);
+    o.integer("animation.width", &O::animation_width, "width in pixels (the height keeps the frames' aspect); 0: the frames' width")
+        .at_least(0).at_most(8192);
     return o;
   }();
   return d;

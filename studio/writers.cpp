@@ -46,7 +46,8 @@ Writers make_writers(const OutputOptions& options, OutputFiles& out) {
 #ifdef ORISTUDIO_HAVE_RENDER
   add_render_writers(options, w);
 #else
-  if (options.vtu || options.png || options.plots) out.warn("built without the render layer: no VTU or PNG output");
+  if (options.vtu || options.png || options.plots || options.animation)
+    out.warn("built without the render layer: no VTU, PNG or animation output");
 #endif
   (void)out;
   return w;

@@ -24,4 +24,4 @@ analysis:
   newton: {residual_tolerance: 1.0e-10, correction_tolerance: 1.0e-12}
 output:
   dir: out/fold-square-twist
-  png: {every: 10, width: 800, height: 600}
+  png: {every: 10, width: 800, height: 600, color_by: strain_energy_density}

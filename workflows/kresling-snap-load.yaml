@@ -20,4 +20,4 @@ analysis:
   load: {initial_load_factor: 0.5, increments: 400, max_displacement: 1.2, monitor: {node: 6, component: z}}
 output:
   dir: out/kresling-snap-load
-  png: {every: 20, width: 600, height: 450}
+  png: {every: 20, width: 600, height: 450, color_by: strain_energy_density}

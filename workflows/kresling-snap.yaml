@@ -22,4 +22,4 @@ analysis:
   stable_tracking: true
 output:
   dir: out/kresling-snap
-  png: {every: 10, width: 600, height: 450}
+  png: {every: 10, width: 600, height: 450, color_by: strain_energy_density}

@@ -23,4 +23,4 @@ analysis:
   load: {initial_load_factor: 0.5, increments: 20, monitor: {node: 120, component: x}}
 output:
   dir: out/merlin-folding
-  png: {every: 5}
+  png: {every: 5, color_by: strain_energy_density}

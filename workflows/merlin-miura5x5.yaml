@@ -21,4 +21,4 @@ analysis:
   load: {initial_load_factor: 0.06, increments: 160, monitor: {node: 60, component: z}}
 output:
   dir: out/merlin-miura5x5
-  png: {every: 10}
+  png: {every: 10, color_by: strain_energy_density}

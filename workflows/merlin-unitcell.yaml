@@ -20,4 +20,4 @@ analysis:
   newton: {residual_tolerance: 1.0e-12, correction_tolerance: 1.0e-12}
 output:
   dir: out/merlin-unitcell
-  png: {every: 15}
+  png: {every: 15, color_by: strain_energy_density}

@@ -41,4 +41,4 @@ stages:
     - {key: materials.fold.k, initial: 0.04, final: 0.06}
 output:
   dir: out/miura-unit-staged
-  png: {every: 5}
+  png: {every: 5, color_by: strain_energy_density}

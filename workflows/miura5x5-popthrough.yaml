@@ -21,4 +21,4 @@ analysis:
   stable_tracking: true
 output:
   dir: out/miura5x5-popthrough
-  png: {every: 10}
+  png: {every: 10, color_by: strain_energy_density}

@@ -25,4 +25,4 @@ analysis:
   newton: {residual_tolerance: 1.0e-10, correction_tolerance: 1.0e-12}
 output:
   dir: out/obj-miura
-  png: {every: 5, width: 800, height: 600}
+  png: {every: 5, width: 800, height: 600, color_by: strain_energy_density}

@@ -31,4 +31,4 @@ optimizer:
   max_evaluations: 100
 output:
   dir: out/one-crease-3d
-  png: {every: 10}
+  png: {every: 10, color_by: strain_energy_density}

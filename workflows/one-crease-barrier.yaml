@@ -37,4 +37,4 @@ optimizer:
   max_evaluations: 150
 output:
   dir: out/one-crease-barrier
-  png: {every: 5, width: 800, height: 600}
+  png: {every: 5, width: 800, height: 600, color_by: bar_strain}

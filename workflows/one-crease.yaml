@@ -27,4 +27,4 @@ optimizer:
   max_evaluations: 100
 output:
   dir: out/one-crease
-  png: {every: 5, width: 800, height: 600}
+  png: {every: 5, width: 800, height: 600, color_by: bar_strain}

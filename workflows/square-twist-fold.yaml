@@ -27,4 +27,4 @@ analysis:
   stable_tracking: true
 output:
   dir: out/square-twist-fold
-  png: {every: 10, width: 600, height: 450}
+  png: {every: 10, width: 600, height: 450, color_by: strain_energy_density}

@@ -23,4 +23,4 @@ analysis:
   newton: {residual_tolerance: 1.0e-12}
 output:
   dir: out/three-crease-full
-  png: {every: 20, width: 800, height: 600}
+  png: {every: 20, width: 800, height: 600, color_by: bar_strain}

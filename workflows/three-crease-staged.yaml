@@ -38,4 +38,4 @@ stages:
     - {key: optimizer.optimality_tolerance, initial: 1.0e-3, final: 1.0e-6}
 output:
   dir: out/three-crease-staged
-  png: {every: 10}
+  png: {every: 10, color_by: bar_strain}

@@ -20,4 +20,4 @@ analysis:
   stable_tracking: true
 output:
   dir: out/waterbomb-popthrough
-  png: {every: 10, width: 600, height: 450}
+  png: {every: 10, width: 600, height: 450, color_by: strain_energy_density}

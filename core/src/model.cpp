@@ -1,6 +1,7 @@
 // Assembly of the bar-and-hinge energy, internal force, tangent stiffness and the shape
 // sensitivities (paper Section 4.2, eq. 33-36, in their exact general form).
 #include "oristudio/model.h"
+#include "oristudio/element_energies.h"
 
 #include <algorithm>
 #include <chrono>
@@ -242,6 +243,22 @@ EnergySplit Model::energy(const Eigen::VectorXd& u) const {
   const Eigen::VectorXd x = X0 + u;
   EnergySplit e;
   for_each_element(*this, x, kEnergy, [&](const Local& L, const Family& f) { add_bucket(e, f.bucket, L.U); });
+  return e;
+}
+
+ElementEnergies element_energies(const Model& m, const Eigen::VectorXd& u) {
+  const Eigen::VectorXd x = m.X0 + u;
+  ElementEnergies e{Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.bars.size())),
+                    Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.springs.size())),
+                    Eigen::VectorXd::Zero(static_cast<Eigen::Index>(m.hinges.size()))};
+  Local L;
+  const auto& fam = m.families;
+  for (size_t k = 0; k < m.bars.size(); ++k)
+    if (!fam[m.bars[k].family].is_null()) bar_local(m, m.bars[k], x, kEnergy, L), e.bar[k] = L.U;
+  for (size_t k = 0; k < m.springs.size(); ++k)
+    if (!fam[m.springs[k].family].is_null()) spring_local(m, m.springs[k], x, kEnergy, L), e.spring[k] = L.U;
+  for (size_t k = 0; k < m.hinges.size(); ++k)
+    if (!fam[m.hinges[k].family].is_null()) hinge_local(m, m.hinges[k], x, kEnergy, L), e.hinge[k] = L.U;
   return e;
 }
 

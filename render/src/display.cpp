@@ -63,18 +63,6 @@ int local_display_number(const std::string& d) {
   return std::atoi(rest.c_str());
 }
 
-std::string find_on_path(const std::string& exe) {
-  const char* path = std::getenv("PATH");
-  std::stringstream dirs(path && *path ? path : "/usr/local/bin:/usr/bin:/bin");
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) dir = ".";
-    const std::string cand = dir + "/" + exe;
-    if (::access(cand.c_str(), X_OK) == 0) return cand;
-  }
-  return "";
-}
-
 std::string tail_of_file(const std::string& path, size_t max_chars) {
   std::ifstream in(path);
   std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -134,6 +122,18 @@ std::string describe_exit(int status) {
 }
 
 }  // namespace
+
+std::string find_on_path(const std::string& exe) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path && *path ? path : "/usr/local/bin:/usr/bin:/bin");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) dir = ".";
+    const std::string cand = dir + "/" + exe;
+    if (::access(cand.c_str(), X_OK) == 0) return cand;
+  }
+  return "";
+}
 
 namespace detail {
 

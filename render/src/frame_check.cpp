@@ -30,6 +30,34 @@ void check_frame(const Frame& f, const std::string& what) {
     if (v.size() != static_cast<Eigen::Index>(f.lines.size()))
       bad("line_data '" + name + "' has " + std::to_string(v.size()) + " values for " +
           std::to_string(f.lines.size()) + " bars");
+  for (const auto& [name, v] : f.polygon_data)
+    if (v.size() != static_cast<Eigen::Index>(f.polygons.size()))
+      bad("polygon_data '" + name + "' has " + std::to_string(v.size()) + " values for " +
+          std::to_string(f.polygons.size()) + " polygons");
+  if (!f.line_kinds.empty() && f.line_kinds.size() != f.lines.size())
+    bad("line_kinds has " + std::to_string(f.line_kinds.size()) + " entries for " +
+        std::to_string(f.lines.size()) + " bars");
+}
+
+FieldTarget field_target(const Frame& f, const std::string& field) {
+  if (field.empty()) return FieldTarget::None;
+  if (f.polygon_data.count(field)) return FieldTarget::PanelCells;
+  if (f.point_data.count(field)) return FieldTarget::PanelPoints;
+  if (f.line_data.count(field)) return FieldTarget::Lines;
+  return FieldTarget::None;
+}
+
+Eigen::VectorXd field_values(const Frame& f, const std::string& field) {
+  switch (field_target(f, field)) {
+    case FieldTarget::PanelCells: return f.polygon_data.at(field);
+    case FieldTarget::PanelPoints: {
+      const Eigen::MatrixXd& m = f.point_data.at(field);
+      return m.cols() == 1 ? Eigen::VectorXd(m.col(0)) : Eigen::VectorXd(m.rowwise().norm());
+    }
+    case FieldTarget::Lines: return f.line_data.at(field);
+    case FieldTarget::None: break;
+  }
+  return {};
 }
 
 }  // namespace oristudio::render::detail

@@ -23,6 +23,7 @@
 #include <stdexcept>
 
 #include "offscreen.h"
+#include "chart.h"
 #include "oristudio/render/render.h"
 
 namespace oristudio::render {
@@ -96,6 +97,15 @@ std::pair<int, int> legend_corner(const std::vector<Clean>& data, bool log_y) {
   return {corners[best][0], corners[best][1]};
 }
 
+int marker_style(const std::string& m) {
+  if (m == "circle") return vtkPlotPoints::CIRCLE;
+  if (m == "diamond") return vtkPlotPoints::DIAMOND;
+  if (m == "square") return vtkPlotPoints::SQUARE;
+  if (m == "cross") return vtkPlotPoints::CROSS;
+  if (m == "plus") return vtkPlotPoints::PLUS;
+  return -1;
+}
+
 void style_axis(vtkAxis* a, const std::string& title, int font) {
   a->SetTitle(title);
   a->GetTitleProperties()->SetFontSize(font);
@@ -108,30 +118,27 @@ void style_axis(vtkAxis* a, const std::string& title, int font) {
 
 }  // namespace
 
-void render_plot(const std::vector<Series>& series, const PlotOptions& options,
-                 const std::string& png) {
-  const std::string what = "render_plot('" + png + "')";
+namespace detail {
+
+void check_series(const std::vector<Series>& series, const std::string& what) {
   for (const auto& s : series)
     if (s.x.size() != s.y.size())
       throw std::runtime_error(what + ": series '" + s.name + "' has " + std::to_string(s.x.size()) +
                                " x values and " + std::to_string(s.y.size()) + " y values");
   for (const auto& s : series)
+    if (marker_style(s.marker) < 0)
+      throw std::runtime_error(what + ": series '" + s.name + "' has unknown marker '" + s.marker +
+                               "' (expected circle, diamond, square, cross or plus)");
+  for (const auto& s : series)
     if (s.style != "line" && s.style != "points" && s.style != "dashed")
       throw std::runtime_error(what + ": series '" + s.name + "' has unknown style '" + s.style +
                                "' (expected line, points or dashed)");
 
-  auto win = detail::make_offscreen_window(options.width, options.height, what);
+}
+
+void fill_chart(vtkChartXY* chart, const std::vector<Series>& series, const PlotOptions& options) {
   const double px = std::min(options.width, options.height) / 600.0;
   const int font = std::max(11, static_cast<int>(std::lround(15 * px)));
-
-  vtkNew<vtkRenderer> ren;
-  ren->SetBackground(1, 1, 1);
-  win->AddRenderer(ren);
-  vtkNew<vtkContextActor> actor;
-  vtkNew<vtkChartXY> chart;
-  actor->GetScene()->AddItem(chart);
-  actor->GetScene()->SetRenderer(ren);
-  ren->AddActor(actor);
 
   // FILL_SCENE puts the outermost tick labels and the title flush with the image edge (the
   // last x label gets cut in half); a fixed rect with padding keeps everything inside. It is
@@ -188,8 +195,8 @@ void render_plot(const std::vector<Series>& series, const PlotOptions& options,
     plot->SetWidth(static_cast<float>(std::max(2.0, 2.5 * px)));
     if (points) {
       auto* pp = vtkPlotPoints::SafeDownCast(plot);
-      pp->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-      pp->SetMarkerSize(static_cast<float>(std::max(7.0, 9 * px)));
+      pp->SetMarkerStyle(marker_style(s.marker));
+      pp->SetMarkerSize(static_cast<float>(s.marker_size > 0 ? s.marker_size * px : std::max(7.0, 9 * px)));
     }
     if (s.style == "dashed") plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
     data.push_back(std::move(c));
@@ -225,6 +232,24 @@ void render_plot(const std::vector<Series>& series, const PlotOptions& options,
     chart->GetLegend()->GetBrush()->SetOpacity(220);
   }
 
+}
+
+}  // namespace detail
+
+void render_plot(const std::vector<Series>& series, const PlotOptions& options,
+                 const std::string& png) {
+  const std::string what = "render_plot('" + png + "')";
+  detail::check_series(series, what);
+  auto win = detail::make_offscreen_window(options.width, options.height, what);
+  vtkNew<vtkRenderer> ren;
+  ren->SetBackground(1, 1, 1);
+  win->AddRenderer(ren);
+  vtkNew<vtkContextActor> actor;
+  vtkNew<vtkChartXY> chart;
+  actor->GetScene()->AddItem(chart);
+  actor->GetScene()->SetRenderer(ren);
+  ren->AddActor(actor);
+  detail::fill_chart(chart, series, options);
   detail::capture_png(win, png);
 }
 

@@ -67,15 +67,18 @@ vtkNew<vtkUnstructuredGrid> make_grid(const Frame& f) {
     kind->SetValue(c, c < static_cast<vtkIdType>(f.lines.size()) ? 0 : 1);
   grid->GetCellData()->AddArray(kind);
 
-  for (const auto& [name, v] : f.line_data) {
+  // Panels get 0 in a bar field and bars 0 in a panel field, rather than NaN: NaN poisons
+  // colour-map ranges in most viewers.
+  auto add_cell_field = [&](const std::string& name, const Eigen::VectorXd& v, vtkIdType first) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(name.c_str());
     a->SetNumberOfTuples(n_cells);
-    // Panels get 0 rather than NaN: NaN poisons colour-map ranges in most viewers.
     a->Fill(0.0);
-    for (Eigen::Index i = 0; i < v.size(); ++i) a->SetValue(i, v(i));
+    for (Eigen::Index i = 0; i < v.size(); ++i) a->SetValue(first + i, v(i));
     grid->GetCellData()->AddArray(a);
-  }
+  };
+  for (const auto& [name, v] : f.line_data) add_cell_field(name, v, 0);
+  for (const auto& [name, v] : f.polygon_data) add_cell_field(name, v, static_cast<vtkIdType>(f.lines.size()));
 
   // ParaView's convention for a per-file time, so a lone VTU still knows its timestep.
   vtkNew<vtkDoubleArray> t;

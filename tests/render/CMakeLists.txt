@@ -12,6 +12,7 @@ add_executable(render_tests
   main_test.cpp
   vtu_test.cpp
   snapshot_test.cpp
+  sequence_test.cpp
   plot_test.cpp
   display_test.cpp
   atomic_test.cpp)

@@ -40,7 +40,7 @@ TEST_CASE("loader: integers are 64-bit and checked against what they index (issu
   }
   SECTION("png.every beyond int (SIGFPE before, with a partial folder)") {
     refused("png-every", "one-crease.yaml", "--set output.png.every=4294967296", "output.png.every",
-            {"value 4294967296 is out of range [1, 2147483647]"}, true);
+            {"value 4294967296 is out of range [0, 2147483647]"}, true);
   }
   SECTION("a node id of 2^32 + 1 (node 1 before)") {
     refused("disp-node", "one-crease.yaml", "--set 'displacements.0.nodes=[4294967297]'", "displacements[0].nodes[0]",
