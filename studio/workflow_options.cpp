@@ -38,7 +38,8 @@ const OptionSpecList<OutputOptions>& OutputOptions::Declared() {
              "camera, fixed over the sequence: auto (top for a flat path, else iso), top, front, iso, or angles (png.azimuth, png.elevation)")
         .noun("view");
     const auto angles = [](const O& x) { return x.png_view == "angles"; };
-    o.real("png.azimuth", &O::png_azimuth, "degrees about z, from the front (-y) towards +x").when(angles, "png.view: angles");
+    o.real("png.azimuth", &O::png_azimuth, "degrees about z, from the front (-y) towards +x")
+        .at_least(-360).at_most(360).when(angles, "png.view: angles");
     o.real("png.elevation", &O::png_elevation, "degrees above the xy plane").at_least(-90).at_most(90).when(angles, "png.view: angles");
     o.boolean("plots", &O::plots, "energy profiles and convergence plots as PNG");
     o.boolean("animation", &O::animation, "an animation of each design's PNG frames (needs png and the ffmpeg program): true / false, or a mapping of its settings");

@@ -80,7 +80,7 @@ TEST_CASE("a sequence renders its frames in one session, with crease colours", "
   CHECK_FALSE(rtest::file_exists(dir / "bad.png"));
 }
 
-TEST_CASE("colour maps have a fixed range and a colour bar; ghost, back faces and views", "[render][sequence]") {
+TEST_CASE("colour maps have a fixed range and a colour bar, and the ghost, back faces and views", "[render][sequence]") {
   DisplayGuard guard;
   INFO(guard.message());
   REQUIRE(guard.available());

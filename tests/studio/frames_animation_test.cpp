@@ -73,7 +73,7 @@ std::vector<std::string> pngs_in(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("frames: crease colours, a colour bar, the default count; GIF and MP4 read back", "[cli][render][animation]") {
+TEST_CASE("frames: crease colours, a colour bar, the default count, GIF and MP4 read back", "[cli][render][animation]") {
   REQUIRE(have_ffmpeg());  // a dependency (scripts/setup-deps.sh)
   const fs::path dir = scratch("frames-animation");
   const fs::path out = dir / "out";
