@@ -21,13 +21,31 @@ add_library(oristudio_studio STATIC
   finite.cpp
   controls.cpp
   checkpoint.cpp
-  pattern_report.cpp)
+  pattern_report.cpp
+  sampling.cpp
+  ensemble_options.cpp
+  ensemble_plan.cpp
+  ensemble_results.cpp
+  ensemble.cpp
+  mpi_session.cpp)
 target_include_directories(oristudio_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(oristudio_studio PUBLIC oristudio_core yaml-cpp nlohmann_json::nlohmann_json)
 if(TARGET oristudio_render)
   target_sources(oristudio_studio PRIVATE render_writers.cpp plot_writer.cpp)
   target_link_libraries(oristudio_studio PUBLIC oristudio_render)
   target_compile_definitions(oristudio_studio PUBLIC ORISTUDIO_HAVE_RENDER=1)
+endif()
+# MPI for ensembles (oristudio sweep under mpirun; docs/ensembles.md): optional, on when found.
+find_package(MPI QUIET COMPONENTS C)
+option(ORISTUDIO_MPI "Run ensembles on MPI ranks (mpirun -n N oristudio sweep) when MPI is found" ON)
+if(ORISTUDIO_MPI AND MPI_C_FOUND)
+  message(STATUS "MPI found: oristudio sweep runs on MPI ranks under mpirun (${MPIEXEC_EXECUTABLE})")
+  target_link_libraries(oristudio_studio PRIVATE MPI::MPI_C)
+  set_property(SOURCE mpi_session.cpp APPEND PROPERTY COMPILE_DEFINITIONS ORISTUDIO_HAVE_MPI=1)
+  set(ORISTUDIO_HAVE_MPI ON PARENT_SCOPE)
+else()
+  message(STATUS "MPI not used (ORISTUDIO_MPI=OFF or not found): oristudio sweep runs serially")
+  set(ORISTUDIO_HAVE_MPI OFF PARENT_SCOPE)
 endif()
 add_executable(oristudio main.cpp)
 target_link_libraries(oristudio PRIVATE oristudio_studio CLI11::CLI11)

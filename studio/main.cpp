@@ -2,10 +2,13 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <memory>
 
 #include <oristudio/plugin_loader.h>
 #include <oristudio/version.h>
 
+#include "ensemble.h"
+#include "mpi_session.h"
 #include "output_folder.h"
 #include "pattern_report.h"
 #include "run.h"
@@ -82,6 +85,14 @@ int main(int argc, char** argv) {
   run->add_flag("--resume", resume,
                 "a staged run continues after the stages that an interrupted or killed run of the same workflow "
                 "and edits into the same output folder finished");
+  auto* sweep = app.add_subcommand("sweep", "Run a workflow's ensemble block: every case a full run (docs/ensembles.md)");
+  sweep->add_option("FILE", file, "workflow YAML file with an ensemble block")->required();
+  auto* sweep_output = sweep->add_option("-o,--output", outdir, "ensemble folder (overrides output.dir)");
+  add_edits(sweep);
+  sweep->add_flag("-q,--quiet", quiet, "only warnings and errors");
+  bool restart = false;
+  sweep->add_flag("--restart", restart,
+                  "run every case again (by default a rerun into the same folder skips the cases that finished)");
   auto* validate = app.add_subcommand("validate", "Check a workflow against the plugins' declarations; write nothing");
   validate->add_option("FILE", file, "workflow YAML file")->required();
   add_edits(validate);
@@ -97,7 +108,16 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : kExitBadInput;
   }
-  if (*run && output_opt->count() > 0) {
+  std::unique_ptr<MpiSession> mpi;
+  if (*sweep) {
+    mpi = std::make_unique<MpiSession>(&argc, &argv);
+    if (!mpi->error().empty()) {
+      if (mpi->rank() == 0) std::cerr << "oristudio: error: " << mpi->error() << "; nothing was written\n";
+      return kExitBadInput;
+    }
+    if (mpi->rank() != 0) quiet = true;
+  }
+  if ((*run && output_opt->count() > 0) || (*sweep && sweep_output->count() > 0)) {
     const std::string bad = output_path_problem(outdir);
     if (!bad.empty()) {
       std::cerr << "oristudio: -o: " << bad << "; nothing was written\n";
@@ -115,6 +135,7 @@ int main(int argc, char** argv) {
     try {
       w = load_workflow(file, sets, loader);
     } catch (const WorkflowError& e) {
+      if (mpi && mpi->rank() != 0) return kExitBadInput;  // rank 0 says it
       for (const auto& m : e.messages()) std::cerr << m << "\n";
       std::cerr << "oristudio: " << e.messages().size() << " error(s) in " << file << "; nothing was written\n";
       return kExitBadInput;
@@ -130,6 +151,22 @@ int main(int argc, char** argv) {
                 << ")\n";
       return kExitOk;
     }
+    if (*sweep) {
+      if (!w.has_ensemble) {
+        std::cerr << file << ": sweep: the workflow has no ensemble block (docs/ensembles.md); nothing was written\n";
+        return kExitBadInput;
+      }
+      SweepOptions so;
+      so.file = file;
+      so.sets = sets;
+      so.output_dir = outdir;
+      so.quiet = quiet;
+      so.restart = restart;
+      so.mpi = mpi.get();
+      return run_sweep(w, loader, so);
+    }
+    if (w.has_ensemble)
+      w.warnings.push_back(file + ": ensemble: `oristudio run` runs the base workflow; `oristudio sweep` runs the ensemble");
     RunOptions ro;
     ro.output_dir = outdir;
     ro.quiet = quiet;

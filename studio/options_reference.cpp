@@ -43,7 +43,7 @@ std::vector<Row> rows() {
   const std::vector<std::string> order = {"name",    "fidelity", "plugin_paths", "pattern",   "model",
                                           "materials", "supports", "displacements", "loads",   "analysis",
                                           "objective", "design",   "constraints",  "optimizer", "stages",
-                                          "bifurcation", "output"};
+                                          "bifurcation", "output", "imperfection", "ensemble"};
   std::vector<Row> sorted;
   for (const auto& s : order)
     for (const auto& x : r)

@@ -20,6 +20,7 @@ namespace oristudio::studio {
 namespace fs = std::filesystem;
 
 const char* const kCheckpointFile = "checkpoint.json";
+const char* const kEnsemblePlanFile = "ensemble-plan.json";
 
 namespace {
 
@@ -33,10 +34,13 @@ fs::path absolute_path(const std::string& dir) {
 
 // An earlier OriStudio result: its summary.json says which version of oristudio wrote it.
 bool is_result_folder(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  if (!in) return false;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  return j.is_object() && j.contains("oristudio_version") && j["oristudio_version"].is_string();
+  for (const char* f : {"summary.json", kEnsemblePlanFile}) {
+    std::ifstream in(dir / f);
+    if (!in) continue;
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_object() && j.contains("oristudio_version") && j["oristudio_version"].is_string()) return true;
+  }
+  return false;
 }
 
 bool inside(const fs::path& p, const fs::path& dir) {
@@ -173,6 +177,22 @@ void OutputFolder::start() {
   }
   std::error_code ec;
   for (const auto& s : stale_runs()) fs::remove_all(s, ec);  // we hold the lock: their runs are gone
+}
+
+void OutputFolder::start_in_place(bool clear) {
+  std::error_code ec;
+  if (clear)
+    for (const auto& e : fs::directory_iterator(target_, ec)) fs::remove_all(e.path(), ec);
+  try {
+    make_dirs(target_);
+    write_file_atomic(target_ + "/.probe", std::to_string(static_cast<long>(::getpid())) + "\n");
+    fs::remove(target_ + "/.probe");
+  } catch (const std::exception& e) {
+    throw OutputFolderError(std::string("the output folder is not writable: ") + e.what());
+  }
+  staging_ = target_;
+  committed_ = true;  // nothing to move, nothing to remove
+  for (const auto& s : stale_runs()) fs::remove_all(s, ec);
 }
 
 void OutputFolder::commit() {

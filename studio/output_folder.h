@@ -51,6 +51,12 @@ class OutputFolder {
   /// Step 3. Throws OutputFolderError if the target could not be replaced (the run's folder is
   /// then kept, and named in the message).
   void commit();
+  /// Instead of start() and commit(), for an ensemble (docs/ensembles.md): it writes into the
+  /// target itself, whose finished cases must outlive an interrupted ensemble (each case is a run
+  /// with its own folder life cycle inside it; the ensemble's files are written atomically).
+  /// Creates the target and proves it writable; `clear`: removes what it holds first (an
+  /// earlier result, checked by the constructor).
+  void start_in_place(bool clear);
 
  private:
   std::string target_, parent_, name_, staging_;
@@ -61,5 +67,7 @@ class OutputFolder {
 
 /// The file a run keeps its resume checkpoint in, inside its folder (checkpoint.h).
 extern const char* const kCheckpointFile;
+/// The file an ensemble writes first into its folder: an unfinished ensemble is a result too.
+extern const char* const kEnsemblePlanFile;
 
 }  // namespace oristudio::studio

@@ -138,6 +138,9 @@ void analyse_initial(RunContext& c) {
                                          : to_string(initial.path.summary.termination);
   c.message = initial.ok ? "analysis completed" : initial.message;
   if (!initial.ok) c.raise_code(kExitSolver);
+  // An analysis has a verdict too (an optimization's is that of its optimum): an ensemble maps it.
+  if (initial.ok && !c.w.optimize && c.w.path.control != PathControl::Load)
+    add_verdict(c.summary, assess_bistability(initial.scene, initial.path), energy_barrier(initial.path));
 }
 
 // The bifurcation diagram of the initial design (small scenes).
@@ -206,10 +209,7 @@ void optimise(RunContext& c) {
   c.results.have_optimal = optimal.ok;
   s["analysis"]["optimal"] = path_json(optimal.path, optimal.scene, c.results.axis);
   if (optimal.ok) {
-    const BistabilityVerdict b = assess_bistability(optimal.scene, optimal.path);
-    s["bistable"] = b.bistable;
-    s["bistability"] = b.message;
-    s["energy_barrier"] = energy_barrier(optimal.path);
+    add_verdict(s, assess_bistability(optimal.scene, optimal.path), energy_barrier(optimal.path));
   }
 }
 

@@ -64,9 +64,7 @@ json stage_json(const Workflow& w, const StageRecord& s, const DisplacementAxis&
   js["design"] = design_json(w.design, r.optimization.design);
   js["objective"] = r.optimization.objective;
   js["objective_unoptimized"] = un.ok ? json(un.objective) : json(nullptr);
-  js["bistable"] = r.bistability.bistable;
-  js["bistability"] = r.bistability.message;
-  js["energy_barrier"] = r.energy_barrier;
+  add_verdict(js, r.bistability, r.energy_barrier);
   js["constraint_residuals"] = residuals_json(w.constraints, r.optimization.constraint_residuals);
   js["termination"] = to_string(r.optimization.termination);
   js["nlopt_result"] = r.optimization.nlopt_result;
@@ -77,6 +75,13 @@ json stage_json(const Workflow& w, const StageRecord& s, const DisplacementAxis&
   js["branch_switches_unoptimized"] = un.ok ? json(count_switches(un.path)) : json(nullptr);
   js["analysis"] = path_json(r.evaluation.path, r.evaluation.scene, axis);
   return js;
+}
+
+void add_verdict(json& s, const BistabilityVerdict& b, double barrier) {
+  s["bistable"] = b.bistable;
+  s["bistability"] = b.message;
+  s["energy_barrier"] = barrier;
+  if (b.bistable) s["second_state"] = {{"displacement", b.displacement}, {"energy", b.energy}};
 }
 
 }  // namespace oristudio::studio

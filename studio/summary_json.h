@@ -23,6 +23,10 @@ nlohmann::json residuals_json(const std::vector<ConstraintSpec>& constraints, co
 nlohmann::json settings_json(const Workflow& w, const std::string& output_dir);
 /// One entry of summary.json `stages`.
 nlohmann::json stage_json(const Workflow& w, const StageRecord& s, const DisplacementAxis& axis);
+/// `bistable`, `bistability`, `energy_barrier` of a design's verdict into `s`, and for a bistable
+/// design `second_state`: the released second stable state's `displacement` (along the imposed
+/// direction) and `energy`.
+void add_verdict(nlohmann::json& s, const BistabilityVerdict& b, double barrier);
 /// Branch switches recorded along a path.
 int count_switches(const PathResult& p);
 

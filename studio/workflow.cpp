@@ -94,6 +94,8 @@ void check_scene(LoadState& s) {
     SceneBuilder sb(s.loader, w.scene);
     const Pattern pattern = sb.pattern();
     w.has_panels = !pattern.faces.empty();
+    if (w.imperfection.amplitude > 0)
+      w.scene.node_offsets = imperfection_offsets(w.imperfection, pattern.num_nodes(), pattern.dim);
     check_indices(s, pattern);
     if (!r.ok()) return;  // nothing below may meet an index that does not exist
     check_displacements(s, pattern);
@@ -180,6 +182,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   read_design(s);
   read_constraints(s);
   read_schedule(s);
+  read_ensemble(s);
   check_combinations(s);
   if (!r.ok()) throw WorkflowError(r.errors());
   check_scene(s);

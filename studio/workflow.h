@@ -15,6 +15,8 @@
 #include <oristudio/solver.h>
 #include <oristudio/stages.h>
 
+#include "ensemble_options.h"
+
 namespace oristudio::studio {
 
 /// Bad input: carries every message found (each already `file:line:col: key: message`).
@@ -69,6 +71,11 @@ struct Workflow {
   bool bifurcation = false;     ///< trace the bifurcation diagram of the initial design
   BifurcationOptions bifurcation_options;
   OutputOptions output;
+  /// imperfection: node coordinates perturbed (seeded); scene.node_offsets holds the offsets.
+  ImperfectionOptions imperfection;
+  /// The `ensemble:` block (oristudio sweep); `run` analyses the base workflow and warns.
+  bool has_ensemble = false;
+  EnsembleOptions ensemble;
 };
 
 /// Parses and validates `file`, applying `overrides` ("key.path=value") first.

@@ -66,6 +66,9 @@ const OptionSpecList<Workflow>& workflow_options() {
               "trace the bifurcation diagram of the initial design (small scenes): true, or a mapping of its settings");
     o.include("bifurcation.", &Workflow::bifurcation_options, BifurcationOptions::Declared());
     o.include("output.", &Workflow::output, OutputOptions::Declared());
+    o.include("imperfection.", &Workflow::imperfection, ImperfectionOptions::Declared());
+    o.include("ensemble.", &Workflow::ensemble, EnsembleOptions::Declared(),
+              [](const Workflow& w) { return w.has_ensemble; }, "an ensemble block (oristudio sweep)");
     return o;
   }();
   return d;
@@ -124,6 +127,15 @@ const std::vector<StructuredKey>& structured_keys() {
       {"stages.schedule[].initial", "real", true, "value at stage 0"},
       {"stages.schedule[].final", "real", true, "value at stage M"},
       {"stages.schedule[].law", "cubic, linear or geometric", false, "this entry's law (default: stages.law)"},
+      {"ensemble.parameters", "list of {key, values} or {key, from, to, count, scale}", false,
+       "the swept parameters (oristudio sweep; docs/ensembles.md)"},
+      {"ensemble.parameters[].key", "string", true,
+       "a key path as --set takes it: pattern.params.NAME, materials.FAMILY.PARAM, analysis.*, optimizer.*, fidelity, ..."},
+      {"ensemble.parameters[].values", "list of values", false, "the values, as the key takes them"},
+      {"ensemble.parameters[].from", "real", false, "... or a range: its first value ..."},
+      {"ensemble.parameters[].to", "real", false, "... its last value ..."},
+      {"ensemble.parameters[].count", "integer >= 1", false, "... its number of values (a grid; samples ignore it)"},
+      {"ensemble.parameters[].scale", "linear or log", false, "... and its spacing (default linear)"},
   };
   return k;
 }

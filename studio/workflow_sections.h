@@ -63,6 +63,8 @@ void read_design(LoadState& s);
 void read_constraints(LoadState& s);
 /// stages.schedule
 void read_schedule(LoadState& s);
+/// ensemble.parameters and the checks of the ensemble block (ensemble_options.cpp)
+void read_ensemble(LoadState& s);
 
 /// Every index read against the pattern: a node id below its number of nodes.
 void check_indices(LoadState& s, const Pattern& pattern);

@@ -45,6 +45,10 @@ file(GLOB _studio_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/studio/*_
 if(_studio_tests)
   oristudio_test_executable(studio_tests SOURCES ${_studio_tests} LIBS oristudio_studio)
   add_dependencies(studio_tests oristudio)
+  # The ensemble tests run the CLI under mpirun with 1, 2 and 3 ranks when the build has MPI.
+  if(ORISTUDIO_HAVE_MPI AND MPIEXEC_EXECUTABLE)
+    target_compile_definitions(studio_tests PRIVATE ORISTUDIO_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
 endif()
 
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt" AND TARGET oristudio_render)

@@ -141,11 +141,19 @@ Pattern SceneBuilder::generate(const std::map<std::string, double>& overrides) c
   } catch (const PluginError& e) {
     throw std::invalid_argument(prefix(desc_.pattern_where) + e.what());
   }
+  Pattern pat;
   try {
-    return gen->generate();
+    pat = gen->generate();
   } catch (const std::exception& e) {
     throw std::invalid_argument(prefix(desc_.pattern_where) + "pattern '" + desc_.pattern + "': " + e.what());
   }
+  if (desc_.node_offsets.size() == 0) return pat;
+  if (desc_.node_offsets.rows() != pat.nodes.rows() || desc_.node_offsets.cols() != pat.nodes.cols())
+    throw std::invalid_argument(prefix(desc_.pattern_where) + "the imperfection has " +
+                                std::to_string(desc_.node_offsets.rows()) + " node offsets, the pattern " +
+                                std::to_string(pat.nodes.rows()) + " nodes of dimension " + std::to_string(pat.dim));
+  pat.nodes += desc_.node_offsets;
+  return pat;
 }
 
 Pattern SceneBuilder::pattern(const std::map<std::string, double>& overrides,

@@ -67,6 +67,8 @@ bool owner_is_valid(const Workflow& w, const std::string& key, std::string* err)
   if (under("stages.")) return w.stages.IsValid(err);
   if (under("bifurcation.")) return w.bifurcation_options.IsValid(err);
   if (under("output.")) return w.output.IsValid(err);
+  if (under("imperfection.")) return w.imperfection.IsValid(err);
+  if (under("ensemble.")) return w.ensemble.IsValid(err);
   FAIL("no owner for " << key);
   return false;
 }

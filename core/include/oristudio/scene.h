@@ -69,6 +69,10 @@ struct SceneDescription {
   std::vector<SupportSpec> supports;
   std::vector<DisplacementSpec> displacements;
   std::vector<LoadSpec> loads;
+  /// A geometric imperfection: #nodes x dim offsets added to the pattern's node coordinates each
+  /// time the pattern is generated (before design coordinates are assigned, which replace a
+  /// coordinate). Empty: none. A pattern with another number of nodes is an error.
+  Eigen::MatrixXd node_offsets;
 };
 
 /// An undeformed node coordinate set by a design: pattern node `node`, component 0/1/2.

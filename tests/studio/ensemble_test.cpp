@@ -1,0 +1,226 @@
+// Ensembles through the CLI (issue 15; studio/ensemble.h, docs/ensembles.md): `oristudio sweep`
+// runs every case as a full run in cases/NNNN/, records a failing case and goes on, resumes an
+// interrupted ensemble, multi-starts an optimization (the three-crease structure's distinct
+// optima), reports P(bistable) of imperfect copies, and writes the same ensemble.csv, byte for
+// byte, serially and on 1, 2 and 3 MPI ranks.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+
+#include "cli_util.h"
+
+using namespace clitest;
+using json = nlohmann::json;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// The one-crease truss (planar, cheap) pushed through its flat state: bistable when the spring
+// is soft, monostable when it is stiff.
+const char* kMap = R"(name: one-crease-map
+pattern: {name: one-crease, params: {l0: 2.0, h0: 0.7}}
+materials:
+  bar: {law: linear-bar, k: 1.0}
+  spring: {law: linear-spring, k: 0.025}
+supports: [{nodes: supports, fix: [x, y]}]
+displacements: [{nodes: joint, value: {y: -1.5}}]
+analysis: {increments: 30}
+ensemble:
+  parameters:
+    - {key: pattern.params.h0, values: [0.5, 0.7, -3]}
+    - {key: materials.spring.k, from: 0.01, to: 1.0, count: 2, scale: log}
+output: {dir: out/map}
+)";
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> v;
+  std::stringstream ss(text);
+  for (std::string l; std::getline(ss, l);) v.push_back(l);
+  return v;
+}
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> v;
+  std::stringstream ss(line);
+  for (std::string c; std::getline(ss, c, ',');) v.push_back(c);
+  return v;
+}
+// The cell of `column` in row `row` (1-based after the header) of a CSV table.
+std::string cell(const std::string& table, size_t row, const std::string& column) {
+  const auto l = lines(table);
+  const auto h = cells(l.at(0));
+  const auto c = cells(l.at(row));
+  for (size_t k = 0; k < h.size(); ++k)
+    if (h[k] == column) return k < c.size() ? c[k] : "";
+  FAIL("no column " << column);
+  return "";
+}
+std::string text17(double v) {
+  char b[40];
+  std::snprintf(b, sizeof(b), "%.17g", v);
+  return b;
+}
+
+}  // namespace
+
+TEST_CASE("sweep: each case is a full run, the table agrees with single runs, a bad case is recorded",
+          "[cli][ensemble]") {
+  const fs::path dir = scratch("ensemble_map");
+  spit(dir / "map.yaml", kMap);
+  REQUIRE(run({"sweep", "map.yaml", "-q"}, dir) == 0);
+  const fs::path out = dir / "out/map";
+  const std::string table = slurp(out / "ensemble.csv");
+  const auto rows = lines(table);
+  REQUIRE(rows.size() == 7);  // header + 3 x 2 cases
+  CHECK(rows[0].rfind("case,pattern.params.h0,materials.spring.k,status,exit_code,objective,bistable,barrier,", 0) == 0);
+  const json s = json::parse(slurp(out / "summary.json"));
+  CHECK(s["kind"] == "sweep");
+  CHECK(s["cases"]["total"] == 6);
+  CHECK(s["cases"]["failed"] == 2);  // h0 = -3 (twice): outside the pattern's range
+  CHECK(s["exit_code"] == 0);
+  CHECK(std::find(s["files"].begin(), s["files"].end(), "ensemble.csv") != s["files"].end());
+  for (int r = 5; r <= 6; ++r) {
+    CHECK(cell(table, r, "status") == "invalid");
+    CHECK(cell(table, r, "exit_code") == "2");
+    CHECK_THAT(rows[r], Contains("h0"));
+  }
+  // Soft spring: bistable; stiff spring: monostable (the verdict differs across the map).
+  CHECK(cell(table, 1, "bistable") == "1");
+  CHECK(cell(table, 2, "bistable") == "0");
+  // Every case that ran has its own complete run folder; case 3 equals a single run of its values.
+  for (int k = 0; k < 4; ++k) CHECK(fs::exists(out / "cases" / ("000" + std::to_string(k)) / "summary.json"));
+  const std::string h0 = cell(table, 4, "pattern.params.h0"), k = cell(table, 4, "materials.spring.k");
+  REQUIRE(run(args({"run", "map.yaml", "-o", "single", "--set", "ensemble=~", "--set", "pattern.params.h0=" + h0, "--set",
+                    "materials.spring.k=" + k}),
+              dir) == 0);
+  const json one = json::parse(slurp(dir / "single/summary.json"));
+  CHECK(text17(one["energy_barrier"].get<double>()) == cell(table, 4, "barrier"));
+  CHECK((one["bistable"].get<bool>() ? "1" : "0") == cell(table, 4, "bistable"));
+  if (one["bistable"].get<bool>())
+    CHECK(text17(one["second_state"]["energy"].get<double>()) == cell(table, 4, "second_energy"));
+}
+
+TEST_CASE("sweep: a rerun skips the finished cases and ends with the same table", "[cli][ensemble]") {
+  const fs::path dir = scratch("ensemble_resume");
+  spit(dir / "map.yaml", kMap);
+  REQUIRE(run({"sweep", "map.yaml", "-q"}, dir) == 0);
+  const fs::path out = dir / "out/map";
+  const std::string table = slurp(out / "ensemble.csv");
+  const std::string kept = slurp(out / "cases/0000/summary.json");
+  // As a killed ensemble leaves it: case 1 never finished, case 2 has no summary yet.
+  fs::remove_all(out / "cases/0001");
+  fs::remove(out / "cases/0002/summary.json");
+  fs::remove(out / "summary.json");
+  REQUIRE(run({"sweep", "map.yaml"}, dir) == 0);
+  CHECK_THAT(slurp(dir / "child.stderr"), Contains("resuming: 2 of 6 cases finished in an earlier run"));
+  CHECK(slurp(out / "cases/0000/summary.json") == kept);  // not run again
+  CHECK(fs::exists(out / "cases/0001/summary.json"));
+  CHECK(slurp(out / "ensemble.csv") == table);
+  const json s = json::parse(slurp(out / "summary.json"));
+  CHECK(s["cases"]["from_earlier_run"] == 2);
+  // --restart runs every case again; another plan (an edit) starts afresh too.
+  REQUIRE(run({"sweep", "map.yaml", "--restart", "-q"}, dir) == 0);
+  CHECK(slurp(out / "cases/0000/summary.json") != kept);
+  CHECK(slurp(out / "ensemble.csv") == table);
+  REQUIRE(run({"sweep", "map.yaml", "--set", "analysis.increments=20"}, dir) == 0);
+  CHECK_THAT(slurp(dir / "child.stderr"), !Contains("resuming"));
+}
+
+TEST_CASE("sweep: bad ensemble blocks are bad input with their location; nothing is written", "[cli][ensemble]") {
+  const fs::path dir = scratch("ensemble_bad");
+  spit(dir / "map.yaml", kMap);
+  SECTION("a swept key that is not a workflow key") {
+    CHECK(run({"sweep", "map.yaml", "--set", "ensemble.parameters.0.key=pattern.params.nope"}, dir) == 2);
+    CHECK_THAT(slurp(dir / "child.stderr"), Contains("pattern.params") && Contains("nope") && Contains("no case of the ensemble"));
+  }
+  SECTION("a sample over a list") {
+    CHECK(run({"sweep", "map.yaml", "--set", "ensemble.sample=lhs"}, dir) == 2);
+    CHECK_THAT(slurp(dir / "child.stderr"), Contains("map.yaml:11:7: ensemble.parameters[0]: a sample (lhs) needs a range"));
+  }
+  SECTION("an unknown key of the block") {
+    CHECK(run({"sweep", "map.yaml", "--set", "ensemble.sead=3"}, dir) == 2);
+    CHECK_THAT(slurp(dir / "child.stderr"), Contains("ensemble.sead") && Contains("seed"));
+  }
+  SECTION("no ensemble block") {
+    CHECK(run({"sweep", "map.yaml", "--unset", "ensemble"}, dir) == 2);
+    CHECK_THAT(slurp(dir / "child.stderr"), Contains("no ensemble block"));
+  }
+  CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+TEST_CASE("sweep: a multi-start of the three-crease optimization reaches one optimum from every start",
+          "[cli][ensemble][multistart]") {
+  const fs::path dir = scratch("ensemble_multistart");
+  REQUIRE(run({"sweep", workflow("three-crease-multistart.yaml").string(), "-o", "ms", "-q", "--set",
+               "ensemble.multistart.starts=6"},
+              dir) == 0);
+  const json m = json::parse(slurp(dir / "ms/summary.json"))["multistart"];
+  CHECK(m["starts"] == 6);
+  CHECK(m["converged"] == 6);
+  REQUIRE(m["distinct_optima"] == 1);
+  const json& o = m["optima"][0];
+  CHECK(o["starts"] == 6);
+  CHECK(o["objective"].get<double>() == Approx(2.617330).epsilon(1e-6));
+  CHECK(o["design"]["theta10"].get<double>() == Approx(0.98924).margin(1e-4));
+  CHECK(o["design"]["theta20"].get<double>() == Approx(0.55004).margin(1e-4));
+  // The starts differ: the table's initial designs are a Latin hypercube of the bounds.
+  const std::string table = slurp(dir / "ms/ensemble.csv");
+  CHECK(cell(table, 1, "design.0.initial") != cell(table, 2, "design.0.initial"));
+}
+
+TEST_CASE("sweep: imperfect copies near the bistability boundary give P(bistable) with its sample size",
+          "[cli][ensemble][imperfections]") {
+  const fs::path dir = scratch("ensemble_imperfections");
+  std::string y = kMap;
+  y = y.substr(0, y.find("ensemble:")) +
+      "ensemble:\n  seed: 3\n  imperfections: {copies: 16, amplitude: 0.01}\noutput: {dir: out/imp}\n";
+  spit(dir / "imp.yaml", y);
+  // At k = 0.031 the nominal truss is near its bistability boundary (bistable at 0.030, not at 0.035).
+  REQUIRE(run({"sweep", "imp.yaml", "-q", "--set", "materials.spring.k=0.031"}, dir) == 0);
+  const json s = json::parse(slurp(dir / "out/imp/summary.json"));
+  const json& im = s["imperfections"];
+  CHECK(im["copies"] == 16);
+  CHECK(im["sample_size"] == 16);
+  const std::string table = slurp(dir / "out/imp/ensemble.csv");
+  int bistable = 0;
+  for (size_t r = 1; r <= 16; ++r) bistable += cell(table, r, "bistable") == "1";
+  CHECK(im["bistable"] == bistable);
+  CHECK(bistable > 0);   // the imperfections decide the verdict: some copies are bistable ...
+  CHECK(bistable < 16);  // ... and some are not
+  CHECK(im["p_bistable"].get<double>() == Approx(bistable / 16.0));
+  CHECK(im["p_bistable_95"][0].get<double>() < im["p_bistable"].get<double>());
+  CHECK(im["barrier"]["std"].get<double>() > 0);
+  // A copy is reproducible from its seed alone, by a single run.
+  size_t r = 1;
+  while (cell(table, r, "bistable") != "1") ++r;
+  REQUIRE(run(args({"run", "imp.yaml", "-o", "single", "--set", "ensemble=~", "--set", "materials.spring.k=0.031", "--set",
+                    "imperfection.amplitude=0.01", "--set", "imperfection.seed=" + cell(table, r, "imperfection.seed")}),
+              dir) == 0);
+  const json one = json::parse(slurp(dir / "single/summary.json"));
+  CHECK(one["bistable"] == true);
+  CHECK(text17(one["energy_barrier"].get<double>()) == cell(table, r, "barrier"));
+}
+
+#ifdef ORISTUDIO_MPIEXEC
+TEST_CASE("sweep: on 1, 2 and 3 MPI ranks the table is the serial one, byte for byte", "[cli][ensemble][mpi]") {
+  const fs::path dir = scratch("ensemble_mpi");
+  spit(dir / "map.yaml", kMap);
+  REQUIRE(run({"sweep", "map.yaml", "-q", "-o", "serial"}, dir) == 0);
+  const std::string serial = slurp(dir / "serial/ensemble.csv");
+  setenv("OMPI_ALLOW_RUN_AS_ROOT", "1", 1);
+  setenv("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1", 1);
+  for (int n : {1, 2, 3}) {
+    const std::string out = "mpi" + std::to_string(n);
+    const std::string cmd = "cd '" + dir.string() + "' && " + ORISTUDIO_MPIEXEC + " -n " + std::to_string(n) +
+                            " --oversubscribe '" + ORISTUDIO_CLI + "' sweep map.yaml -q -o " + out + " > " + out +
+                            ".log 2>&1";
+    INFO(cmd << "\n" << slurp(dir / (out + ".log")));
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    CHECK(slurp(dir / out / "ensemble.csv") == serial);
+    const json s = json::parse(slurp(dir / out / "summary.json"));
+    CHECK(s["ranks"] == n);
+    // Every rank ran cases (dynamic assignment: rank 0 too, in its main thread).
+    if (n > 1) CHECK_THAT(slurp(dir / out / "timings.csv"), Contains(",1,"));
+  }
+}
+#endif
