@@ -11,7 +11,7 @@ PKGS=(
   libmumps-seq-dev libopenblas-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   libsvgpp-dev libboost-dev libcgal-dev libgmp-dev libmpfr-dev libtinyobjloader-dev
-  mpi-default-dev
+  mpi-default-dev mpi-default-bin   # VTK needs MPI::MPI_C; mpirun runs ensembles on MPI ranks (docs/ensembles.md)
   xvfb xauth mesa-utils libgl1-mesa-dri
   clang libclang-rt-14-dev llvm
 )

@@ -75,7 +75,7 @@ struct Sweep {
       fs::remove_all(case_dir(id), ec);
       RunOptions ro;
       ro.output_dir = case_dir(id);
-      ro.quiet = true;
+      ro.quiet = ro.silent = true;
       ro.overrides = edits;
       const int rc = run_workflow(wc, loader, ro);
       // The case's lock file (output_folder.h): the ensemble's own lock keeps other runs out.

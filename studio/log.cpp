@@ -8,7 +8,7 @@
 
 namespace oristudio::studio {
 
-Log::Log(bool quiet) : quiet_(quiet), tty_(isatty(2)) {}
+Log::Log(bool quiet, bool silent) : quiet_(quiet || silent), silent_(silent), tty_(isatty(2)) {}
 
 void Log::info(const std::string& m) {
   if (quiet_) return;
@@ -17,6 +17,7 @@ void Log::info(const std::string& m) {
 }
 
 void Log::warn(const std::string& m) {
+  if (silent_) return;
   end_progress();
   std::cerr << "oristudio: warning: " << m << "\n";
 }

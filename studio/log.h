@@ -10,7 +10,9 @@ namespace oristudio::studio {
 
 class Log {
  public:
-  explicit Log(bool quiet);
+  /// `quiet`: no info or progress lines; `silent`: no warnings either (an ensemble's cases: their
+  /// warnings are in their summary.json).
+  explicit Log(bool quiet, bool silent = false);
   void info(const std::string& m);
   void warn(const std::string& m);
   /// Replaces the progress line on a terminal; a log line otherwise.
@@ -24,7 +26,7 @@ class Log {
   bool tty() const { return tty_; }
 
  private:
-  bool quiet_, tty_, open_ = false;
+  bool quiet_, silent_, tty_, open_ = false;
   std::string phase_;
   std::chrono::steady_clock::time_point last_tick_ = std::chrono::steady_clock::now();
 };

@@ -46,7 +46,7 @@ std::optional<Checkpoint> find_checkpoint(const OutputFolder& folder, const std:
 }  // namespace
 
 int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) {
-  Log log(ro.quiet);
+  Log log(ro.quiet, ro.silent);
   const std::string dir = ro.output_dir.empty() ? w.output.dir : ro.output_dir;
   const std::string bad = output_path_problem(dir);
   if (!bad.empty()) {
@@ -96,7 +96,7 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   }
   const std::string& target = folder->target();
   if (c.code == kExitOk) log.info(c.message + "; outputs in " + target);
-  else
+  else if (!ro.silent)  // an ensemble's case: the ensemble's progress line and table say it
     std::cerr << "oristudio: "
               << (c.interrupted ? "" : c.code == kExitSolver ? "solver/optimizer failure: " : "error: ") << c.message
               << " (outputs in " << target << ")\n";

@@ -22,6 +22,8 @@ enum ExitCode {
 struct RunOptions {
   std::string output_dir;  ///< overrides the workflow's output.dir when not empty
   bool quiet = false;
+  /// No warnings on stderr either (they are in summary.json): the cases of an ensemble.
+  bool silent = false;
   /// The --set / --unset edits applied to the workflow, in order (they identify the run for
   /// --resume: checkpoint.h).
   std::vector<std::string> overrides;

@@ -224,3 +224,27 @@ TEST_CASE("sweep: on 1, 2 and 3 MPI ranks the table is the serial one, byte for 
   }
 }
 #endif
+
+TEST_CASE("sweep: the Kresling map's corners: no storey, and cells equal to single runs", "[cli][ensemble]") {
+  const fs::path dir = scratch("ensemble_kresling");
+  // The shipped map, reduced to its four corners.
+  REQUIRE(run({"sweep", workflow("kresling-bistability-map.yaml").string(), "-o", "map", "-q", "--set",
+               "ensemble.parameters.0.count=2", "--set", "ensemble.parameters.1.count=2"},
+              dir) == 0);
+  const std::string table = slurp(dir / "map/ensemble.csv");
+  REQUIRE(lines(table).size() == 5);
+  // second_height 0.1 at radius 0.8: no twist makes the storey compatible at both heights.
+  CHECK(cell(table, 1, "status") == "invalid");
+  CHECK_THAT(cell(table, 1, "reason"), Contains("no storey of radius 0.8"));
+  for (size_t r = 2; r <= 4; ++r) {
+    INFO("row " << r);
+    CHECK(cell(table, r, "status") == "converged");
+    REQUIRE(run(args({"run", workflow("kresling-bistability-map.yaml").string(), "-o", "one" + std::to_string(r), "--set",
+                      "ensemble=~", "--set", "pattern.params.second_height=" + cell(table, r, "pattern.params.second_height"),
+                      "--set", "pattern.params.radius=" + cell(table, r, "pattern.params.radius")}),
+                dir) == 0);
+    const json one = json::parse(slurp(dir / ("one" + std::to_string(r)) / "summary.json"));
+    CHECK((one["bistable"].get<bool>() ? "1" : "0") == cell(table, r, "bistable"));
+    CHECK(text17(one["energy_barrier"].get<double>()) == cell(table, r, "barrier"));
+  }
+}
