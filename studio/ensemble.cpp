@@ -148,8 +148,9 @@ void write_tables(const Sweep& s, const Tally& t) {
   write_file_atomic(s.dir + "/timings.csv", timings_table(v));
 }
 
-// The ensemble's summary.json, written last.
-int write_summary(const Sweep& s, const Tally& t, int ranks) {
+// The ensemble's summary.json, written last; `plots`: the plot files written.
+int write_summary(const Sweep& s, const Tally& t, int ranks, const std::vector<std::string>& plots,
+                  const std::string& warning) {
   const size_t total = s.plan.cases.size();
   const bool complete = t.done == total;
   const bool none_ok = complete && t.failed == total;
@@ -175,7 +176,11 @@ int write_summary(const Sweep& s, const Tally& t, int ranks) {
   for (const auto& r : t.results)
     if (r) cases_s += r->time_s;
   j["timings"] = {{"total_s", std::chrono::duration<double>(Clock::now() - t.t0).count()}, {"cases_s", cases_s}};
-  j["files"] = {kEnsemblePlanFile, "ensemble.csv", "timings.csv", "cases/", "summary.json"};
+  j["warnings"] = warning.empty() ? json::array() : json::array({warning});
+  j["files"] = {kEnsemblePlanFile, "ensemble.csv", "timings.csv"};
+  for (const auto& p : plots) j["files"].push_back(p);
+  j["files"].push_back("cases/");
+  j["files"].push_back("summary.json");
   write_file_atomic(s.dir + "/summary.json", j.dump(2) + "\n");
   return code;
 }
@@ -296,7 +301,13 @@ int run_sweep(const Workflow& w, PluginLoader& loader, const SweepOptions& o) {
   }
   try {
     write_tables(s, t);
-    const int code = write_summary(s, t, ranks);
+    std::vector<std::string> plots;
+    std::string warning;
+#if ORISTUDIO_HAVE_RENDER
+    if (!t.interrupted) plots = write_ensemble_plots(w, s.plan, t.finished(), s.dir, &warning);
+    if (!warning.empty()) log.warn(warning);
+#endif
+    const int code = write_summary(s, t, ranks, plots, warning);
     if (code == kExitOk || code == kExitSolver)
       log.info("ensemble " + std::string(code ? "failed" : "finished") + ": " + std::to_string(t.done) + " cases, " +
                std::to_string(t.failed) + " failed; table in " + s.dir + "/ensemble.csv");

@@ -66,6 +66,14 @@ std::string timings_table(const std::vector<CaseResult>& results);
 /// its sample size and the barrier's spread); null for a sweep.
 nlohmann::json ensemble_statistics(const Workflow& w, const EnsemblePlan& plan, const std::vector<CaseResult>& results);
 
+/// The ensemble's plots into `dir` (render layer; with output.plots): a 1D sweep's barrier and
+/// verdicts (ensemble_barrier.png), a 2D sweep's verdict map (ensemble_map.png, no barrier
+/// contours), a multi-start's distinct optima (ensemble_optima.png). Returns the files written;
+/// `warning` says why a plot was not drawn.
+std::vector<std::string> write_ensemble_plots(const Workflow& w, const EnsemblePlan& plan,
+                                              const std::vector<CaseResult>& results, const std::string& dir,
+                                              std::string* warning);
+
 /// Runs cases: a callable that runs case `id` and returns its result.
 using CaseRunner = std::function<CaseResult(int id)>;
 /// Called on rank 0 for each finished case, in the order they finish; false stops the ensemble.

@@ -79,6 +79,11 @@ TEST_CASE("sweep: each case is a full run, the table agrees with single runs, a 
   CHECK(s["cases"]["failed"] == 2);  // h0 = -3 (twice): outside the pattern's range
   CHECK(s["exit_code"] == 0);
   CHECK(std::find(s["files"].begin(), s["files"].end(), "ensemble.csv") != s["files"].end());
+#if ORISTUDIO_HAVE_RENDER
+  // Two numeric parameters: the verdict map, a PNG listed in the summary.
+  CHECK(slurp(out / "ensemble_map.png").substr(0, 4) == "\x89PNG");
+  CHECK(std::find(s["files"].begin(), s["files"].end(), "ensemble_map.png") != s["files"].end());
+#endif
   for (int r = 5; r <= 6; ++r) {
     CHECK(cell(table, r, "status") == "invalid");
     CHECK(cell(table, r, "exit_code") == "2");
@@ -166,6 +171,9 @@ TEST_CASE("sweep: a multi-start of the three-crease optimization reaches one opt
   // The starts differ: the table's initial designs are a Latin hypercube of the bounds.
   const std::string table = slurp(dir / "ms/ensemble.csv");
   CHECK(cell(table, 1, "design.0.initial") != cell(table, 2, "design.0.initial"));
+#if ORISTUDIO_HAVE_RENDER
+  CHECK(slurp(dir / "ms/ensemble_optima.png").substr(0, 4) == "\x89PNG");
+#endif
 }
 
 TEST_CASE("sweep: imperfect copies near the bistability boundary give P(bistable) with its sample size",
