@@ -71,7 +71,7 @@ CsvTable stages_table(const Workflow& w, const std::vector<StageRecord>& stages)
     for (int k = 0; k < r.optimization.design.size(); ++k) row.push_back(num(r.optimization.design[k]));
     row.push_back(num(r.optimization.objective));
     row.push_back(num(un.ok ? Cell(un.objective) : Cell()));  // no value when it could not be analysed
-    row.push_back(r.bistability.bistable ? "1" : "0");
+    row.push_back(!r.bistability.decided ? "" : r.bistability.bistable ? "1" : "0");
     row.push_back(num(r.energy_barrier));
     row.push_back(std::to_string(count_switches(r.evaluation.path)));
     row.push_back(un.ok ? std::to_string(count_switches(un.path)) : "");

@@ -88,7 +88,7 @@ void staged_summary(RunContext& c, const StagedSummary& ss) {
     const StageResult& last = ss.stages.back();
     s["design"] = design_json(w.design, last.optimization.design);
     s["objective"]["optimal"] = last.optimization.objective;
-    s["bistable"] = last.bistability.bistable;
+    s["bistable"] = bistable_json(last.bistability);
     s["bistability"] = last.bistability.message;
     s["energy_barrier"] = last.energy_barrier;
     if (!w.constraints.empty()) s["constraint_residuals"] = residuals_json(w.constraints, last.optimization.constraint_residuals);

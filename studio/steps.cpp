@@ -207,7 +207,7 @@ void optimise(RunContext& c) {
   s["analysis"]["optimal"] = path_json(optimal.path, optimal.scene, c.results.axis);
   if (optimal.ok) {
     const BistabilityVerdict b = assess_bistability(optimal.scene, optimal.path);
-    s["bistable"] = b.bistable;
+    s["bistable"] = bistable_json(b);
     s["bistability"] = b.message;
     s["energy_barrier"] = energy_barrier(optimal.path);
   }

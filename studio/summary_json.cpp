@@ -32,6 +32,8 @@ json path_json(const PathResult& p, const SceneInstance& scene, const Displaceme
   return j;
 }
 
+json bistable_json(const BistabilityVerdict& v) { return v.decided ? json(v.bistable) : json(nullptr); }
+
 json design_json(const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p) {
   json j = json::object();
   for (size_t k = 0; k < vars.size() && k < static_cast<size_t>(p.size()); ++k) j[vars[k].name] = p[k];
@@ -64,7 +66,7 @@ json stage_json(const Workflow& w, const StageRecord& s, const DisplacementAxis&
   js["design"] = design_json(w.design, r.optimization.design);
   js["objective"] = r.optimization.objective;
   js["objective_unoptimized"] = un.ok ? json(un.objective) : json(nullptr);
-  js["bistable"] = r.bistability.bistable;
+  js["bistable"] = bistable_json(r.bistability);
   js["bistability"] = r.bistability.message;
   js["energy_barrier"] = r.energy_barrier;
   js["constraint_residuals"] = residuals_json(w.constraints, r.optimization.constraint_residuals);

@@ -15,6 +15,8 @@ namespace oristudio::studio {
 nlohmann::json path_json(const PathResult& p, const SceneInstance& scene, const DisplacementAxis& axis);
 /// Design variable name -> value.
 nlohmann::json design_json(const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p);
+/// The verdict's `bistable` value: true / false, or null when the path could not decide.
+nlohmann::json bistable_json(const BistabilityVerdict& v);
 /// Constraint label -> residual.
 nlohmann::json residuals_json(const std::vector<ConstraintSpec>& constraints, const Eigen::VectorXd& c);
 /// summary.json `settings`: every option in force (after the fidelity preset and explicit keys),

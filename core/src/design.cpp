@@ -204,6 +204,10 @@ struct Ctx {
   bool best_feasible = false;
   bool have_best = false;
   bool optimality_reached = false;
+  /// OptimizerOptions::scaling "initial": NLopt minimizes f / f_scale, and first-order
+  /// optimality is measured on that objective against p_i / var_scale_i; "none": 1 and 1.
+  double f_scale = 1;
+  Eigen::VectorXd var_scale;
   int failures = 0;
   std::string last_failure;
   std::string objective_error;  ///< an objective that cannot be evaluated at all: the run stops
@@ -248,9 +252,15 @@ int worst_violated(const Eigen::VectorXd& c, const std::vector<ConstraintSpec>& 
 
 // Inf-norm of the projected gradient of the Lagrangian, with least-squares multipliers for the
 // active constraints (bound-active variables excluded).
-double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g, const std::vector<DesignVariable>& v,
-                              const Eigen::VectorXd& c, const Eigen::MatrixXd& A, const std::vector<ConstraintSpec>& cs) {
+// In the optimizer's own scale (Ctx::f_scale, var_scale): the gradient of f / f_scale with
+// respect to p_i / var_scale_i is g_i var_scale_i / f_scale, and a constraint's gradient row is
+// scaled by var_scale the same way (its value keeps its own units).
+double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g_raw, const std::vector<DesignVariable>& v,
+                              const Eigen::VectorXd& c, const Eigen::MatrixXd& A_raw, const std::vector<ConstraintSpec>& cs,
+                              double f_scale, const Eigen::VectorXd& var_scale) {
   const int n = static_cast<int>(x.size());
+  const Eigen::VectorXd g = g_raw.cwiseProduct(var_scale) / f_scale;
+  const Eigen::MatrixXd A = A_raw.size() ? Eigen::MatrixXd(A_raw * var_scale.asDiagonal()) : A_raw;
   std::vector<int> freev;
   for (int i = 0; i < n; ++i) {
     const double span = std::max(1.0, std::abs(x[i]));
@@ -317,7 +327,8 @@ double objective_value(Ctx& c, unsigned n, const double* x, double* grad) {
     r.objective = ev.objective;
     r.design = p;
     r.max_constraint_violation = viol;
-    r.first_order_optimality = grad ? first_order_optimality(p, ev.gradient, P.variables, cv, A, P.constraints) : std::nan("");
+    r.first_order_optimality = grad ? first_order_optimality(p, ev.gradient, P.variables, cv, A, P.constraints, c.f_scale, c.var_scale)
+                                  : std::nan("");
     r.step = c.have_best ? (p - c.best_x).norm() : 0.0;
     c.sum->history.push_back(r);
     if (c.cb) c.cb(r);
@@ -339,7 +350,12 @@ double objective_value(Ctx& c, unsigned n, const double* x, double* grad) {
 double objective_cb(unsigned n, const double* x, double* grad, void* data) {
   Ctx& c = *static_cast<Ctx*>(data);
   try {
-    return objective_value(c, n, x, grad);
+    const double f = objective_value(c, n, x, grad);
+    if (c.f_scale != 1) {
+      if (grad) for (unsigned i = 0; i < n; ++i) grad[i] /= c.f_scale;
+      return f / c.f_scale;
+    }
+    return f;
   } catch (...) {
     c.error = std::current_exception();
     if (c.opt) nlopt_force_stop(c.opt);
@@ -396,7 +412,7 @@ nlopt_result run_nlopt(Ctx& c, const std::vector<double>& lb, const std::vector<
   }
   nlopt_set_xtol_rel(o, O.xtol_rel);
   nlopt_set_ftol_rel(o, O.ftol_rel);
-  if (O.ftol_abs > 0) nlopt_set_ftol_abs(o, O.ftol_abs);
+  if (O.ftol_abs > 0) nlopt_set_ftol_abs(o, O.ftol_abs / c.f_scale);
   nlopt_set_maxeval(o, maxeval);
   if (O.max_time_seconds > 0) nlopt_set_maxtime(o, O.max_time_seconds);
   double fmin = 0;
@@ -406,6 +422,24 @@ nlopt_result run_nlopt(Ctx& c, const std::vector<double>& lb, const std::vector<
   c.opt = nullptr;
   if (c.error) std::rethrow_exception(c.error);
   return r;
+}
+
+// The problem's own scales at its start (OptimizerOptions::scaling): a stiffness or length unit
+// must not decide where the optimizer stops. An objective that vanishes at p0, or a variable
+// without finite bounds, keeps the unit scale (or |p0_i|).
+void set_scales(Ctx& c, const OptimizerOptions& O, const std::vector<double>& lb, const std::vector<double>& ub,
+                const Eigen::VectorXd& p0) {
+  const int n = static_cast<int>(p0.size());
+  c.var_scale = Eigen::VectorXd::Ones(n);
+  c.f_scale = 1;
+  if (O.scaling != "initial") return;
+  const double f0 = std::abs(c.sum->initial_objective);
+  if (std::isfinite(f0) && f0 > 1e-300) c.f_scale = f0;
+  for (int i = 0; i < n; ++i) {
+    const double range = ub[i] - lb[i];
+    if (std::isfinite(range) && range > 0) c.var_scale[i] = range;
+    else if (std::abs(p0[i]) > 0) c.var_scale[i] = std::abs(p0[i]);
+  }
 }
 
 }  // namespace
@@ -452,6 +486,7 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
   c.prob = &P;
   c.cb = on_iteration;
   c.sum = &sum;
+  set_scales(c, O, lb, ub, sum.initial_design);
   nlopt_result r;
   if (!O.move_limit) {
     r = run_nlopt(c, lb, ub, x, O.max_evaluations);

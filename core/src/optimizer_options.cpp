@@ -35,6 +35,10 @@ const OptionSpecList<OptimizerOptions>& OptimizerOptions::Declared() {
     o.real("optimality_tolerance", &OptimizerOptions::optimality_tolerance,
            "stop at a feasible design whose projected gradient's inf-norm is below this (delta_opt of eq. 27)")
         .at_least(0);
+    o.choice("scaling", &OptimizerOptions::scaling, std::vector<std::pair<std::string, std::string>>{{"initial", "initial"}, {"none", "none"}},
+             "initial: the optimizer sees f / |f(p0)| and optimality is measured against p / (upper - lower), "
+             "so a problem scaled by any factor stops where the unscaled one does; none: f as it is, optimality "
+             "absolute (fmincon's way)");
     o.integer("max_evaluations", &OptimizerOptions::max_evaluations, "analyses of trial designs at most").at_least(1);
     o.real("max_time", &OptimizerOptions::max_time_seconds, "seconds at most (0: no limit)").at_least(0);
     o.boolean("move_limit", &OptimizerOptions::move_limit,

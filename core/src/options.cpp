@@ -23,8 +23,9 @@ bool in_range(const OptionInfo& o, double x, const std::string& shown, std::stri
   const ParamSpec& s = o.spec;
   const bool above_lower = s.lower_open ? x > s.lower : x >= s.lower;
   const bool ok = above_lower && (s.upper_open ? x < s.upper : x <= s.upper);
-  // The note says why the lower bound is there: only a value below it is told.
-  if (!ok) return fail("value " + shown + " is out of range " + o.range_string() + (o.note.empty() || above_lower ? "" : ": " + o.note));
+  // A note says why its bound is there: a value beyond that bound is told.
+  const std::string& note = above_lower ? o.upper_note : o.note;
+  if (!ok) return fail("value " + shown + " is out of range " + o.range_string() + (note.empty() ? "" : ": " + note));
   return true;
 }
 

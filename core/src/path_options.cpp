@@ -8,6 +8,11 @@ namespace {
 
 const char* kTolNote = "a relative tolerance below 1e-15 is under the roundoff of double precision "
                        "(machine epsilon 2.2e-16) and cannot be reached";
+// A converged state may miss equilibrium by the tolerance times the force scale: above 1e-3 the
+// reported reactions could be off by more than a tenth of a percent (at 1 they were 18 % off).
+constexpr double kMaxRelativeTolerance = 1e-3;
+const char* kLooseTolNote = "a looser tolerance lets a 'converged' state miss equilibrium by that fraction of the "
+                            "forces (its reactions and energies would be wrong by as much)";
 
 bool displacement_control(const PathOptions& o) { return o.control == PathControl::Displacement; }
 bool load_control(const PathOptions& o) { return o.control == PathControl::Load; }
@@ -45,10 +50,10 @@ const OptionSpecList<NewtonOptions>& NewtonOptions::Declared() {
         .at_least(1).at_most(100000);
     o.real("residual_tolerance", &NewtonOptions::residual_tolerance,
            "converged when |R_free| <= this * force scale (the reactions, or max |K_ii| * size)")
-        .at_least(kMinRelativeTolerance).less_than(1).note(kTolNote);
+        .at_least(kMinRelativeTolerance).at_most(kMaxRelativeTolerance).note(kTolNote).upper_note(kLooseTolNote);
     o.real("correction_tolerance", &NewtonOptions::correction_tolerance,
            "... and the last correction |du| <= this * max(size, |u|)")
-        .at_least(kMinRelativeTolerance).less_than(1).note(kTolNote);
+        .at_least(kMinRelativeTolerance).at_most(kMaxRelativeTolerance).note(kTolNote).upper_note(kLooseTolNote);
     o.boolean("line_search", &NewtonOptions::line_search, "backtracking (Armijo) line search on the energy");
     o.integer("max_line_search", &NewtonOptions::max_line_search, "halvings of a step by the line search")
         .at_least(0).at_most(1000);
@@ -110,9 +115,9 @@ const OptionSpecList<LoadControlOptions>& LoadControlOptions::Declared() {
         .greater_than(0);
     o.real("correction_tolerance", &LoadControlOptions::correction_tolerance,
            "converged when the correction |du| <= this * size ...")
-        .at_least(kMinRelativeTolerance).less_than(1).note(kTolNote);
+        .at_least(kMinRelativeTolerance).at_most(kMaxRelativeTolerance).note(kTolNote).upper_note(kLooseTolNote);
     o.real("residual_tolerance", &LoadControlOptions::residual_tolerance, "... and |R| <= this * lambda |F|")
-        .at_least(kMinRelativeTolerance).less_than(1).note(kTolNote);
+        .at_least(kMinRelativeTolerance).at_most(kMaxRelativeTolerance).note(kTolNote).upper_note(kLooseTolNote);
     o.integer("max_iterations", &LoadControlOptions::max_iterations, "MGDCM iterations per increment")
         .at_least(2).at_most(100000);
     o.integer("slow_iterations", &LoadControlOptions::slow_iterations,

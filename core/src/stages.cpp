@@ -81,8 +81,16 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
   released.prescribed.clear();
   const auto free = released.free_dofs(m.num_dofs());
   const double nv = scene.bc.prescribed_norm();
-  if (nv == 0 || st.size() < 3) {
-    v.message = "no prescribed displacement path to examine";
+  if (nv == 0) {
+    v.decided = false;
+    v.message = "undecided: no prescribed displacement path to examine";
+    return v;
+  }
+  if (st.size() < 3) {
+    v.decided = false;
+    v.message = "undecided: the path has " + std::to_string(st.size()) +
+                " states, too coarse to find a second well (an interior energy minimum needs a state on each side); "
+                "use more increments (analysis.increments, 20 or more)";
     return v;
   }
   Eigen::VectorXd w = Eigen::VectorXd::Zero(m.num_dofs());

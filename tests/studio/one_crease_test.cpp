@@ -6,6 +6,7 @@
 
 #include <oristudio/design.h>
 #include <oristudio/solver.h>
+#include <oristudio/stages.h>
 
 #include "workflow.h"
 
@@ -60,6 +61,38 @@ TEST_CASE("one-crease: optimum h0* = 0.7396 (paper) from h0 = 1", "[one-crease][
   // History: objective non-increasing, optimality recorded.
   for (size_t k = 1; k < os.history.size(); ++k) CHECK(os.history[k].objective <= os.history[k - 1].objective);
   CHECK(os.history.back().first_order_optimality < 1e-6);
+}
+
+// Issue 10 item 4: the units must not decide where the optimizer stops. With both stiffnesses
+// x1e-12 the gradient is ~1e-12, under an absolute optimality tolerance of 1e-10 at the start:
+// without scaling the optimizer "converged" at h0 = 1. Lengths x1e-6 with the bar stiffness
+// x1e12 store the same energies (1/2 k d^2), so h0* must scale with the lengths.
+TEST_CASE("one-crease: the optimum does not depend on the units", "[one-crease][scaling]") {
+  auto optimum = [](const std::vector<std::string>& sets) {
+    Loaded L(sets);
+    SceneBuilder sb(L.loader, L.w.scene);
+    return optimize_design(sb, L.w.design, L.objectives, L.w.path, L.w.optimizer);
+  };
+  const auto ref = optimum({});
+  REQUIRE(ref.termination == Termination::Converged);
+  SECTION("stiffnesses x1e-12") {
+    const auto os = optimum({"materials.bar.k=1e-12", "materials.spring.k=2.5e-14"});
+    INFO(os.message);
+    REQUIRE(os.termination == Termination::Converged);
+    CHECK(os.design[0] == Approx(ref.design[0]).epsilon(1e-6));
+    CHECK(os.objective == Approx(1e-12 * ref.objective).epsilon(1e-6));
+  }
+  SECTION("lengths x1e-6, bar stiffness x1e12") {
+    const auto os = optimum({"pattern.params.l0=2e-6", "pattern.params.h0=1e-6", "displacements.0.value.y=-1.5e-6",
+                             "design.0.lower=1e-8", "design.0.upper=1.99e-6", "materials.bar.k=1e12"});
+    INFO(os.message);
+    REQUIRE(os.termination == Termination::Converged);
+    CHECK(os.design[0] == Approx(1e-6 * ref.design[0]).epsilon(1e-6));
+  }
+  SECTION("scaling: none keeps the absolute test, which stops at the start of the scaled problem") {
+    const auto os = optimum({"materials.bar.k=1e-12", "materials.spring.k=2.5e-14", "optimizer.scaling=none"});
+    CHECK(os.design[0] == 1.0);
+  }
 }
 
 TEST_CASE("one-crease with K_spr = 0: h0* = u/2 and no stored energy", "[one-crease][acceptance]") {
@@ -158,4 +191,21 @@ TEST_CASE("one-crease on the 3D model agrees with the planar model", "[one-creas
   const auto o2 = optimize_design(sb2, L.w.design, L.objectives, L.w.path, L.w.optimizer);
   CHECK(std::abs(o3.design[0] - o2.design[0]) <= 1e-5);
   CHECK(std::abs(o3.objective - o2.objective) <= 1e-5 * o2.objective);
+}
+
+// Issue 10 item 4: one increment gives two states, no interior minimum can show: the verdict is
+// undecided (null in summary.json), not "not bistable". The same design on 60 increments is
+// bistable (h0 = 0.7396, the paper's optimum), so the test can fail.
+TEST_CASE("one-crease: a path too coarse to decide gives no bistability verdict", "[one-crease][bistable]") {
+  for (const long n : {1L, 60L}) {
+    Loaded L({"pattern.params.h0=0.7396", "analysis.increments=" + std::to_string(n)});
+    SceneBuilder sb(L.loader, L.w.scene);
+    const auto ev = evaluate_design(sb, L.w.design, L.objectives, L.w.path, Eigen::VectorXd::Constant(1, 0.7396), false);
+    REQUIRE(ev.ok);
+    const BistabilityVerdict v = assess_bistability(ev.scene, ev.path);
+    INFO(v.message);
+    CHECK(v.decided == (n > 1));
+    CHECK(v.bistable == (n > 1));
+    if (n == 1) CHECK(v.message.find("too coarse") != std::string::npos);
+  }
 }

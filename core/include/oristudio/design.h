@@ -88,6 +88,11 @@ struct OptimizerOptions {
   double ftol_rel = 1e-14;
   double ftol_abs = 0;
   double optimality_tolerance = 1e-8; ///< first-order optimality (delta_opt of eq. 27), tested at feasible designs only
+  /// How the optimizer sees the problem. "initial": the objective divided by |f(p0)| and the
+  /// first-order optimality measured on that objective against p / (upper - lower), so that a
+  /// problem with stiffnesses or lengths scaled by 1e-12 stops where the unscaled one does;
+  /// "none": NLopt gets the objective as it is and delta_opt is absolute (fmincon's way).
+  std::string scaling = "initial";
   int max_evaluations = 200;
   double max_time_seconds = 0;        ///< 0: no limit
   /// The paper's move-limit heuristic, eq. (28): each update of variable i is limited to
@@ -117,7 +122,9 @@ struct IterationRecord {
   int evaluation = 0;
   double objective = 0;
   Eigen::VectorXd design;
-  double first_order_optimality = 0;  ///< inf-norm of the projected (Lagrangian) gradient
+  /// inf-norm of the projected (Lagrangian) gradient; under OptimizerOptions::scaling
+  /// "initial" of the scaled objective f / |f(p0)| against p / (upper - lower) (dimensionless)
+  double first_order_optimality = 0;
   double step = 0;                    ///< |p_k - p_{k-1}|
   double max_constraint_violation = 0;
 };

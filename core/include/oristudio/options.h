@@ -40,6 +40,7 @@ struct OptionInfo {
   std::string noun;          ///< String with choices: what a value names, e.g. "NLopt algorithm"
   std::string choices_summary;  ///< String with many choices: shown instead of listing them all
   std::string note;          ///< why the lower bound is there: appended when a value is below it
+  std::string upper_note;    ///< why the upper bound is there: appended when a value is above it
   bool required = false;     ///< must be given whenever the mapping it belongs to is given
   std::string when;          ///< in words, when the option has an effect ("control: load"); "" always
   /// String option whose choices are a registry's names (asked at every check, so a name
@@ -93,6 +94,7 @@ class OptionSpecList {
       return *this;
     }
     Ref& note(std::string n) { o().note = std::move(n); return *this; }
+    Ref& upper_note(std::string n) { o().upper_note = std::move(n); return *this; }
     /// A String option's choices are what `names` returns when a value is checked.
     Ref& choices_from(std::function<std::vector<std::string>()> names) {
       o().spec.choices = names();

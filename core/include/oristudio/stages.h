@@ -46,6 +46,9 @@ struct StageSchedule {
 /// tangent's eigenvalues.
 struct BistabilityVerdict {
   bool bistable = false;
+  /// false when the path cannot tell (no prescribed displacement, or fewer than 3 states: an
+  /// interior minimum needs a state on each side); `bistable` is then false and means nothing.
+  bool decided = true;
   int state = -1;                ///< path state nearest the second stable state
   double displacement = 0;       ///< of the released equilibrium along the imposed direction
   double energy = 0;             ///< stored energy there (> 0: metastable)
