@@ -32,6 +32,8 @@ json path_json(const PathResult& p, const SceneInstance& scene, const Displaceme
   return j;
 }
 
+json bistable_json(const BistabilityVerdict& v) { return v.decided ? json(v.bistable) : json(nullptr); }
+
 json design_json(const std::vector<DesignVariable>& vars, const Eigen::VectorXd& p) {
   json j = json::object();
   for (size_t k = 0; k < vars.size() && k < static_cast<size_t>(p.size()); ++k) j[vars[k].name] = p[k];
@@ -78,7 +80,7 @@ json stage_json(const Workflow& w, const StageRecord& s, const DisplacementAxis&
 }
 
 void add_verdict(json& s, const BistabilityVerdict& b, double barrier) {
-  s["bistable"] = b.bistable;
+  s["bistable"] = bistable_json(b);
   s["bistability"] = b.message;
   s["energy_barrier"] = barrier;
   if (b.bistable) s["second_state"] = {{"displacement", b.displacement}, {"energy", b.energy}};
