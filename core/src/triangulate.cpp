@@ -210,14 +210,9 @@ bool is_fold_assignment(char c) {
 
 std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
-}  // namespace
-
-Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentre centre) {
-  if (pattern.dim != 3 || pattern.nodes.cols() != 3)
-    throw std::invalid_argument("triangulate: needs a 3D pattern (#nodes x 3 coordinates)");
+// The pattern's edges by unordered node pair, each checked (ids, assignment, fold angle, listed once).
+std::map<std::pair<int, int>, const EdgeSpec*> checked_assignments(const Pattern& pattern) {
   const int num_nodes = pattern.num_nodes();
-
-  // Assignments of the pattern's edges, by unordered node pair.
   std::map<std::pair<int, int>, const EdgeSpec*> assigned;
   for (size_t e = 0; e < pattern.edges.size(); ++e) {
     const EdgeSpec& es = pattern.edges[e];
@@ -236,6 +231,17 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentr
       throw std::invalid_argument(name + ": nodes " + std::to_string(es.a) + "-" +
                                   std::to_string(es.b) + " are listed twice");
   }
+  return assigned;
+}
+
+}  // namespace
+
+Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentre centre) {
+  if (pattern.dim != 3 || pattern.nodes.cols() != 3)
+    throw std::invalid_argument("triangulate: needs a 3D pattern (#nodes x 3 coordinates)");
+  const int num_nodes = pattern.num_nodes();
+
+  const std::map<std::pair<int, int>, const EdgeSpec*> assigned = checked_assignments(pattern);
 
   Triangulation out;
   std::vector<Vec3> pos(num_nodes);

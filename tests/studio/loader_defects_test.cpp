@@ -183,7 +183,7 @@ TEST_CASE("loader: messages name the real cause (issue 10, item 11)", "[cli][loa
   SECTION("a tolerance below machine precision is refused when the workflow is read, saying why") {
     refused("tiny-tolerance", "one-crease.yaml", "--set analysis.newton.residual_tolerance=1e-20",
             "analysis.newton.residual_tolerance",
-            {"value 1e-20 is out of range [1e-15, 1)", "machine epsilon 2.2e-16", "cannot be reached"});
+            {"value 1e-20 is out of range [1e-15, 0.001]", "machine epsilon 2.2e-16", "cannot be reached"});
   }
 }
 
