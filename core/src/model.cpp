@@ -252,6 +252,28 @@ void Model::reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* g
 // ---------------------------------------------------------------------------------------------
 // Assembler: pattern once, scatter into values.
 
+namespace {
+
+// The element loop's threads (asked 0: one per core; at most 64, each with at least min_work)
+// and where each one's contiguous range of elements starts; cum[k] is the work of elements
+// 0..k-1, cum.back() the whole. Returns the number of threads; split_at gets T + 1 entries.
+int split_work(const std::vector<long>& cum, int threads, long min_work, std::vector<size_t>* split_at) {
+  const long work = cum.back();
+  const size_t items = cum.size() - 1;
+  int hw = static_cast<int>(std::thread::hardware_concurrency());
+  if (hw < 1) hw = 1;
+  int T = threads == 0 ? hw : std::max(1, threads);
+  T = static_cast<int>(std::min<long>(T, std::max<long>(1, work / min_work)));
+  T = std::min(T, 64);
+  split_at->assign(T + 1, items);
+  (*split_at)[0] = 0;
+  for (int t = 1; t < T; ++t)
+    (*split_at)[t] = static_cast<size_t>(std::lower_bound(cum.begin(), cum.end(), work * t / T) - cum.begin());
+  return T;
+}
+
+}  // namespace
+
 Assembler::Assembler(const Model& model, std::vector<int> free_dofs, int threads)
     : model_(model), free_(std::move(free_dofs)), shift_(model.tangent_shift) {
   const Model& m = model_;
@@ -390,18 +412,9 @@ Assembler::Assembler(const Model& model, std::vector<int> free_dofs, int threads
     work += nd * nd;
     cum[k + 1] = work;
   }
-  int hw = static_cast<int>(std::thread::hardware_concurrency());
-  if (hw < 1) hw = 1;
-  int T = threads == 0 ? hw : std::max(1, threads);
-  T = static_cast<int>(std::min<long>(T, std::max<long>(1, work / kParallelMinWork)));
   work_ = work;
-  T = std::min(T, 64);
-  threads_ = T;
-  split_at_.assign(T + 1, items_.size());
-  split_at_[0] = 0;
-  for (int t = 1; t < T; ++t)
-    split_at_[t] = static_cast<size_t>(std::lower_bound(cum.begin(), cum.end(), work * t / T) - cum.begin());
-  buffers_.resize(T > 1 ? T - 1 : 0);
+  threads_ = split_work(cum, threads, kParallelMinWork, &split_at_);
+  buffers_.resize(threads_ > 1 ? threads_ - 1 : 0);
 }
 
 void Assembler::run_range(size_t begin, size_t end, const Eigen::VectorXd& x, bool grad, bool hess, double* E,
