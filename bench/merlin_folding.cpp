@@ -47,11 +47,12 @@ struct Args {
 };
 
 [[noreturn]] void usage(const char* why) {
-  std::fprintf(stderr,
-               "%s\nusage: oristudio_bench_merlin [--n 5,10,20,40] [--solver auto|simplicial|cholmod|mumps] [--threads N]\n"
-               "         [--increments 20] [--default-tolerances] [--predicted-stop] [--reuse 0.01] [--secant] [--fast]\n"
-               "         [--compare] [--stability] [--labels auto|eigenvalues|inertia] [--repeat R]\n",
-               why);
+  std::fprintf(
+      stderr,
+      "%s\nusage: oristudio_bench_merlin [--n 5,10,20,40] [--solver auto|simplicial|cholmod|mumps] [--threads N]\n"
+      "         [--increments 20] [--default-tolerances] [--predicted-stop] [--reuse 0.01] [--secant] [--fast]\n"
+      "         [--compare] [--stability] [--labels auto|eigenvalues|inertia] [--repeat R]\n",
+      why);
   std::exit(2);
 }
 
@@ -68,24 +69,37 @@ Args parse(int argc, char** argv) {
       std::stringstream ss(value());
       std::string t;
       while (std::getline(ss, t, ',')) a.sizes.push_back(std::atoi(t.c_str()));
-      for (int n : a.sizes) if (n < 1) usage("--n: sizes must be >= 1");
+      for (int n : a.sizes)
+        if (n < 1) usage("--n: sizes must be >= 1");
     } else if (s == "--solver") {
       if (!parse_linear_solver(value(), &a.solver)) usage("--solver: one of auto, dense, simplicial, cholmod, mumps");
-    } else if (s == "--threads") a.threads = std::atoi(value().c_str());
-    else if (s == "--increments") a.increments = std::atoi(value().c_str());
-    else if (s == "--repeat") a.repeat = std::max(1, std::atoi(value().c_str()));
-    else if (s == "--default-tolerances") a.merlin_tolerance = false;
-    else if (s == "--predicted-stop") a.acc.predicted_stop = true;
-    else if (s == "--reuse") a.acc.reuse_below = std::atof(value().c_str());
-    else if (s == "--secant") a.acc.secant_predictor = true;
-    else if (s == "--fast") a.acc.predicted_stop = a.acc.secant_predictor = true, a.acc.reuse_below = 1e-2;
-    else if (s == "--compare") a.compare = true;
-    else if (s == "--stability") a.stability = true;
+    } else if (s == "--threads")
+      a.threads = std::atoi(value().c_str());
+    else if (s == "--increments")
+      a.increments = std::atoi(value().c_str());
+    else if (s == "--repeat")
+      a.repeat = std::max(1, std::atoi(value().c_str()));
+    else if (s == "--default-tolerances")
+      a.merlin_tolerance = false;
+    else if (s == "--predicted-stop")
+      a.acc.predicted_stop = true;
+    else if (s == "--reuse")
+      a.acc.reuse_below = std::atof(value().c_str());
+    else if (s == "--secant")
+      a.acc.secant_predictor = true;
+    else if (s == "--fast")
+      a.acc.predicted_stop = a.acc.secant_predictor = true, a.acc.reuse_below = 1e-2;
+    else if (s == "--compare")
+      a.compare = true;
+    else if (s == "--stability")
+      a.stability = true;
     else if (s == "--labels") {
       if (!parse_stability_labels(value(), &a.labels)) usage("--labels: one of auto, eigenvalues, inertia");
       a.stability = true;
-    } else if (s == "--help" || s == "-h") usage("");
-    else usage(("unknown argument " + s).c_str());
+    } else if (s == "--help" || s == "-h")
+      usage("");
+    else
+      usage(("unknown argument " + s).c_str());
   }
   if (a.increments < 1) usage("--increments must be >= 1");
   std::string err;
@@ -180,18 +194,19 @@ double state_difference(const PathResult& a, const PathResult& b, double* lambda
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
-  std::printf("MERLIN folding path (Miura_Folding.m at n x n): MGDCM, b_lambda 0.5, %d increments, %s\n", args.increments,
-              args.merlin_tolerance ? "MERLIN's |du| <= 1e-6" : "default tolerances");
-  std::printf("linear solver %s (CHOLMOD %s, MUMPS %s); accelerations: predicted stop %s, reuse below %g, secant %s; "
-              "stability %s\n",
-              to_string(args.solver), cholmod_available() ? "yes" : "no", mumps_available() ? "yes" : "no",
-              args.acc.predicted_stop ? "on" : "off", args.acc.reuse_below, args.acc.secant_predictor ? "on" : "off",
-              args.stability ? to_string(args.labels) : "off");
+  std::printf("MERLIN folding path (Miura_Folding.m at n x n): MGDCM, b_lambda 0.5, %d increments, %s\n",
+              args.increments, args.merlin_tolerance ? "MERLIN's |du| <= 1e-6" : "default tolerances");
+  std::printf(
+      "linear solver %s (CHOLMOD %s, MUMPS %s); accelerations: predicted stop %s, reuse below %g, secant %s; "
+      "stability %s\n",
+      to_string(args.solver), cholmod_available() ? "yes" : "no", mumps_available() ? "yes" : "no",
+      args.acc.predicted_stop ? "on" : "off", args.acc.reuse_below, args.acc.secant_predictor ? "on" : "off",
+      args.stability ? to_string(args.labels) : "off");
   std::printf("times: process CPU seconds (all threads) and wall seconds, median of %d; the split is of wall time\n\n",
               args.repeat);
-  std::printf("%4s %6s %4s %5s %5s %5s %8s %8s | %5s %5s %5s %5s %5s %5s %5s | %7s %6s %s\n", "n", "free", "inc", "iter",
-              "fact", "indef", "cpu s", "wall s", "asm%", "anl%", "llt%", "ldl%", "slv%", "lab%", "rest%", "MERLIN",
-              "ratio", "backend");
+  std::printf("%4s %6s %4s %5s %5s %5s %8s %8s | %5s %5s %5s %5s %5s %5s %5s | %7s %6s %s\n", "n", "free", "inc",
+              "iter", "fact", "indef", "cpu s", "wall s", "asm%", "anl%", "llt%", "ldl%", "slv%", "lab%", "rest%",
+              "MERLIN", "ratio", "backend");
   std::fflush(stdout);
   PluginLoader loader;
   int failures = 0;
@@ -211,15 +226,17 @@ int main(int argc, char** argv) {
     const PathTimings& t = r.res.timings;
     const double T = std::max(t.total_seconds, 1e-12);
     const double llt = t.factorization_seconds - t.indefinite_seconds;
-    const double rest = T - t.assembly_seconds - t.analysis_seconds - t.factorization_seconds - t.solve_seconds -
-                        t.eigen_seconds;
+    const double rest =
+        T - t.assembly_seconds - t.analysis_seconds - t.factorization_seconds - t.solve_seconds - t.eigen_seconds;
     const MerlinFigure m = merlin(n);
     std::printf("%4d %6d %4zu %5d %5d %5d %8.3f %8.3f | %5.1f %5.1f %5.1f %5.1f %5.1f %5.1f %5.1f | ", n, t.free_dofs,
                 r.res.states.size() - 1, r.res.summary.iterations, t.factorizations, t.indefinite_factorizations, r.cpu,
                 r.wall, 100 * t.assembly_seconds / T, 100 * t.analysis_seconds / T, 100 * llt / T,
                 100 * t.indefinite_seconds / T, 100 * t.solve_seconds / T, 100 * t.eigen_seconds / T, 100 * rest / T);
-    if (m.openblas > 0) std::printf("%7.1f %5.0fx", m.openblas, m.openblas / r.cpu);
-    else std::printf("%7s %6s", "-", "-");
+    if (m.openblas > 0)
+      std::printf("%7.1f %5.0fx", m.openblas, m.openblas / r.cpu);
+    else
+      std::printf("%7s %6s", "-", "-");
     std::printf(" %s%s\n", t.linear_solver.c_str(), r.res.summary.ok() ? "" : "  (path stopped early)");
     if (!r.res.summary.ok()) {
       std::printf("     %s\n", r.res.summary.message.c_str());
@@ -233,15 +250,17 @@ int main(int argc, char** argv) {
         std::printf("     full Newton: %zu states against %zu: the step adaptation differs\n", full.res.states.size(),
                     r.res.states.size());
       else
-        std::printf("     full Newton: %d iterations, %d factorizations, cpu %.3f s; largest difference of the states "
-                    "%.2e (relative to max|u|), of the load factor %.2e\n",
-                    full.res.summary.iterations, full.res.timings.factorizations, full.cpu, du, dl);
+        std::printf(
+            "     full Newton: %d iterations, %d factorizations, cpu %.3f s; largest difference of the states "
+            "%.2e (relative to max|u|), of the load factor %.2e\n",
+            full.res.summary.iterations, full.res.timings.factorizations, full.cpu, du, dl);
     }
     std::fflush(stdout);
   }
-  std::printf("\n(asm = element loops, anl = symbolic analyses, llt = factorizations of positive definite tangents,\n"
-              " ldl = of indefinite ones (a failed LLT and its LDL'), slv = triangular solves, lab = stability labels;\n"
-              " MERLIN = MERLIN v1 under GNU Octave 7.3 with OpenBLAS on this machine, process seconds (issue 11);\n"
-              " ratio = MERLIN / this run's process CPU time)\n");
+  std::printf(
+      "\n(asm = element loops, anl = symbolic analyses, llt = factorizations of positive definite tangents,\n"
+      " ldl = of indefinite ones (a failed LLT and its LDL'), slv = triangular solves, lab = stability labels;\n"
+      " MERLIN = MERLIN v1 under GNU Octave 7.3 with OpenBLAS on this machine, process seconds (issue 11);\n"
+      " ratio = MERLIN / this run's process CPU time)\n");
   return failures ? 1 : 0;
 }

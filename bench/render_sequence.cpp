@@ -36,7 +36,8 @@ struct Args {
 };
 
 [[noreturn]] void usage(const char* why) {
-  std::fprintf(stderr, "%s\nusage: oristudio_bench_render [--n 10,36] [--frames 100] [--size 800x600] [--color FIELD|none]\n",
+  std::fprintf(stderr,
+               "%s\nusage: oristudio_bench_render [--n 10,36] [--frames 100] [--size 800x600] [--color FIELD|none]\n",
                why);
   std::exit(2);
 }
@@ -48,11 +49,16 @@ Args parse(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string key = argv[i], v = argv[i + 1];
     bool ok = true;
-    if (key == "--n") ok = bench::size_list(v, &a.sizes);
-    else if (key == "--frames") ok = (a.frames = std::atoi(v.c_str())) >= 2;
-    else if (key == "--size") ok = std::sscanf(v.c_str(), "%dx%d", &a.width, &a.height) == 2;
-    else if (key == "--color") a.color = v;
-    else usage(("unknown argument " + key).c_str());
+    if (key == "--n")
+      ok = bench::size_list(v, &a.sizes);
+    else if (key == "--frames")
+      ok = (a.frames = std::atoi(v.c_str())) >= 2;
+    else if (key == "--size")
+      ok = std::sscanf(v.c_str(), "%dx%d", &a.width, &a.height) == 2;
+    else if (key == "--color")
+      a.color = v;
+    else
+      usage(("unknown argument " + key).c_str());
     if (!ok) usage(("bad value for " + key + ": " + v).c_str());
   }
   return a;
@@ -115,15 +121,16 @@ int main(int argc, char** argv) {
     for (int k = 0; k < args.frames; ++k) {
       char name[64];
       std::snprintf(name, sizeof(name), "/miura_%04d.png", k);
-      seq.render(frames[k], dir + name, "Miura " + std::to_string(n) + " x " + std::to_string(n) + ", frame " +
-                                            std::to_string(k));
+      seq.render(frames[k], dir + name,
+                 "Miura " + std::to_string(n) + " x " + std::to_string(n) + ", frame " + std::to_string(k));
     }
     const double T = seconds_since(t0), cpu = bench::cpu_seconds() - cpu0;
     const render::RenderTiming& t = seq.timing();
     const double setup = T - (t.update + t.gl + t.encode + t.write);
-    std::printf("%5d %9zu %7d %8.2f %8.1f | %5.0f%% %4.0f%% %6.0f%% %5.0f%% %8.2f %6.2f %8.1f   (session setup %.2f s)\n",
-                n, frames[0].polygons.size(), args.frames, T, args.frames / T, 100 * t.update / T, 100 * t.gl / T,
-                100 * t.encode / T, 100 * t.write / T, prep, cpu, args.frames / cpu, setup);
+    std::printf(
+        "%5d %9zu %7d %8.2f %8.1f | %5.0f%% %4.0f%% %6.0f%% %5.0f%% %8.2f %6.2f %8.1f   (session setup %.2f s)\n", n,
+        frames[0].polygons.size(), args.frames, T, args.frames / T, 100 * t.update / T, 100 * t.gl / T,
+        100 * t.encode / T, 100 * t.write / T, prep, cpu, args.frames / cpu, setup);
     std::fflush(stdout);
     for (int k = 0; k < args.frames; ++k) {
       char name[64];

@@ -58,21 +58,29 @@ Args parse(int argc, char** argv) {
       if (i + 1 >= argc) usage(("missing value after " + s).c_str());
       return argv[++i];
     };
-    if (s == "--short") a.sizes = {5, 10};
+    if (s == "--short")
+      a.sizes = {5, 10};
     else if (s == "--n") {
       a.sizes.clear();
       std::stringstream ss(value());
       std::string t;
       while (std::getline(ss, t, ',')) a.sizes.push_back(std::atoi(t.c_str()));
-      for (int n : a.sizes) if (n < 1) usage("--n: sizes must be >= 1");
+      for (int n : a.sizes)
+        if (n < 1) usage("--n: sizes must be >= 1");
     } else if (s == "--solver") {
       if (!parse_linear_solver(value(), &a.solver)) usage("--solver: one of auto, dense, simplicial, cholmod");
-    } else if (s == "--threads") a.threads = std::atoi(value().c_str());
-    else if (s == "--increments") a.increments = std::atoi(value().c_str());
-    else if (s == "--displacement") a.displacement = std::atof(value().c_str());
-    else if (s == "--stability") a.stability = true;
-    else if (s == "--help" || s == "-h") usage("");
-    else usage(("unknown argument " + s).c_str());
+    } else if (s == "--threads")
+      a.threads = std::atoi(value().c_str());
+    else if (s == "--increments")
+      a.increments = std::atoi(value().c_str());
+    else if (s == "--displacement")
+      a.displacement = std::atof(value().c_str());
+    else if (s == "--stability")
+      a.stability = true;
+    else if (s == "--help" || s == "-h")
+      usage("");
+    else
+      usage(("unknown argument " + s).c_str());
   }
   if (a.increments < 1) usage("--increments must be >= 1");
   if (a.threads < 0) usage("--threads must be >= 0");
@@ -115,13 +123,14 @@ struct Row {
 
 int main(int argc, char** argv) {
   const Args args = parse(argc, argv);
-  std::printf("OriStudio scaling benchmark: Miura n x n, centre node pushed down by %g in %d increments, stability %s\n",
-              args.displacement, args.increments, args.stability ? "on" : "off");
-  std::printf("linear solver: %s (CHOLMOD %s), element-loop threads: %s, hardware threads: %u\n\n", to_string(args.solver),
-              cholmod_available() ? "available" : "not built", args.threads == 0 ? "auto" : std::to_string(args.threads).c_str(),
-              std::thread::hardware_concurrency());
-  std::printf("%4s %7s %7s %7s %9s %5s %6s %12s %6s %6s %6s %9s  %-22s %s\n", "n", "nodes", "DOFs", "free", "nnz(Kff)", "incr",
-              "Newton", "ms/iteration", "asm%", "fact%", "solve%", "total s", "factorization", "threads");
+  std::printf(
+      "OriStudio scaling benchmark: Miura n x n, centre node pushed down by %g in %d increments, stability %s\n",
+      args.displacement, args.increments, args.stability ? "on" : "off");
+  std::printf("linear solver: %s (CHOLMOD %s), element-loop threads: %s, hardware threads: %u\n\n",
+              to_string(args.solver), cholmod_available() ? "available" : "not built",
+              args.threads == 0 ? "auto" : std::to_string(args.threads).c_str(), std::thread::hardware_concurrency());
+  std::printf("%4s %7s %7s %7s %9s %5s %6s %12s %6s %6s %6s %9s  %-22s %s\n", "n", "nodes", "DOFs", "free", "nnz(Kff)",
+              "incr", "Newton", "ms/iteration", "asm%", "fact%", "solve%", "total s", "factorization", "threads");
   std::fflush(stdout);
   PluginLoader loader;
   std::vector<Row> rows;
@@ -142,8 +151,8 @@ int main(int argc, char** argv) {
     r.dofs = scene.model.num_dofs();
     r.free = static_cast<int>(scene.bc.free_dofs(r.dofs).size());
     if (args.solver == LinearSolverKind::DenseLDLT && r.free > 6000) {
-      std::printf("%4d %7d %7d %7d   (dense factorization skipped above 6000 free dofs: n^2 memory, n^3 time)\n", n, r.nodes,
-                  r.dofs, r.free);
+      std::printf("%4d %7d %7d %7d   (dense factorization skipped above 6000 free dofs: n^2 memory, n^3 time)\n", n,
+                  r.nodes, r.dofs, r.free);
       std::fflush(stdout);
       continue;
     }
@@ -161,17 +170,18 @@ int main(int argc, char** argv) {
     r.t = res.timings;
     r.nnz = r.t.tangent_nonzeros;
     const double T = std::max(r.t.total_seconds, 1e-12);
-    std::printf("%4d %7d %7d %7d %9ld %5d %6d %12.3f %6.1f %6.1f %6.1f %9.3f  %-22s %d%s\n", n, r.nodes, r.dofs, r.free, r.nnz,
-                r.increments, r.iterations, 1e3 * T / std::max(1, r.iterations), 100 * r.t.assembly_seconds / T,
+    std::printf("%4d %7d %7d %7d %9ld %5d %6d %12.3f %6.1f %6.1f %6.1f %9.3f  %-22s %d%s\n", n, r.nodes, r.dofs, r.free,
+                r.nnz, r.increments, r.iterations, 1e3 * T / std::max(1, r.iterations), 100 * r.t.assembly_seconds / T,
                 100 * (r.t.analysis_seconds + r.t.factorization_seconds) / T, 100 * r.t.solve_seconds / T, T,
                 r.t.linear_solver.c_str(), r.t.threads, r.ok ? "" : "  (path stopped early)");
     if (!r.ok) std::printf("     %s\n", r.message.c_str());
     std::fflush(stdout);
     rows.push_back(r);
   }
-  std::printf("\n(asm%% = element loops; fact%% = symbolic analysis + numeric factorizations; solve%% = triangular solves;\n"
-              " the rest is vector bookkeeping%s. Scene construction is not included.)\n",
-              args.stability ? " and stability labels" : "");
+  std::printf(
+      "\n(asm%% = element loops; fact%% = symbolic analysis + numeric factorizations; solve%% = triangular solves;\n"
+      " the rest is vector bookkeeping%s. Scene construction is not included.)\n",
+      args.stability ? " and stability labels" : "");
   // Growth with the size: least squares on log-log axes.
   std::vector<double> x, per_it, total, asm_it, fact_it;
   for (const Row& r : rows) {
@@ -183,7 +193,8 @@ int main(int argc, char** argv) {
     fact_it.push_back(std::max(r.t.analysis_seconds + r.t.factorization_seconds, 1e-9) / r.iterations);
   }
   if (x.size() >= 2) {
-    std::printf("\nGrowth with the number of free DOFs N (least-squares fit of log time on log N, %zu sizes):\n", x.size());
+    std::printf("\nGrowth with the number of free DOFs N (least-squares fit of log time on log N, %zu sizes):\n",
+                x.size());
     std::printf("  time per Newton iteration ~ N^%.2f\n", bench::loglog_slope(x, per_it));
     std::printf("    assembly per iteration      ~ N^%.2f\n", bench::loglog_slope(x, asm_it));
     std::printf("    factorization per iteration ~ N^%.2f\n", bench::loglog_slope(x, fact_it));

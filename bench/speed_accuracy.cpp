@@ -54,9 +54,7 @@ namespace {
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 bool g_short = false;
 
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 PluginLoader& loader() {
   static PluginLoader l;
@@ -75,16 +73,16 @@ std::string fmt_g(double v, int prec = 3) {
 // ---------------------------------------------------------------- scenes
 
 struct Scene {
-  std::string key;             ///< short name in the tables
-  std::string file;            ///< workflow
+  std::string key;   ///< short name in the tables
+  std::string file;  ///< workflow
   std::vector<std::string> sets;
-  bool three_d = false;        ///< panels / bar / spring laws apply
+  bool three_d = false;               ///< panels / bar / spring laws apply
   std::vector<DesignVariable> gvars;  ///< variables of the gradient check
   Eigen::VectorXd gp;
-  std::vector<int> increments; ///< increments axis
+  std::vector<int> increments;  ///< increments axis
   int ref_increments = 400;
   bool optimize = false, staged = false;
-  std::string file_3d;         ///< the same scene on the 3D bar-and-hinge model (planar scenes)
+  std::string file_3d;               ///< the same scene on the 3D bar-and-hinge model (planar scenes)
   std::string null_family = "bend";  ///< the family of the null-vs-absent axis (3D scenes)
 };
 
@@ -134,7 +132,8 @@ std::vector<Scene> scenes() {
   {
     // Miura 10x10: the supports of merlin-miura5x5.yaml generalized (as bench/scaling.cpp).
     const int n = 10, col = 2 * n + 1, last = 2 * n * col;
-    Scene s{"miura-10x10", "miura5x5-popthrough.yaml",
+    Scene s{"miura-10x10",
+            "miura5x5-popthrough.yaml",
             {"pattern.params.x_divs=10", "pattern.params.y_divs=10", "supports.1.nodes=" + even_list(2, 2 * n),
              "supports.2.nodes=[" + std::to_string(last) + "]", "supports.3.nodes=" + even_list(last + 2, last + 2 * n),
              "displacements.0.value.z=-1.0", "analysis.increments=20"}};
@@ -161,11 +160,11 @@ std::vector<Scene> scenes() {
 /// What a setting changes, applied to a loaded workflow (after the overrides).
 struct Setting {
   std::string axis, name;
-  std::vector<std::string> sets;                 ///< extra workflow overrides
-  std::function<void(Workflow&)> edit;           ///< then this
-  std::string ref = "default";                   ///< which reference: default | n5b8
-  std::string file;                              ///< another workflow of the same scene (sc.sets not applied)
-  int min_reps = 1;                              ///< repetitions of the path at least (timing of small savings)
+  std::vector<std::string> sets;        ///< extra workflow overrides
+  std::function<void(Workflow&)> edit;  ///< then this
+  std::string ref = "default";          ///< which reference: default | n5b8
+  std::string file;                     ///< another workflow of the same scene (sc.sets not applied)
+  int min_reps = 1;                     ///< repetitions of the path at least (timing of small savings)
 };
 
 struct PathRun {
@@ -173,8 +172,8 @@ struct PathRun {
   std::string message;
   double energy = kNaN, reaction = kNaN, max_reaction = 0, max_energy = 0;
   double displacement = kNaN;  ///< of the final state (|prescribed vector| at t = 1)
-  double seconds = kNaN;  ///< mean over the repetitions
-  double min_seconds = kNaN;  ///< fastest repetition
+  double seconds = kNaN;       ///< mean over the repetitions
+  double min_seconds = kNaN;   ///< fastest repetition
   int reps = 0;
   PathTimings timings;
   int states = 0;
@@ -227,7 +226,8 @@ std::vector<WeightedObjective> objectives(const Workflow& w) {
   std::vector<WeightedObjective> out;
   if (w.objective_names.empty()) {
     ParamSet p;
-    out.push_back({"stored-energy", 1.0, std::shared_ptr<const Objective>(loader().make_objective("stored-energy", p))});
+    out.push_back(
+        {"stored-energy", 1.0, std::shared_ptr<const Objective>(loader().make_objective("stored-energy", p))});
     return out;
   }
   for (size_t i = 0; i < w.objective_names.size(); ++i) {
@@ -378,8 +378,10 @@ void measure(const Scene& sc, const Setting& st, const Reference& ref, bool grad
     if (grad && ref.grad.ok) {
       const GradRun g = run_gradient(sc, w, fd_step);
       r.t_grad = g.seconds;
-      if (g.ok) r.err_G = (g.g - ref.grad.g).norm() / ref.grad.g.norm();
-      else r.note += " gradient failed";
+      if (g.ok)
+        r.err_G = (g.g - ref.grad.g).norm() / ref.grad.g.norm();
+      else
+        r.note += " gradient failed";
     }
     if (opt && ref.opt.ok) {
       const OptRun o = run_optimum(sc, w);
@@ -478,18 +480,31 @@ void run_scene(const Scene& sc) {
   // fixed vs adaptive stepping at the coarsest step
   {
     const int n = sc.increments.front();
-    measure(sc, edit("stepping", "fixed " + std::to_string(n), [n](Workflow& w) { w.path.increments = n; w.path.max_cuts = 0; }),
+    measure(sc,
+            edit("stepping", "fixed " + std::to_string(n),
+                 [n](Workflow& w) {
+                   w.path.increments = n;
+                   w.path.max_cuts = 0;
+                 }),
             ref, false, false);
-    measure(sc, edit("stepping", "adaptive " + std::to_string(n), [n](Workflow& w) { w.path.increments = n; w.path.max_cuts = 12; }),
+    measure(sc,
+            edit("stepping", "adaptive " + std::to_string(n),
+                 [n](Workflow& w) {
+                   w.path.increments = n;
+                   w.path.max_cuts = 12;
+                 }),
             ref, false, false);
   }
   // Newton tolerance
   for (double tol : {1e-4, 1e-6, 1e-9, 1e-12}) {
     if (!full && tol != 1e-4 && tol != 1e-9) continue;
-    measure(sc, edit("newton-tol", fmt_g(tol, 1), [tol](Workflow& w) {
-              w.path.newton.residual_tolerance = tol;
-              w.path.newton.correction_tolerance = tol;
-            }), ref, grad, opt && full);
+    measure(sc,
+            edit("newton-tol", fmt_g(tol, 1),
+                 [tol](Workflow& w) {
+                   w.path.newton.residual_tolerance = tol;
+                   w.path.newton.correction_tolerance = tol;
+                 }),
+            ref, grad, opt && full);
   }
   // adjoint vs finite differences (at the workflow's analysis settings)
   if (grad) {
@@ -503,8 +518,12 @@ void run_scene(const Scene& sc) {
   const int reps = full ? 3 : 1;
   for (int f = 0; f < 3; ++f) {
     const bool stab = f > 0, track = f > 1;
-    Setting s = edit("features", std::string("stability ") + (stab ? "on" : "off") + ", tracking " + (track ? "on" : "off"),
-                     [stab, track](Workflow& w) { w.path.stability = stab; w.path.stable_tracking = track; });
+    Setting s =
+        edit("features", std::string("stability ") + (stab ? "on" : "off") + ", tracking " + (track ? "on" : "off"),
+             [stab, track](Workflow& w) {
+               w.path.stability = stab;
+               w.path.stable_tracking = track;
+             });
     s.min_reps = reps;
     measure(sc, s, ref, false, false);
   }
@@ -514,17 +533,25 @@ void run_scene(const Scene& sc) {
       Setting n5 = tight(sc);
       n5.name = "ref N5B8";
       const auto inner = n5.edit;
-      n5.edit = [inner](Workflow& w) { inner(w); w.scene.model_options.panels = PanelScheme::N5B8; };
+      n5.edit = [inner](Workflow& w) {
+        inner(w);
+        w.scene.model_options.panels = PanelScheme::N5B8;
+      };
       const Reference r5 = make_reference(sc, n5, false);
       for (PanelScheme ps : {PanelScheme::N4B5, PanelScheme::N5B8})
-        measure(sc, edit("panels vs N5B8 ref", ps == PanelScheme::N4B5 ? "N4B5" : "N5B8",
-                         [ps](Workflow& w) { w.scene.model_options.panels = ps; }), r5, grad, false);
+        measure(sc,
+                edit("panels vs N5B8 ref", ps == PanelScheme::N4B5 ? "N4B5" : "N5B8",
+                     [ps](Workflow& w) { w.scene.model_options.panels = ps; }),
+                r5, grad, false);
     }
     measure(sc, Setting{"bars", "ogden-bar"}, ref, false, false);
-    measure(sc, Setting{"bars", "linear-bar k=E0 A/a=500", {"materials.bar={law: linear-bar, k: 500}"}}, ref, false, false);
+    measure(sc, Setting{"bars", "linear-bar k=E0 A/a=500", {"materials.bar={law: linear-bar, k: 500}"}}, ref, false,
+            false);
     measure(sc, Setting{"springs", "enhanced-linear"}, ref, false, false);
-    measure(sc, Setting{"springs", "linear",
-                        {"materials.fold={law: linear-spring, k: 0.1}", "materials.bend={law: linear-spring, k: 1.0}"}},
+    measure(sc,
+            Setting{"springs",
+                    "linear",
+                    {"materials.fold={law: linear-spring, k: 0.1}", "materials.bend={law: linear-spring, k: 1.0}"}},
             ref, false, false);
     // a null family (k = 0: skipped in assembly) vs the family absent (never built) vs the same
     // family with a negligible stiffness (k = 1e-8: assembled, with its entries in the tangent's
@@ -539,17 +566,22 @@ void run_scene(const Scene& sc) {
     nref.energy_scale = ref.path.max_energy;
     nref.path.max_reaction = std::max(nref.path.max_reaction, ref.path.max_reaction);
     measure(sc, null_family, nref, false, false);
-    Setting absent = edit("family", fam + " absent", [fam](Workflow& w) {
-      auto& m = w.scene.materials;
-      m.erase(std::remove_if(m.begin(), m.end(), [&fam](const MaterialSpec& s) { return s.family == fam; }), m.end());
-    }, {"materials." + fam + ".k=0"});
+    Setting absent =
+        edit("family", fam + " absent",
+             [fam](Workflow& w) {
+               auto& m = w.scene.materials;
+               m.erase(std::remove_if(m.begin(), m.end(), [&fam](const MaterialSpec& s) { return s.family == fam; }),
+                       m.end());
+             },
+             {"materials." + fam + ".k=0"});
     absent.min_reps = reps;
     measure(sc, absent, nref, false, false);
     Setting tiny{"family", fam + " k=1e-8 (assembled)", {"materials." + fam + ".k=1e-8"}};
     tiny.min_reps = reps;
     measure(sc, tiny, nref, false, false);
     // factorization backends
-    for (LinearSolverKind k : {LinearSolverKind::DenseLDLT, LinearSolverKind::SimplicialLDLT, LinearSolverKind::Cholmod}) {
+    for (LinearSolverKind k :
+         {LinearSolverKind::DenseLDLT, LinearSolverKind::SimplicialLDLT, LinearSolverKind::Cholmod}) {
       if (k == LinearSolverKind::Cholmod && !cholmod_available()) continue;
       if (!full && k == LinearSolverKind::Cholmod) continue;
       measure(sc, edit("solver", to_string(k), [k](Workflow& w) { w.path.linear_solver = k; }), ref, false, false);
@@ -562,7 +594,9 @@ void run_scene(const Scene& sc) {
 /// The scene's workflow run by the CLI (without its optimization), with and without images and VTU.
 void time_cli(const Scene& sc, const std::string& out) {
   std::printf("\n## CLI outputs (%s through `oristudio run`)\n", sc.key.c_str());
-  struct Case { std::string name, sets; };
+  struct Case {
+    std::string name, sets;
+  };
   const std::vector<Case> cases = {{"csv only (png=false, vtu=false)", "--set output.png=false --set output.vtu=false"},
                                    {"vtu (png=false)", "--set output.png=false --set output.vtu=true"},
                                    {"png + vtu", "--set output.png=true --set output.vtu=true"}};
@@ -574,7 +608,8 @@ void time_cli(const Scene& sc, const std::string& out) {
     r.axis = "cli-output";
     r.setting = c.name;
     const std::string cmd = std::string("\"") + ORISTUDIO_CLI + "\" run \"" + wf(sc.file) + "\" -q -o \"" + out +
-                            "/cli-run\"" + scene_sets + " " + c.sets + " --set design=[] > \"" + out + "/cli.log\" 2>&1";
+                            "/cli-run\"" + scene_sets + " " + c.sets + " --set design=[] > \"" + out +
+                            "/cli.log\" 2>&1";
     const int reps = g_short ? 1 : 3;
     double total = 0;
     int rc = 0;
@@ -598,22 +633,24 @@ void write_outputs(const std::string& out, double total_seconds) {
   {
     std::ofstream f(out + "/speed_accuracy.csv");
     f << "scene,axis,setting,ok,increments,newton_iterations,free_dofs,backend,path_seconds,err_energy,err_reaction,"
-         "assembly_share,factorization_share,eigen_share,path_seconds_min,gradient_seconds,err_gradient,optimum_seconds,"
+         "assembly_share,factorization_share,eigen_share,path_seconds_min,gradient_seconds,err_gradient,optimum_"
+         "seconds,"
          "err_optimum,note\n";
     for (const auto& r : g_rows) {
       std::string note = r.note;
       std::replace(note.begin(), note.end(), ',', ';');
       std::replace(note.begin(), note.end(), '\n', ' ');
       f << r.scene << ',' << r.axis << ',' << r.setting << ',' << (r.ok ? 1 : 0) << ',' << r.increments << ','
-        << r.newton << ',' << r.dofs << ',' << r.backend << ',' << fmt_g(r.t_path, 6) << ',' << fmt_g(r.err_E, 6)
-        << ',' << fmt_g(r.err_R, 6) << ',' << fmt_g(r.assembly_share, 4) << ',' << fmt_g(r.factor_share, 4) << ','
-        << fmt_g(r.eigen_share, 4) << ',' << fmt_g(r.t_path_min, 6) << ',' << fmt_g(r.t_grad, 6) << ',' << fmt_g(r.err_G, 6) << ',' << fmt_g(r.t_opt, 6) << ',' << fmt_g(r.err_P, 6)
-        << ',' << note << '\n';
+        << r.newton << ',' << r.dofs << ',' << r.backend << ',' << fmt_g(r.t_path, 6) << ',' << fmt_g(r.err_E, 6) << ','
+        << fmt_g(r.err_R, 6) << ',' << fmt_g(r.assembly_share, 4) << ',' << fmt_g(r.factor_share, 4) << ','
+        << fmt_g(r.eigen_share, 4) << ',' << fmt_g(r.t_path_min, 6) << ',' << fmt_g(r.t_grad, 6) << ','
+        << fmt_g(r.err_G, 6) << ',' << fmt_g(r.t_opt, 6) << ',' << fmt_g(r.err_P, 6) << ',' << note << '\n';
     }
   }
   {
     std::ofstream f(out + "/speed_accuracy.md");
-    f << "| scene | axis | setting | ok | incr | Newton | path s | min s | err E | err R | asm | fact | eig | grad s | err grad | opt s | "
+    f << "| scene | axis | setting | ok | incr | Newton | path s | min s | err E | err R | asm | fact | eig | grad s | "
+         "err grad | opt s | "
          "|p*-p*ref| |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& r : g_rows) {
@@ -621,15 +658,17 @@ void write_outputs(const std::string& out, double total_seconds) {
         << (r.increments ? std::to_string(r.increments) : "-") << " | " << (r.newton ? std::to_string(r.newton) : "-")
         << " | " << fmt_g(r.t_path) << " | " << fmt_g(r.t_path_min) << " | " << fmt_g(r.err_E, 2) << " | "
         << fmt_g(r.err_R, 2) << " | " << fmt_g(r.assembly_share, 2) << " | " << fmt_g(r.factor_share, 2) << " | "
-        << fmt_g(r.eigen_share, 2) << " | " << fmt_g(r.t_grad) << " | "
-        << fmt_g(r.err_G, 2) << " | " << fmt_g(r.t_opt) << " | " << fmt_g(r.err_P, 2) << " |\n";
+        << fmt_g(r.eigen_share, 2) << " | " << fmt_g(r.t_grad) << " | " << fmt_g(r.err_G, 2) << " | " << fmt_g(r.t_opt)
+        << " | " << fmt_g(r.err_P, 2) << " |\n";
     }
     f << "\nerr E, err R: relative error of the final stored energy and reaction against the scene's reference "
          "(many increments, Newton tolerance 1e-12); err grad: relative error of dJ/dp against the reference's adjoint "
-         "gradient; |p*-p*ref|: distance of the optimum to the reference optimum; asm / fact / eig: shares of the path time "
+         "gradient; |p*-p*ref|: distance of the optimum to the reference optimum; asm / fact / eig: shares of the path "
+         "time "
          "in assembly, in factorization + solves and in stability eigenvalues; path s: mean of the "
          "repetitions, min s: the fastest (switch rows: at least 3 in full mode); model rows: the 3D strip against the "
-         "planar reference (reaction compared as dE/dt, the 3D strip prescribes two nodes per planar joint). Total benchmark time "
+         "planar reference (reaction compared as dE/dt, the 3D strip prescribes two nodes per planar joint). Total "
+         "benchmark time "
       << fmt_g(total_seconds, 3) << " s.\n";
   }
 #ifdef ORISTUDIO_BENCH_HAVE_RENDER
@@ -690,8 +729,10 @@ int main(int argc, char** argv) {
   std::string out = "bench-out";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--short") g_short = true;
-    else if (a == "--out" && i + 1 < argc) out = argv[++i];
+    if (a == "--short")
+      g_short = true;
+    else if (a == "--out" && i + 1 < argc)
+      out = argv[++i];
     else {
       std::fprintf(stderr, "usage: oristudio_bench_speed_accuracy [--short] [--out DIR]\n");
       return 2;

@@ -22,7 +22,8 @@ namespace fs = std::filesystem;
 
 std::string line(double x1, double y1, double x2, double y2, const char* stroke) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\"/>\n", x1, y1, x2, y2, stroke);
+  std::snprintf(buf, sizeof buf, "<line x1=\"%g\" y1=\"%g\" x2=\"%g\" y2=\"%g\" stroke=\"%s\"/>\n", x1, y1, x2, y2,
+                stroke);
   return buf;
 }
 
@@ -49,7 +50,8 @@ int write_lines(const fs::path& file, int n) {
   std::ofstream out(file);
   const double size = 10.0 * (n + 1);
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\">\n"
-      << "<rect x=\"0\" y=\"0\" width=\"" << size << "\" height=\"" << size << "\" stroke=\"#000000\" fill=\"none\"/>\n";
+      << "<rect x=\"0\" y=\"0\" width=\"" << size << "\" height=\"" << size
+      << "\" stroke=\"#000000\" fill=\"none\"/>\n";
   int segments = 4;
   for (int i = 1; i <= n; ++i, segments += 2)
     out << line(0, 10 * i, size, 10 * i, "#ff0000") << line(10 * i + 0.37, 0, 10 * i + 0.37, size, "#0000ff");

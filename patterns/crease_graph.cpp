@@ -33,12 +33,18 @@ Key key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 std::string assignment_name(char c) {
   switch (c) {
-    case 'B': return "boundary";
-    case 'M': return "mountain";
-    case 'V': return "valley";
-    case 'F': return "facet";
-    case 'U': return "undriven crease";
-    case 'C': return "cut";
+    case 'B':
+      return "boundary";
+    case 'M':
+      return "mountain";
+    case 'V':
+      return "valley";
+    case 'F':
+      return "facet";
+    case 'U':
+      return "undriven crease";
+    case 'C':
+      return "cut";
   }
   return std::string(1, c);
 }
@@ -65,8 +71,10 @@ class PointGrid {
     return -1;
   }
   void insert(const Vec2& p, int v) {
-    if (!(tol_ > 0)) exact_.emplace(std::make_pair(p.x(), p.y()), v);
-    else cells_[hash(cell(p.x()), cell(p.y()))].push_back(v);
+    if (!(tol_ > 0))
+      exact_.emplace(std::make_pair(p.x(), p.y()), v);
+    else
+      cells_[hash(cell(p.x()), cell(p.y()))].push_back(v);
   }
 
  private:
@@ -90,9 +98,10 @@ class GraphBuilder {
     bool has_boundary = false;
     for (const auto& s : in_.segments) has_boundary |= s.assignment == 'B';
     if (!has_boundary)
-      fail("no boundary: the paper's outline (and its holes) must be drawn in black (#000000); "
-           "Origami Simulator's colours: black boundary, red mountain, blue valley, yellow facet, "
-           "magenta undriven crease, green cut");
+      fail(
+          "no boundary: the paper's outline (and its holes) must be drawn in black (#000000); "
+          "Origami Simulator's colours: black boundary, red mountain, blue valley, yellow facet, "
+          "magenta undriven crease, green cut");
     merge_points();
     join_ends();
     num_drawn_ = static_cast<int>(pos_.size());
@@ -145,7 +154,8 @@ class GraphBuilder {
     if (!(tol_ > 0) || pieces_.empty()) return;
     Eigen::AlignedBox2d box;
     for (const auto& p : pos_) box.extend(p);
-    const double cell = std::max(2 * tol_, box.diagonal().norm() / std::sqrt(static_cast<double>(pieces_.size())) + 1e-300);
+    const double cell =
+        std::max(2 * tol_, box.diagonal().norm() / std::sqrt(static_cast<double>(pieces_.size())) + 1e-300);
     auto cx = [&](double x) { return static_cast<long long>(std::floor((x - box.min().x()) / cell)); };
     auto cy = [&](double y) { return static_cast<long long>(std::floor((y - box.min().y()) / cell)); };
     std::unordered_map<long long, std::vector<int>> cells;
@@ -202,8 +212,10 @@ class GraphBuilder {
     for (const auto& p : in) {
       if (p.a == p.b) continue;
       auto ins = first.emplace(key(p.a, p.b), p.seg);
-      if (ins.second) out.push_back(p);
-      else if (warn) note_overlap(ins.first->second, p.seg, pos_[p.a], pos_[p.b]);
+      if (ins.second)
+        out.push_back(p);
+      else if (warn)
+        note_overlap(ins.first->second, p.seg, pos_[p.a], pos_[p.b]);
     }
     return out;
   }
@@ -213,8 +225,9 @@ class GraphBuilder {
     const auto k = std::make_pair(in_.segments[kept].source, in_.segments[other].source);
     if (!overlaps_.insert(k).second) return;
     warnings_.push_back(source(kept) + " (" + assignment_name(assignment(kept)) + ") and " + source(other) + " (" +
-                        assignment_name(assignment(other)) + ") overlap from " + show(a) + " to " + show(b) +
-                        ": the " + assignment_name(assignment(kept)) + " is kept (Origami Simulator's order: "
+                        assignment_name(assignment(other)) + ") overlap from " + show(a) + " to " + show(b) + ": the " +
+                        assignment_name(assignment(kept)) +
+                        " is kept (Origami Simulator's order: "
                         "boundary, mountain, valley, cut, facet, undriven)");
   }
 
@@ -224,8 +237,8 @@ class GraphBuilder {
     std::vector<Traits::Curve_2> curves;
     curves.reserve(pieces.size());
     for (const auto& p : pieces)
-      curves.emplace_back(K::Segment_2(K::Point_2(pos_[p.a].x(), pos_[p.a].y()), K::Point_2(pos_[p.b].x(), pos_[p.b].y())),
-                          p.seg);
+      curves.emplace_back(
+          K::Segment_2(K::Point_2(pos_[p.a].x(), pos_[p.a].y()), K::Point_2(pos_[p.b].x(), pos_[p.b].y())), p.seg);
     CGAL::insert(arr, curves.begin(), curves.end());
   }
 
@@ -259,7 +272,8 @@ class GraphBuilder {
     if (!merged) return false;
     // Positions of the new vertex set; input vertices keep their index (and curve flag).
     std::map<std::pair<double, double>, int> input;
-    for (size_t v = 0; v < pos_.size(); ++v) input.emplace(std::make_pair(pos_[v].x(), pos_[v].y()), static_cast<int>(v));
+    for (size_t v = 0; v < pos_.size(); ++v)
+      input.emplace(std::make_pair(pos_[v].x(), pos_[v].y()), static_cast<int>(v));
     std::vector<int> vertex_of(pts.size());
     for (size_t k = 0; k < pts.size(); ++k) {
       auto it = input.find({pts[k].x(), pts[k].y()});
@@ -297,7 +311,8 @@ class GraphBuilder {
           const auto g = cur->twin()->face();
           const int want = inside[f] ^ (assignment(winner(cur)) == 'B' ? 1 : 0);
           auto ins = inside.emplace(g, want);
-          if (ins.second) queue.push_back(g);
+          if (ins.second)
+            queue.push_back(g);
           else if (ins.first->second != want)
             fail("the boundary is inconsistent near " + show(point(cur->source())) + ": " + source(winner(cur)) +
                  " has paper on both sides or on neither (a boundary line must separate the paper from the "
@@ -495,8 +510,8 @@ class GraphBuilder {
 
   const CreaseGraphInput& in_;
   double tol_;
-  std::vector<Vec2> pos_;     // vertices of the drawn lines (after merging; crossings appended)
-  std::vector<bool> curve_;   // per vertex: only points on curves merged here
+  std::vector<Vec2> pos_;    // vertices of the drawn lines (after merging; crossings appended)
+  std::vector<bool> curve_;  // per vertex: only points on curves merged here
   std::vector<Piece> pieces_;
   std::vector<Vec2> out_pos_;  // arrangement vertices, in order of first use
   std::map<Key, SheetEdge> edges_;

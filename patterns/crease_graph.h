@@ -19,7 +19,7 @@ struct CreaseSegment {
   Eigen::Vector2d a, b;
   char assignment = 'U';  ///< B (boundary), M, V, F, U, C
   double fold_angle_deg = std::numeric_limits<double>::quiet_NaN();
-  int source = 0;         ///< index into the sources' names (for messages)
+  int source = 0;                         ///< index into the sources' names (for messages)
   bool a_curve = false, b_curve = false;  ///< the end lies on a curve (never removed as redundant)
 };
 

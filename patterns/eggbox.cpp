@@ -33,12 +33,15 @@ class Eggbox : public oristudio::PatternGenerator {
     p.real("theta", 60.0, "sector angle of the parallelogram panels, degrees").greater_than(0).less_than(90);
     p.real("a", 2.0, "length of the panel edges (i, j)-(i, j+1), along y").greater_than(0);
     p.real("b", 2.0, "length of the panel edges (i, j)-(i+1, j), along x").greater_than(0);
-    p.real("gamma", 30.0, "fold parameter, degrees, 0 < gamma < theta (theta: folded flat)").greater_than(0).less_than(90);
+    p.real("gamma", 30.0, "fold parameter, degrees, 0 < gamma < theta (theta: folded flat)")
+        .greater_than(0)
+        .less_than(90);
     return p;
   }
 
   explicit Eggbox(const oristudio::ParamSet& p)
-      : xd_(p.integer("x_divs")), yd_(p.integer("y_divs")),
+      : xd_(p.integer("x_divs")),
+        yd_(p.integer("y_divs")),
         values_{p.real("theta"), p.real("a"), p.real("b"), p.real("gamma")} {
     const double theta = values_[0], a = values_[1], b = values_[2], gamma = values_[3];
     if (xd_ < 1 || yd_ < 1) throw std::invalid_argument("eggbox: x_divs and y_divs must be >= 1");
@@ -76,8 +79,9 @@ class Eggbox : public oristudio::PatternGenerator {
   }
 
   bool jacobian(const std::vector<std::string>& params, oristudio::PatternJacobian* out) const override {
-    return oristudio::patterns::ad_jacobian(params, {"theta", "a", "b", "gamma"}, values_,
-                                            [this](const std::vector<Dual>& p) { return place<Dual>(p); }, out);
+    return oristudio::patterns::ad_jacobian(
+        params, {"theta", "a", "b", "gamma"}, values_, [this](const std::vector<Dual>& p) { return place<Dual>(p); },
+        out);
   }
 
  private:

@@ -20,8 +20,7 @@ class SheetBuilder {
  public:
   SheetBuilder(std::vector<Vec3> vertices, const std::vector<std::vector<int>>& faces,
                const std::vector<SheetEdge>& edges, bool keep_fold_angles)
-      : pos_(std::move(vertices)), faces_(faces), listed_(edges), keep_(keep_fold_angles),
-        fe_(face_edges(faces)) {}
+      : pos_(std::move(vertices)), faces_(faces), listed_(edges), keep_(keep_fold_angles), fe_(face_edges(faces)) {}
 
   Pattern build() {
     split_cuts();
@@ -244,8 +243,8 @@ FaceEdges face_edges(const std::vector<std::vector<int>>& faces) {
   return out;
 }
 
-FaceEdges check_faces(const std::vector<Vec3>& pos, const std::vector<std::vector<int>>& faces,
-                      const FaceNaming& n, const std::string& prefix) {
+FaceEdges check_faces(const std::vector<Vec3>& pos, const std::vector<std::vector<int>>& faces, const FaceNaming& n,
+                      const std::string& prefix) {
   auto fail = [&](const std::string& why) { throw std::invalid_argument(prefix + why); };
   for (size_t fi = 0; fi < faces.size(); ++fi) {
     const auto& fv = faces[fi];
@@ -263,15 +262,16 @@ FaceEdges check_faces(const std::vector<Vec3>& pos, const std::vector<std::vecto
       const int a = fv[k], b = fv[(k + 1) % m];
       const double len = (pos[b] - pos[a]).norm();
       if (!(len > 0))
-        fail(n.face(fi) + ": its edge " + n.vertex(a) + "-" + n.vertex(b) + " has zero length (vertices " + n.vertex(a) +
-             " and " + n.vertex(b) + " coincide)");
+        fail(n.face(fi) + ": its edge " + n.vertex(a) + "-" + n.vertex(b) + " has zero length (vertices " +
+             n.vertex(a) + " and " + n.vertex(b) + " coincide)");
       max_edge = std::max(max_edge, len);
       normal += pos[a].cross(pos[b]);
     }
     const double tol = 1e-12 * max_edge * max_edge;
     if (!(0.5 * normal.norm() > tol)) {
       if (collinear(pos, fv, tol)) fail(n.face(fi) + " has zero area (its vertices are collinear)");
-      fail(n.face(fi) + " is self-intersecting: its edges cross (a bow-tie), so its signed area cancels to zero; "
+      fail(n.face(fi) +
+           " is self-intersecting: its edges cross (a bow-tie), so its signed area cancels to zero; "
            "list its vertices in order around the face");
     }
     if (const auto cross = crossing_edges(pos, fv, normal, tol))
@@ -293,7 +293,8 @@ FaceEdges check_faces(const std::vector<Vec3>& pos, const std::vector<std::vecto
   for (const auto& fv : faces)
     for (int v : fv) used[v] = true;
   for (size_t v = 0; v < used.size(); ++v)
-    if (!used[v]) fail(n.unused(static_cast<int>(v)) + " is not used by any face: a free node would make the model singular");
+    if (!used[v])
+      fail(n.unused(static_cast<int>(v)) + " is not used by any face: a free node would make the model singular");
   return fe;
 }
 

@@ -99,15 +99,23 @@ class JsonPath {
         throw std::invalid_argument(file_ + ": " + str() + ": the JSON nests deeper than " + std::to_string(kMaxDepth) +
                                     " levels; a FOLD file nests at most four");
       switch (event) {
-        case json::parse_event_t::object_start: stack_.push_back({false, 0, ""}); break;
-        case json::parse_event_t::array_start: stack_.push_back({true, 0, ""}); break;
-        case json::parse_event_t::key: stack_.back().key = parsed.is_string() ? parsed.get<std::string>() : ""; break;
+        case json::parse_event_t::object_start:
+          stack_.push_back({false, 0, ""});
+          break;
+        case json::parse_event_t::array_start:
+          stack_.push_back({true, 0, ""});
+          break;
+        case json::parse_event_t::key:
+          stack_.back().key = parsed.is_string() ? parsed.get<std::string>() : "";
+          break;
         case json::parse_event_t::object_end:
         case json::parse_event_t::array_end:
           if (!stack_.empty()) stack_.pop_back();
           next();
           break;
-        case json::parse_event_t::value: next(); break;
+        case json::parse_event_t::value:
+          next();
+          break;
       }
       return true;
     };
@@ -158,9 +166,7 @@ class FoldReader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& msg) const {
-    throw std::invalid_argument(file_ + ": " + msg);
-  }
+  [[noreturn]] void fail(const std::string& msg) const { throw std::invalid_argument(file_ + ": " + msg); }
 
   // ---- file and frame ------------------------------------------------------------------
 
@@ -182,8 +188,7 @@ class FoldReader {
       std::string why = e.what();
       const size_t p = why.find(": ");
       why = p == std::string::npos ? why : why.substr(p + 2);
-      fail("not valid JSON at line " + std::to_string(lc.first) + " column " +
-           std::to_string(lc.second) + ": " + why);
+      fail("not valid JSON at line " + std::to_string(lc.first) + " column " + std::to_string(lc.second) + ": " + why);
     }
     if (!root_.is_object())
       fail("the top level is " + a_type(root_) +
@@ -198,19 +203,17 @@ class FoldReader {
     const json* frames = nullptr;
     if (root_.contains("file_frames")) {
       frames = &root_["file_frames"];
-      if (!frames->is_array())
-        fail("file_frames is " + a_type(*frames) + ", expected an array of frames");
+      if (!frames->is_array()) fail("file_frames is " + a_type(*frames) + ", expected an array of frames");
       for (size_t k = 0; k < frames->size(); ++k)
         if (!(*frames)[k].is_object())
-          fail("file_frames[" + std::to_string(k) + "] is " + a_type((*frames)[k]) +
-               ", expected an object (a frame)");
+          fail("file_frames[" + std::to_string(k) + "] is " + a_type((*frames)[k]) + ", expected an object (a frame)");
     }
     const size_t num_frames = frames ? frames->size() : 0;
     long k = frame_ <= 0 ? 0 : frame_;
     if (static_cast<size_t>(k) > num_frames)
       fail("frame = " + std::to_string(frame_) + " but the file has " +
-           (frames ? "file_frames with " + plural(num_frames, "entry", "entries") +
-                         " (frames 1.." + std::to_string(num_frames) + "; 0 or -1: the key frame)"
+           (frames ? "file_frames with " + plural(num_frames, "entry", "entries") + " (frames 1.." +
+                         std::to_string(num_frames) + "; 0 or -1: the key frame)"
                    : std::string("no file_frames (only the key frame: frame = -1 or 0)")));
     std::set<long> seen;
     while (true) {
@@ -229,8 +232,8 @@ class FoldReader {
         inherit = f["frame_inherit"].get<bool>();
       }
       if (!inherit) {
-        incomplete_hint_ = " (" + prefix.substr(0, prefix.size() - 1) +
-                           " does not set frame_inherit: true, so it must be complete)";
+        incomplete_hint_ =
+            " (" + prefix.substr(0, prefix.size() - 1) + " does not set frame_inherit: true, so it must be complete)";
         break;
       }
       long parent = 0;
@@ -242,8 +245,7 @@ class FoldReader {
         parent = p.get<long>();
       }
       if (seen.count(parent))
-        fail(prefix + "frame_parent = " + std::to_string(parent) +
-             " makes a cycle of inheriting frames");
+        fail(prefix + "frame_parent = " + std::to_string(parent) + " makes a cycle of inheriting frames");
       k = parent;
     }
   }
@@ -257,8 +259,7 @@ class FoldReader {
   // ---- helpers for typed values ----------------------------------------------------------
 
   const json& array_of(const Field& f) const {
-    if (!f.value->is_array())
-      fail(f.name + " is " + a_type(*f.value) + ", expected an array");
+    if (!f.value->is_array()) fail(f.name + " is " + a_type(*f.value) + ", expected an array");
     return *f.value;
   }
   // An integer-valued JSON number (3 or 3.0) as a vertex/edge id, else fails with `what`.
@@ -278,8 +279,7 @@ class FoldReader {
   }
   int vertex_id(const json& j, const std::string& where) const {
     long v = 0;
-    if (!as_index(j, &v))
-      fail(where + " = " + show(j) + " is not a vertex id (expected an integer)");
+    if (!as_index(j, &v)) fail(where + " = " + show(j) + " is not a vertex id (expected an integer)");
     if (v < 0 || v >= num_file_vertices_)
       fail(where + " = " + std::to_string(v) + " is not a vertex (" + coords_name_ + " has " +
            plural(num_file_vertices_, "entry", "entries") + ")");
@@ -303,8 +303,7 @@ class FoldReader {
       if (!f.present()) continue;
       const json& a = array_of(f);
       for (size_t k = 0; k < a.size(); ++k)
-        if (!a[k].is_string())
-          fail(f.name + "[" + std::to_string(k) + "] = " + show(a[k]) + " is not a string");
+        if (!a[k].is_string()) fail(f.name + "[" + std::to_string(k) + "] = " + show(a[k]) + " is not a string");
       if (std::string(key) == "frame_attributes")
         for (const auto& s : a) {
           if (s == "abstract")
@@ -321,8 +320,7 @@ class FoldReader {
   void read_vertices() {
     const Field f = field("vertices_coords");
     coords_name_ = f.name;
-    if (!f.present())
-      fail(f.name + " is missing: the pattern needs vertex coordinates" + incomplete_hint_);
+    if (!f.present()) fail(f.name + " is missing: the pattern needs vertex coordinates" + incomplete_hint_);
     const json& a = array_of(f);
     if (a.empty()) fail(f.name + " is empty: the pattern needs vertices");
     num_file_vertices_ = static_cast<int>(a.size());
@@ -330,17 +328,14 @@ class FoldReader {
     for (size_t v = 0; v < a.size(); ++v) {
       const std::string where = f.name + "[" + std::to_string(v) + "]";
       const json& c = a[v];
-      if (!c.is_array())
-        fail(where + " = " + show(c) + " is not an array of coordinates");
+      if (!c.is_array()) fail(where + " = " + show(c) + " is not an array of coordinates");
       if (c.size() < 2 || c.size() > 3)
         fail(where + " has " + plural(c.size(), "coordinate", "coordinates") + " (need 2 or 3)");
       Vec3 x = Vec3::Zero();
       for (size_t d = 0; d < c.size(); ++d) {
-        if (!c[d].is_number())
-          fail(where + "[" + std::to_string(d) + "] = " + show(c[d]) + " is not a number");
+        if (!c[d].is_number()) fail(where + "[" + std::to_string(d) + "] = " + show(c[d]) + " is not a number");
         x[static_cast<int>(d)] = c[d].get<double>();
-        if (!std::isfinite(x[static_cast<int>(d)]))
-          fail(where + "[" + std::to_string(d) + "] is not finite");
+        if (!std::isfinite(x[static_cast<int>(d)])) fail(where + "[" + std::to_string(d) + "] is not finite");
       }
       if (!attribute_2d_.empty() && same_dictionary(attribute_2d_, f.name) && x.z() != 0)
         fail(where + " has z = " + fmt(x.z()) + " but " + attribute_2d_ + " says \"2D\"");
@@ -353,8 +348,7 @@ class FoldReader {
   void read_faces() {
     const Field f = field("faces_vertices");
     faces_name_ = f.name;
-    if (!f.present())
-      fail(f.name + " is missing: the bar-and-hinge model needs panels (faces)" + incomplete_hint_);
+    if (!f.present()) fail(f.name + " is missing: the bar-and-hinge model needs panels (faces)" + incomplete_hint_);
     const json& a = array_of(f);
     if (a.empty()) fail(f.name + " is empty: the bar-and-hinge model needs panels (faces)");
     faces_.resize(a.size());
@@ -371,7 +365,9 @@ class FoldReader {
     naming.face = [this](size_t fi) { return faces_name_ + "[" + std::to_string(fi) + "]"; };
     naming.faces = faces_name_;
     naming.vertex = [](int v) { return std::to_string(v); };
-    naming.unused = [this](int v) { return coords_name_ + "[" + std::to_string(v) + "] (vertex " + std::to_string(v) + ")"; };
+    naming.unused = [this](int v) {
+      return coords_name_ + "[" + std::to_string(v) + "] (vertex " + std::to_string(v) + ")";
+    };
     naming.repeat_hint = " (slit faces with repeated vertices are not supported; use 'C' edges)";
     face_edges_ = oristudio::patterns::check_faces(pos_, faces_, naming, file_ + ": ");
   }
@@ -404,12 +400,10 @@ class FoldReader {
       const std::string shown = where + " = [" + std::to_string(u) + ", " + std::to_string(v) + "]";
       if (u == v) fail(shown + " joins a vertex to itself");
       if (!((pos_[u] - pos_[v]).norm() > 0))
-        fail(shown + " has zero length (vertices " + std::to_string(u) + " and " + std::to_string(v) +
-             " coincide)");
+        fail(shown + " has zero length (vertices " + std::to_string(u) + " and " + std::to_string(v) + " coincide)");
       const auto key = std::make_pair(std::min(u, v), std::max(u, v));
       auto ins = first.emplace(key, e);
-      if (!ins.second)
-        fail(shown + " repeats " + ev.name + "[" + std::to_string(ins.first->second) + "]");
+      if (!ins.second) fail(shown + " repeats " + ev.name + "[" + std::to_string(ins.first->second) + "]");
       if (!face_edges_.uses.count(key)) fail(shown + " is not an edge of any face");
       FileEdge fe;
       fe.a = u;
@@ -430,10 +424,11 @@ class FoldReader {
         const std::string letter = c.is_string() ? c.get<std::string>() : std::string();
         if (!c.is_string() || letter.size() != 1 || !std::strchr(kAssignments, letter[0]) || letter[0] == 0) {
           std::string hint;
-          if (c.is_string() && letter.size() == 1 && std::strchr(kAssignments, std::toupper(static_cast<unsigned char>(letter[0]))))
+          if (c.is_string() && letter.size() == 1 &&
+              std::strchr(kAssignments, std::toupper(static_cast<unsigned char>(letter[0]))))
             hint = " (FOLD assignments are upper-case)";
-          fail(where + " = " + (c.is_string() ? "'" + letter + "'" : show(c)) +
-               " is not one of M, V, F, B, U, C, J" + hint);
+          fail(where + " = " + (c.is_string() ? "'" + letter + "'" : show(c)) + " is not one of M, V, F, B, U, C, J" +
+               hint);
         }
         file_edges_[e].assignment = letter[0];
         file_edges_[e].assigned = true;
@@ -441,8 +436,8 @@ class FoldReader {
           const auto key = std::make_pair(std::min(file_edges_[e].a, file_edges_[e].b),
                                           std::max(file_edges_[e].a, file_edges_[e].b));
           const auto& uses = face_edges_.uses.at(key);
-          fail(where + " = 'B' but edge " + edge_str(e) + " is shared by faces " +
-               std::to_string(uses[0].face) + " and " + std::to_string(uses[1].face) +
+          fail(where + " = 'B' but edge " + edge_str(e) + " is shared by faces " + std::to_string(uses[0].face) +
+               " and " + std::to_string(uses[1].face) +
                " (a border edge has one face; a slit between two faces is 'C')");
         }
       }
@@ -462,15 +457,15 @@ class FoldReader {
         if (c.is_null()) continue;  // unknown: from the geometry
         if (!c.is_number()) fail(where + " = " + show(c) + " is not a number (degrees) or null");
         const double phi = c.get<double>();
-        if (!(phi >= -180 && phi <= 180))
-          fail(where + " = " + fmt(phi) + " is outside [-180, 180] degrees");
+        if (!(phi >= -180 && phi <= 180)) fail(where + " = " + fmt(phi) + " is outside [-180, 180] degrees");
         const char asg = file_edges_[e].assignment;
         if (file_edges_[e].assigned && ((asg == 'M' && phi > 0) || (asg == 'V' && phi < 0)))
           fail(where + " = " + fmt(phi) + " is " + (phi > 0 ? "positive (a valley)" : "negative (a mountain)") +
                " but " + ea.name + "[" + std::to_string(e) + "] = '" + std::string(1, asg) +
                "' (FOLD: + valley, - mountain)");
         if (fold_angle_rest_ && file_edges_[e].faces == 2 && asg != 'C' && !(std::abs(phi) < 180))
-          fail(where + " = " + fmt(phi) + ": rest_angles = fold-angle needs |angle| < 180 on a crease "
+          fail(where + " = " + fmt(phi) +
+               ": rest_angles = fold-angle needs |angle| < 180 on a crease "
                "between two faces (at +-180 the panels lie on each other)");
         file_edges_[e].fold_angle_deg = phi;
       }
@@ -486,8 +481,7 @@ class FoldReader {
   void read_faces_edges() {
     const Field f = field("faces_edges");
     if (!f.present()) return;
-    if (edges_name_.empty())
-      fail(f.name + " is given but " + field("edges_vertices").name + " is missing");
+    if (edges_name_.empty()) fail(f.name + " is given but " + field("edges_vertices").name + " is missing");
     const json& a = array_of(f);
     if (a.size() != faces_.size())
       fail(f.name + " has " + plural(a.size(), "entry", "entries") + " but " + faces_name_ + " has " +
@@ -502,14 +496,14 @@ class FoldReader {
       for (size_t k = 0; k < fv.size(); ++k) {
         long e = 0;
         if (!as_index(row[k], &e) || e < 0 || e >= static_cast<long>(file_edges_.size()))
-          fail(where + "[" + std::to_string(k) + "] = " + show(row[k]) + " is not an edge (" + edges_name_ +
-               " has " + plural(file_edges_.size(), "entry", "entries") + ")");
+          fail(where + "[" + std::to_string(k) + "] = " + show(row[k]) + " is not an edge (" + edges_name_ + " has " +
+               plural(file_edges_.size(), "entry", "entries") + ")");
         const int u = fv[k], v = fv[(k + 1) % fv.size()];
         const auto& fe = file_edges_[e];
         if (!((fe.a == u && fe.b == v) || (fe.a == v && fe.b == u)))
           fail(where + "[" + std::to_string(k) + "] = " + std::to_string(e) + " is edge " +
-               edge_str(static_cast<size_t>(e)) + ", but side " + std::to_string(k) + " of " + faces_name_ +
-               "[" + std::to_string(fi) + "] joins " + std::to_string(u) + "-" + std::to_string(v));
+               edge_str(static_cast<size_t>(e)) + ", but side " + std::to_string(k) + " of " + faces_name_ + "[" +
+               std::to_string(fi) + "] joins " + std::to_string(u) + "-" + std::to_string(v));
       }
     }
   }
@@ -525,9 +519,10 @@ class FoldReader {
       if (uses[0].forward == uses[1].forward)
         fail(faces_name_ + "[" + std::to_string(uses[0].face) + "] and " + faces_name_ + "[" +
              std::to_string(uses[1].face) + "] run along edge " + edge_str(e) + " (" + edges_name_ + "[" +
-             std::to_string(e) + "]) in the same direction: with rest_angles = fold-angle the faces "
-             "must be oriented consistently (all counter-clockwise), since the sign of " + fold_angle_name_ +
-             " is relative to the face normals");
+             std::to_string(e) +
+             "]) in the same direction: with rest_angles = fold-angle the faces "
+             "must be oriented consistently (all counter-clockwise), since the sign of " +
+             fold_angle_name_ + " is relative to the face normals");
     }
   }
 
@@ -564,8 +559,7 @@ class FoldFile : public oristudio::PatternGenerator {
              "path of the .fold (JSON) file; in a workflow, a relative path is taken relative to "
              "the workflow file")
         .path();
-    p.integer("frame", -1L, "frame to import: -1 or 0 = the key frame, k >= 1 = file_frames[k-1]")
-        .at_least(-1);
+    p.integer("frame", -1L, "frame to import: -1 or 0 = the key frame, k >= 1 = file_frames[k-1]").at_least(-1);
     p.string("rest_angles", std::string("geometry"),
              "fold rest angles: 'geometry' = from the coordinates, 'fold-angle' = pi - edges_foldAngle "
              "(a null entry: from the coordinates)")

@@ -61,8 +61,7 @@ bool ad_jacobian(const std::vector<std::string>& params, const std::vector<std::
   for (int d = 0; d < m; ++d) {
     Eigen::MatrixXd J(X.rows(), 3);
     for (int r = 0; r < X.rows(); ++r)
-      for (int c = 0; c < 3; ++c)
-        J(r, c) = X(r, c).derivatives().size() ? X(r, c).derivatives()[d] : 0.0;
+      for (int c = 0; c < 3; ++c) J(r, c) = X(r, c).derivatives().size() ? X(r, c).derivatives()[d] : 0.0;
     (*out)[params[d]] = J;
   }
   return true;

@@ -42,9 +42,7 @@ struct Fd {
 }  // namespace
 
 std::string read_import_file(const std::string& file, std::uintmax_t max_bytes) {
-  auto fail = [&](const std::string& why) -> std::invalid_argument {
-    return std::invalid_argument(file + ": " + why);
-  };
+  auto fail = [&](const std::string& why) -> std::invalid_argument { return std::invalid_argument(file + ": " + why); };
   // O_NONBLOCK: opening a FIFO without a writer must not block; the type is checked on the
   // open descriptor (fstat), so the file checked is the file read.
   Fd f{::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};

@@ -42,7 +42,8 @@ class Kresling : public oristudio::PatternGenerator {
     p.real("twist", kDefaultTwist,
            "relative rotation phi of a storey's top polygon, degrees, in [0, 180 - 360/n); "
            "leave it at its default when second_height is given")
-        .at_least(0).less_than(180);
+        .at_least(0)
+        .less_than(180);
     p.real("second_height", 0.0,
            "second stable storey height h2 (> 0): sets the twist that makes a storey compatible at "
            "both heights, phi = 90 - 180/n - asin((h^2 - h2^2) / (4 R^2 cos(180/n))); 0: use twist")
@@ -52,8 +53,13 @@ class Kresling : public oristudio::PatternGenerator {
   }
 
   explicit Kresling(const oristudio::ParamSet& p)
-      : n_(p.integer("n")), storeys_(p.integer("storeys")), radius_(p.real("radius")), height_(p.real("height")),
-        twist_(p.real("twist")), h2_(p.real("second_height")), alternate_(p.boolean("alternate")) {
+      : n_(p.integer("n")),
+        storeys_(p.integer("storeys")),
+        radius_(p.real("radius")),
+        height_(p.real("height")),
+        twist_(p.real("twist")),
+        h2_(p.real("second_height")),
+        alternate_(p.boolean("alternate")) {
     if (n_ < 3 || storeys_ < 1) throw std::invalid_argument("kresling: n must be >= 3 and storeys >= 1");
     if (!(radius_ > 0 && height_ > 0)) throw std::invalid_argument("kresling: radius and height must be > 0");
     const double max_twist = 180.0 - 360.0 / n_;
@@ -63,12 +69,12 @@ class Kresling : public oristudio::PatternGenerator {
       const double u = (height_ * height_ - h2_ * h2_) / (4 * radius_ * radius_ * std::cos(M_PI / n_));
       const double phi = std::abs(u) <= 1 ? twist_of(values()) / kDeg : -1;
       if (!(phi >= 0 && phi < max_twist))
-        throw std::invalid_argument("kresling: no storey of radius " + std::to_string(radius_) + " is compatible at heights " +
-                                    std::to_string(height_) + " and " + std::to_string(h2_) +
-                                    " with a twist in [0, 180 - 360/n)");
+        throw std::invalid_argument("kresling: no storey of radius " + std::to_string(radius_) +
+                                    " is compatible at heights " + std::to_string(height_) + " and " +
+                                    std::to_string(h2_) + " with a twist in [0, 180 - 360/n)");
     } else if (!(twist_ >= 0 && twist_ < max_twist)) {
-      throw std::invalid_argument("kresling: twist must lie in [0, " + std::to_string(max_twist) + ") degrees for n = " +
-                                  std::to_string(n_));
+      throw std::invalid_argument("kresling: twist must lie in [0, " + std::to_string(max_twist) +
+                                  ") degrees for n = " + std::to_string(n_));
     }
   }
 
@@ -102,8 +108,9 @@ class Kresling : public oristudio::PatternGenerator {
   /// Exact d(nodes)/d(radius, height, twist, second_height) (angles per degree). Of twist and
   /// second_height only the one in use moves nodes; the other's column is zero.
   bool jacobian(const std::vector<std::string>& params, oristudio::PatternJacobian* out) const override {
-    return ad_jacobian(params, {"radius", "height", "twist", "second_height"}, values(),
-                       [this](const std::vector<Dual>& p) { return place<Dual>(p); }, out);
+    return ad_jacobian(
+        params, {"radius", "height", "twist", "second_height"}, values(),
+        [this](const std::vector<Dual>& p) { return place<Dual>(p); }, out);
   }
 
  private:

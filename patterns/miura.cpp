@@ -30,19 +30,20 @@ class Miura : public oristudio::PatternGenerator {
     oristudio::ParamSpecList p;
     p.integer("x_divs", 1, "number of unit cells along x (2 x_divs panels)").at_least(1).at_most(10000);
     p.integer("y_divs", 1, "number of unit cells along y (2 y_divs panels)").at_least(1).at_most(10000);
-    p.real("theta", 60.0, "sector angle of the parallelogram panels, degrees")
-        .greater_than(0).less_than(90);
-    p.real("a", 2.0, "length of the panel edges (i, j)-(i, j+1), the straight creases along y")
-        .greater_than(0);
-    p.real("b", 2.0, "length of the panel edges (i, j)-(i+1, j), the zig-zag creases along x")
-        .greater_than(0);
+    p.real("theta", 60.0, "sector angle of the parallelogram panels, degrees").greater_than(0).less_than(90);
+    p.real("a", 2.0, "length of the panel edges (i, j)-(i, j+1), the straight creases along y").greater_than(0);
+    p.real("b", 2.0, "length of the panel edges (i, j)-(i+1, j), the zig-zag creases along x").greater_than(0);
     p.real("gamma", 30.0, "fold parameter, degrees (0 = flat sheet)").at_least(0).less_than(90);
     return p;
   }
 
   explicit Miura(const oristudio::ParamSet& p)
-      : xd_(p.integer("x_divs")), yd_(p.integer("y_divs")), theta_(p.real("theta")),
-        a_(p.real("a")), b_(p.real("b")), gamma_(p.real("gamma")) {
+      : xd_(p.integer("x_divs")),
+        yd_(p.integer("y_divs")),
+        theta_(p.real("theta")),
+        a_(p.real("a")),
+        b_(p.real("b")),
+        gamma_(p.real("gamma")) {
     if (xd_ < 1 || yd_ < 1) throw std::invalid_argument("miura: x_divs and y_divs must be >= 1");
     if (!(theta_ > 0 && theta_ < 90)) throw std::invalid_argument("miura: theta must lie in (0, 90) degrees");
     if (!(a_ > 0 && b_ > 0)) throw std::invalid_argument("miura: a and b must be > 0");
@@ -56,8 +57,7 @@ class Miura : public oristudio::PatternGenerator {
     pat.dim = 3;
     pat.nodes.resize((numx + 1) * (numy + 1), 3);
     for (int i = 0; i <= numx; ++i)
-      for (int j = 0; j <= numy; ++j)
-        pat.nodes.row(id(i, j)) << c.s * i, c.l * j + c.v * (i % 2), c.h * (j % 2);
+      for (int j = 0; j <= numy; ++j) pat.nodes.row(id(i, j)) << c.s * i, c.l * j + c.v * (i % 2), c.h * (j % 2);
 
     for (int i = 1; i <= numx; ++i)
       for (int j = 0; j < numy; ++j) {
@@ -106,8 +106,7 @@ class Miura : public oristudio::PatternGenerator {
       const Cell& dc = name == "theta" ? d.theta : name == "a" ? d.a : name == "b" ? d.b : d.gamma;
       Eigen::MatrixXd J((numx + 1) * (numy + 1), 3);
       for (int i = 0; i <= numx; ++i)
-        for (int j = 0; j <= numy; ++j)
-          J.row(id(i, j)) << dc.s * i, dc.l * j + dc.v * (i % 2), dc.h * (j % 2);
+        for (int j = 0; j <= numy; ++j) J.row(id(i, j)) << dc.s * i, dc.l * j + dc.v * (i % 2), dc.h * (j % 2);
       (*out)[name] = J;
     }
     return true;
@@ -115,8 +114,12 @@ class Miura : public oristudio::PatternGenerator {
 
  private:
   // The four lengths that place every node.
-  struct Cell { double h, s, l, v; };
-  struct CellDerivatives { Cell theta, a, b, gamma; };
+  struct Cell {
+    double h, s, l, v;
+  };
+  struct CellDerivatives {
+    Cell theta, a, b, gamma;
+  };
 
   int id(int i, int j) const { return i * (2 * static_cast<int>(yd_) + 1) + j; }
 
@@ -124,8 +127,7 @@ class Miura : public oristudio::PatternGenerator {
     const double th = theta_ * kDeg, g = gamma_ * kDeg;
     const double T = std::tan(th), cg = std::cos(g), sg = std::sin(g), st = std::sin(th);
     const double q = 1 + cg * cg * T * T;
-    return {a_ * st * sg, b_ * cg * T / std::sqrt(q), a_ * std::sqrt(1 - sg * sg * st * st),
-            b_ / std::sqrt(q)};
+    return {a_ * st * sg, b_ * cg * T / std::sqrt(q), a_ * std::sqrt(1 - sg * sg * st * st), b_ / std::sqrt(q)};
   }
 
   // Exact derivatives of cell(). With T = tan(theta), q = 1 + cos^2(gamma) T^2,
@@ -159,5 +161,4 @@ class Miura : public oristudio::PatternGenerator {
 
 }  // namespace
 
-ORISTUDIO_REGISTER_PATTERN(Miura, "miura",
-                           "Miura-ori sheet of x_divs x y_divs cells (MERLIN's ConfigMiura)");
+ORISTUDIO_REGISTER_PATTERN(Miura, "miura", "Miura-ori sheet of x_divs x y_divs cells (MERLIN's ConfigMiura)");

@@ -26,12 +26,9 @@ class MiuraUnit : public oristudio::PatternGenerator {
  public:
   static oristudio::ParamSpecList Params() {
     oristudio::ParamSpecList p;
-    p.real("theta", 60.0, "sector angle of the parallelogram panels, degrees")
-        .greater_than(0).less_than(90);
-    p.real("a", 2.0, "length of the panel edges (i, j)-(i, j+1), the straight creases along y")
-        .greater_than(0);
-    p.real("b", 2.0, "length of the panel edges (i, j)-(i+1, j), the zig-zag creases along x")
-        .greater_than(0);
+    p.real("theta", 60.0, "sector angle of the parallelogram panels, degrees").greater_than(0).less_than(90);
+    p.real("a", 2.0, "length of the panel edges (i, j)-(i, j+1), the straight creases along y").greater_than(0);
+    p.real("b", 2.0, "length of the panel edges (i, j)-(i+1, j), the zig-zag creases along x").greater_than(0);
     p.real("gamma", 30.0, "fold parameter, degrees (0 = flat sheet)").at_least(0).less_than(90);
     p.real_list("coordinates", std::vector<double>{},
                 "optional 27 numbers x,y,z per node (ids 0..8) overriding the parametric geometry");
@@ -39,7 +36,10 @@ class MiuraUnit : public oristudio::PatternGenerator {
   }
 
   explicit MiuraUnit(const oristudio::ParamSet& p)
-      : theta_(p.real("theta")), a_(p.real("a")), b_(p.real("b")), gamma_(p.real("gamma")),
+      : theta_(p.real("theta")),
+        a_(p.real("a")),
+        b_(p.real("b")),
+        gamma_(p.real("gamma")),
         coords_(p.has("coordinates") ? p.real_list("coordinates") : std::vector<double>{}) {
     if (!(theta_ > 0 && theta_ < 90)) throw std::invalid_argument("miura-unit: theta must lie in (0, 90) degrees");
     if (!(a_ > 0 && b_ > 0)) throw std::invalid_argument("miura-unit: a and b must be > 0");
@@ -118,14 +118,15 @@ class MiuraUnit : public oristudio::PatternGenerator {
   }
 
  private:
-  struct Cell { double h, s, l, v; };
+  struct Cell {
+    double h, s, l, v;
+  };
 
   Cell cell() const {
     const double th = theta_ * kDeg, g = gamma_ * kDeg;
     const double T = std::tan(th), cg = std::cos(g), sg = std::sin(g), st = std::sin(th);
     const double q = 1 + cg * cg * T * T;
-    return {a_ * st * sg, b_ * cg * T / std::sqrt(q), a_ * std::sqrt(1 - sg * sg * st * st),
-            b_ / std::sqrt(q)};
+    return {a_ * st * sg, b_ * cg * T / std::sqrt(q), a_ * std::sqrt(1 - sg * sg * st * st), b_ / std::sqrt(q)};
   }
 
   double theta_, a_, b_, gamma_;

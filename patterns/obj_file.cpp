@@ -42,9 +42,9 @@ std::string lower(std::string s) {
 // Assignment names a line group (g / o) may have.
 char assignment_named(const std::string& name) {
   static const std::map<std::string, char> kNames = {
-      {"m", 'M'}, {"mountain", 'M'}, {"v", 'V'}, {"valley", 'V'},   {"f", 'F'},        {"facet", 'F'},
-      {"flat", 'F'}, {"b", 'B'},     {"boundary", 'B'}, {"border", 'B'}, {"u", 'U'}, {"unassigned", 'U'},
-      {"undriven", 'U'}, {"c", 'C'}, {"cut", 'C'}, {"j", 'J'},   {"join", 'J'}};
+      {"m", 'M'},        {"mountain", 'M'}, {"v", 'V'},        {"valley", 'V'}, {"f", 'F'},   {"facet", 'F'},
+      {"flat", 'F'},     {"b", 'B'},        {"boundary", 'B'}, {"border", 'B'}, {"u", 'U'},   {"unassigned", 'U'},
+      {"undriven", 'U'}, {"c", 'C'},        {"cut", 'C'},      {"j", 'J'},      {"join", 'J'}};
   auto it = kNames.find(lower(name));
   return it == kNames.end() ? 0 : it->second;
 }
@@ -152,7 +152,8 @@ class ObjReader {
         at += n;
         const size_t f = faces_.size();
         faces_.push_back(face);
-        if (face.size() < 3) fail(face_name(f) + " has " + std::to_string(face.size()) + " vertices (a face needs at least 3)");
+        if (face.size() < 3)
+          fail(face_name(f) + " has " + std::to_string(face.size()) + " vertices (a face needs at least 3)");
         for (int v : face)
           if (v < 0 || v >= static_cast<int>(nv))
             fail(face_name(f) + " uses vertex " + std::to_string(v + 1) + ", but the file has " + std::to_string(nv) +
@@ -166,7 +167,8 @@ class ObjReader {
   // which overrides the groups); 'B' only on the border; no edge twice with two assignments from
   // the same origin.
   // a and b are 0-based ids as read (64-bit, so a huge id is refused rather than wrapped).
-  void assign(const oristudio::patterns::FaceEdges& fe, long la, long lb, char asg, const std::string& from, int origin) {
+  void assign(const oristudio::patterns::FaceEdges& fe, long la, long lb, char asg, const std::string& from,
+              int origin) {
     const long nv = static_cast<long>(pos_.size());
     if (la < 0 || la >= nv || lb < 0 || lb >= nv)
       fail(from + ": vertex " + std::to_string((la < 0 || la >= nv ? la : lb) + 1) + " does not exist (the file has " +
@@ -242,10 +244,13 @@ class ObjReader {
       std::string asg, extra;
       if (!(ls >> a)) {
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-        throw std::invalid_argument(where + ": expected \"i j A\" (two vertex ids and an assignment), got \"" + line + "\"");
+        throw std::invalid_argument(where + ": expected \"i j A\" (two vertex ids and an assignment), got \"" + line +
+                                    "\"");
       }
-      if (!(ls >> b >> asg) || (ls >> extra) || asg.size() != 1 || std::string("MVFBUCJ").find(asg[0]) == std::string::npos)
-        throw std::invalid_argument(where + ": expected \"i j A\" with A one of M, V, F, B, U, C, J, got \"" + line + "\"");
+      if (!(ls >> b >> asg) || (ls >> extra) || asg.size() != 1 ||
+          std::string("MVFBUCJ").find(asg[0]) == std::string::npos)
+        throw std::invalid_argument(where + ": expected \"i j A\" with A one of M, V, F, B, U, C, J, got \"" + line +
+                                    "\"");
       assign(fe, a - 1, b - 1, asg[0], where, 1);
     }
   }

@@ -59,5 +59,6 @@ class OneCrease : public oristudio::PatternGenerator {
 
 }  // namespace
 
-ORISTUDIO_REGISTER_PATTERN(OneCrease, "one-crease",
-                           "Singly corrugated origami with one crease (paper Section 2): two bars, one spring, pinned supports.");
+ORISTUDIO_REGISTER_PATTERN(
+    OneCrease, "one-crease",
+    "Singly corrugated origami with one crease (paper Section 2): two bars, one spring, pinned supports.");

@@ -38,10 +38,12 @@ class SquareTwist : public oristudio::PatternGenerator {
     oristudio::ParamSpecList p;
     p.real("size", 4.0, "side L of the square sheet").greater_than(0);
     p.real("twist", 30.0, "twist angle alpha of the central square against the pleats, degrees")
-        .greater_than(0).less_than(45);
+        .greater_than(0)
+        .less_than(45);
     p.real("width", 1.0, "pleat width w (the central square's side is w / cos(alpha))").greater_than(0);
     p.real("rest_fold", 0.0, "natural fold angle of every crease, degrees (valleys +, mountains -; 0 = flat)")
-        .at_least(0).less_than(180);
+        .at_least(0)
+        .less_than(180);
     return p;
   }
 
@@ -49,10 +51,12 @@ class SquareTwist : public oristudio::PatternGenerator {
       : size_(p.real("size")), twist_(p.real("twist")), width_(p.real("width")), rest_(p.real("rest_fold")) {
     if (!(size_ > 0 && width_ > 0)) throw std::invalid_argument("square-twist: size and width must be > 0");
     if (!(twist_ > 0 && twist_ < 45)) throw std::invalid_argument("square-twist: twist must lie in (0, 45) degrees");
-    if (!(rest_ >= 0 && rest_ < 180)) throw std::invalid_argument("square-twist: rest_fold must lie in [0, 180) degrees");
+    if (!(rest_ >= 0 && rest_ < 180))
+      throw std::invalid_argument("square-twist: rest_fold must lie in [0, 180) degrees");
     const double reach = width_ / std::cos(twist_ * kDeg) / std::sqrt(2.0) * std::cos((45 - twist_) * kDeg);
     if (!(reach < 0.5 * size_))
-      throw std::invalid_argument("square-twist: the central square (side " + std::to_string(width_ / std::cos(twist_ * kDeg)) +
+      throw std::invalid_argument("square-twist: the central square (side " +
+                                  std::to_string(width_ / std::cos(twist_ * kDeg)) +
                                   ") does not fit inside the sheet of size " + std::to_string(size_));
   }
 
@@ -85,8 +89,9 @@ class SquareTwist : public oristudio::PatternGenerator {
 
   /// Exact d(nodes)/d(size, twist, width) (twist per degree); rest_fold moves no node.
   bool jacobian(const std::vector<std::string>& params, oristudio::PatternJacobian* out) const override {
-    return ad_jacobian(params, {"size", "twist", "width", "rest_fold"}, values(),
-                       [this](const std::vector<Dual>& p) { return place<Dual>(p); }, out);
+    return ad_jacobian(
+        params, {"size", "twist", "width", "rest_fold"}, values(),
+        [this](const std::vector<Dual>& p) { return place<Dual>(p); }, out);
   }
 
  private:

@@ -47,8 +47,8 @@ char assignment_of(const SvgStroke& s) {
     int r, g, b;
     char a;
   };
-  static const Colour kColours[] = {{0, 0, 0, 'B'},     {255, 0, 0, 'M'},   {0, 0, 255, 'V'},
-                                    {0, 255, 0, 'C'},   {255, 255, 0, 'F'}, {255, 0, 255, 'U'}};
+  static const Colour kColours[] = {{0, 0, 0, 'B'},   {255, 0, 0, 'M'},   {0, 0, 255, 'V'},
+                                    {0, 255, 0, 'C'}, {255, 255, 0, 'F'}, {255, 0, 255, 'U'}};
   for (const auto& c : kColours)
     if (s.r == c.r && s.g == c.g && s.b == c.b) return c.a;
   return 0;
@@ -80,11 +80,13 @@ class SvgImport {
     in.merge_tolerance = o_.merge_tolerance;
     in.show = [](const Vec2& p) { return "(" + num(p.x()) + ", " + num(-p.y()) + ")"; };
     if (segments_.empty())
-      fail("no crease line found: " + std::string(drawing.strokes.empty() ? "the file has no path, line, rect, polygon or "
-                                                                           "polyline element"
-                                                                         : "no element has one of Origami Simulator's "
-                                                                           "stroke colours") +
-           (drawing.has_style_sheet ? " (the file's <style> sheet is not read: export with presentation attributes)" : ""));
+      fail("no crease line found: " +
+           std::string(drawing.strokes.empty() ? "the file has no path, line, rect, polygon or "
+                                                 "polyline element"
+                                               : "no element has one of Origami Simulator's "
+                                                 "stroke colours") +
+           (drawing.has_style_sheet ? " (the file's <style> sheet is not read: export with presentation attributes)"
+                                    : ""));
     const auto graph = oristudio::patterns::build_crease_graph(in);
     return make_pattern(graph);
   }
@@ -107,8 +109,10 @@ class SvgImport {
         continue;
       }
       if (o_.fold_angle_rest && (a == 'M' || a == 'V') && !(s.opacity < 1))
-        fail(s.element.name() + ": opacity 1 means a target fold angle of 180 degrees, and rest_angles: fold-angle "
-             "needs |angle| < 180 (the panels would lie on each other): lower its opacity or use rest_angles: geometry");
+        fail(
+            s.element.name() +
+            ": opacity 1 means a target fold angle of 180 degrees, and rest_angles: fold-angle "
+            "needs |angle| < 180 (the panels would lie on each other): lower its opacity or use rest_angles: geometry");
       double angle = std::numeric_limits<double>::quiet_NaN();
       if (a == 'M' || a == 'V') angle = (a == 'M' ? -180.0 : 180.0) * s.opacity;
       if (a == 'F') angle = 0;
@@ -124,7 +128,8 @@ class SvgImport {
       }
     }
     for (const auto& [colour, u] : unknown)
-      warnings_.push_back(std::to_string(u.first) + " element(s) with stroke " + colour + " dropped (first: " + u.second +
+      warnings_.push_back(std::to_string(u.first) + " element(s) with stroke " + colour +
+                          " dropped (first: " + u.second +
                           "): not one of Origami Simulator's colours #000000 boundary, #ff0000 mountain, #0000ff "
                           "valley, #ffff00 facet, #ff00ff undriven, #00ff00 cut" +
                           (drawing.has_style_sheet && colour == "none"
@@ -158,7 +163,8 @@ class SvgImport {
     std::map<char, int> by;
     for (const auto& e : g.edges) by[e.assignment]++;
     auto& r = p.report;
-    r.figures = {{"elements", elements_}, {"segments", static_cast<double>(segments_.size())},
+    r.figures = {{"elements", elements_},
+                 {"segments", static_cast<double>(segments_.size())},
                  {"vertices", static_cast<double>(g.vertices.size())}};
     for (char a : std::string("BMVFUC")) r.figures.push_back({std::string("edges.") + a, by[a]});
     r.figures.insert(r.figures.end(), {{"faces", static_cast<double>(g.faces.size())},
@@ -223,7 +229,8 @@ class SvgFile : public oristudio::PatternGenerator {
 
 }  // namespace
 
-ORISTUDIO_REGISTER_PATTERN(SvgFile, "svg-file",
-                           "An SVG crease pattern in Origami Simulator's colours (black boundary, red mountain, blue "
-                           "valley, yellow facet, magenta undriven, green cut) as a bar-and-hinge sheet; node sets all, "
-                           "boundary, interior, corners.");
+ORISTUDIO_REGISTER_PATTERN(
+    SvgFile, "svg-file",
+    "An SVG crease pattern in Origami Simulator's colours (black boundary, red mountain, blue "
+    "valley, yellow facet, magenta undriven, green cut) as a bar-and-hinge sheet; node sets all, "
+    "boundary, interior, corners.");

@@ -33,8 +33,8 @@ using Matrix = boost::array<double, 6>;  // SVG's [a b c d e f]: x' = a x + c y 
 const char* const kSvgNamespace = "http://www.w3.org/2000/svg";
 
 Matrix compose(const Matrix& m, const Matrix& n) {  // m * n (n applied first)
-  return {{m[0] * n[0] + m[2] * n[1], m[1] * n[0] + m[3] * n[1], m[0] * n[2] + m[2] * n[3],
-           m[1] * n[2] + m[3] * n[3], m[0] * n[4] + m[2] * n[5] + m[4], m[1] * n[4] + m[3] * n[5] + m[5]}};
+  return {{m[0] * n[0] + m[2] * n[1], m[1] * n[0] + m[3] * n[1], m[0] * n[2] + m[2] * n[3], m[1] * n[2] + m[3] * n[3],
+           m[0] * n[4] + m[2] * n[5] + m[4], m[1] * n[4] + m[3] * n[5] + m[5]}};
 }
 
 Vec2 apply(const Matrix& m, const Vec2& p) {
@@ -50,12 +50,12 @@ bool in_svg_namespace(XmlNode n) {
 
 // State shared by every context of one document.
 struct Document {
-  const char* base = nullptr;           // start of the parsed buffer
-  std::vector<size_t> line_starts;      // offsets of line starts in the text
-  std::map<XmlNode, int> number;        // per element: its 1-based count among its tag
+  const char* base = nullptr;       // start of the parsed buffer
+  std::vector<size_t> line_starts;  // offsets of line starts in the text
+  std::map<XmlNode, int> number;    // per element: its 1-based count among its tag
   double tolerance = 0;
   std::vector<SvgStroke>* out = nullptr;
-  std::string current;                  // the element being read, for messages
+  std::string current;  // the element being read, for messages
 
   SvgElement element(XmlNode n) const {
     SvgElement e;
@@ -64,7 +64,8 @@ struct Document {
     auto it = number.find(n);
     e.number = it == number.end() ? 0 : it->second;
     const size_t offset = static_cast<size_t>(n->name() - base);
-    e.line = static_cast<size_t>(std::upper_bound(line_starts.begin(), line_starts.end(), offset) - line_starts.begin());
+    e.line =
+        static_cast<size_t>(std::upper_bound(line_starts.begin(), line_starts.end(), offset) - line_starts.begin());
     return e;
   }
 };
@@ -74,7 +75,10 @@ class BaseContext {
  public:
   explicit BaseContext(Document& d) : doc_(&d) {}
   BaseContext(const BaseContext& parent, XmlNode node)
-      : doc_(parent.doc_), ctm_(parent.ctm_), paint_(parent.paint_), rgb_(parent.rgb_),
+      : doc_(parent.doc_),
+        ctm_(parent.ctm_),
+        paint_(parent.paint_),
+        rgb_(parent.rgb_),
         stroke_opacity_(parent.stroke_opacity_) {
     doc_->current = doc_->element(node).name();
   }
@@ -91,11 +95,15 @@ class BaseContext {
   }
   // url(...) paints (gradients, patterns), with or without a fallback: not a crease colour.
   template <class... Rest>
-  void set(tag::attribute::stroke, tag::iri_fragment, Rest&&...) { paint_ = SvgStroke::Paint::Other; }
+  void set(tag::attribute::stroke, tag::iri_fragment, Rest&&...) {
+    paint_ = SvgStroke::Paint::Other;
+  }
   template <class IRI, class... Rest,
             class = std::enable_if_t<!std::is_same<std::decay_t<IRI>, tag::iri_fragment>::value &&
                                      !std::is_same<std::decay_t<IRI>, int>::value>>
-  void set(tag::attribute::stroke, IRI const&, Rest&&...) { paint_ = SvgStroke::Paint::Other; }
+  void set(tag::attribute::stroke, IRI const&, Rest&&...) {
+    paint_ = SvgStroke::Paint::Other;
+  }
 
   void set(tag::attribute::stroke_opacity, double v) { stroke_opacity_ = std::clamp(v, 0.0, 1.0); }
   void set(tag::attribute::stroke_opacity, tag::value::inherit) {}
@@ -213,8 +221,9 @@ struct ChildContextFactories {
   };
 };
 template <class ElementTag>
-struct ChildContextFactories::apply<BaseContext, ElementTag,
-                                    typename boost::enable_if<boost::mpl::has_key<svgpp::traits::shape_elements, ElementTag>>::type> {
+struct ChildContextFactories::apply<
+    BaseContext, ElementTag,
+    typename boost::enable_if<boost::mpl::has_key<svgpp::traits::shape_elements, ElementTag>>::type> {
   typedef svgpp::factory::context::on_stack_with_xml_element<ShapeContext> type;
 };
 
@@ -222,37 +231,40 @@ struct ChildContextFactories::apply<BaseContext, ElementTag,
 // as a browser does; malformed values of the attributes read are errors.
 struct ErrorPolicy : svgpp::policy::error::raise_exception<BaseContext> {
   template <class XMLElement, class ElementName>
-  static bool unknown_element(BaseContext const&, XMLElement const&, ElementName const&) { return true; }
+  static bool unknown_element(BaseContext const&, XMLElement const&, ElementName const&) {
+    return true;
+  }
   template <class XMLAttribute, class AttributeName, class NamespaceId>
-  static bool unknown_attribute(BaseContext const&, XMLAttribute const&, AttributeName const&, NamespaceId, tag::source::attribute) {
+  static bool unknown_attribute(BaseContext const&, XMLAttribute const&, AttributeName const&, NamespaceId,
+                                tag::source::attribute) {
     return true;
   }
   template <class XMLAttribute, class AttributeName>
-  static bool unknown_attribute(BaseContext const&, XMLAttribute const&, AttributeName const&, tag::source::css) { return true; }
+  static bool unknown_attribute(BaseContext const&, XMLAttribute const&, AttributeName const&, tag::source::css) {
+    return true;
+  }
 };
 
 typedef boost::mpl::set<tag::element::svg, tag::element::g, tag::element::a, tag::element::switch_, tag::element::path,
                         tag::element::line, tag::element::rect, tag::element::polygon, tag::element::polyline>::type
     processed_elements_t;
 
-typedef boost::mpl::fold<
-    svgpp::traits::shapes_attributes_by_element,
-    boost::mpl::set<tag::attribute::transform, tag::attribute::stroke, tag::attribute::stroke_opacity,
-                    tag::attribute::opacity>::type,
-    boost::mpl::insert<boost::mpl::_1, boost::mpl::_2>>::type processed_attributes_t;
+typedef boost::mpl::fold<svgpp::traits::shapes_attributes_by_element,
+                         boost::mpl::set<tag::attribute::transform, tag::attribute::stroke,
+                                         tag::attribute::stroke_opacity, tag::attribute::opacity>::type,
+                         boost::mpl::insert<boost::mpl::_1, boost::mpl::_2>>::type processed_attributes_t;
 
 typedef svgpp::document_traversal<svgpp::processed_elements<processed_elements_t>,
                                   svgpp::processed_attributes<processed_attributes_t>,
                                   svgpp::context_factories<ChildContextFactories>,
-                                  svgpp::path_policy<svgpp::policy::path::minimal>,
-                                  svgpp::error_policy<ErrorPolicy>>
+                                  svgpp::path_policy<svgpp::policy::path::minimal>, svgpp::error_policy<ErrorPolicy>>
     document_traversal_t;
 
 const std::set<std::string> kShapes = {"path", "line", "rect", "polygon", "polyline"};
 const std::set<std::string> kGroups = {"svg", "g", "a", "switch"};
 // Containers of definitions, never drawn themselves (Origami Simulator removes symbol and defs).
-const std::set<std::string> kDefinitions = {"defs", "symbol", "clipPath", "mask", "marker", "pattern",
-                                            "linearGradient", "radialGradient", "filter", "metadata"};
+const std::set<std::string> kDefinitions = {"defs",    "symbol",         "clipPath",       "mask",   "marker",
+                                            "pattern", "linearGradient", "radialGradient", "filter", "metadata"};
 const std::set<std::string> kNotRead = {"circle", "ellipse", "text", "use", "image"};
 
 // Numbers every SVG element per tag (document order) and lists what is drawn but not read.
@@ -269,7 +281,8 @@ void survey(XmlNode n, const std::string& container, Document& doc, std::map<std
       survey(c, "#defs", doc, count, out);
     } else if (container.empty()) {
       if (kNotRead.count(name))
-        out->not_read.push_back(doc.element(c).name() + " is not read: crease lines are path, line, rect, polygon "
+        out->not_read.push_back(doc.element(c).name() +
+                                " is not read: crease lines are path, line, rect, polygon "
                                 "and polyline elements (Origami Simulator's rule)" +
                                 (name == "use" ? std::string("; a <use> reference is not followed") : std::string()));
       else if (!kShapes.count(name))
@@ -349,7 +362,8 @@ SvgDrawing read_svg(const std::string& file, const std::string& text, double cur
     throw std::invalid_argument(file + ": the root element is " + (root ? "<" + local_name(root) + ">" : "missing") +
                                 ", not <svg>: not an SVG file");
   if (!in_svg_namespace(root))
-    throw std::invalid_argument(file + ": the root <svg> element is not in the SVG namespace, so no element is an SVG "
+    throw std::invalid_argument(file +
+                                ": the root <svg> element is not in the SVG namespace, so no element is an SVG "
                                 "element (browsers and Origami Simulator draw nothing): add xmlns=\"" +
                                 std::string(kSvgNamespace) + "\" to it");
   std::map<std::string, int> count;

@@ -14,8 +14,8 @@ namespace oristudio::patterns {
 struct SvgElement {
   std::string tag;
   std::string id;
-  int number = 0;   ///< 1-based count among the file's elements of this tag
-  size_t line = 0;  ///< 1-based line of the start tag
+  int number = 0;            ///< 1-based count among the file's elements of this tag
+  size_t line = 0;           ///< 1-based line of the start tag
   std::string name() const;  ///< "<path id=\"outline\"> (line 12)" or "<line> no. 5 (line 17)"
 };
 
@@ -31,13 +31,13 @@ struct SvgPolyline {
 struct SvgStroke {
   SvgElement element;
   enum class Paint { Color, None, Other } paint = Paint::None;  ///< Other: currentColor, url(...)
-  int r = 0, g = 0, b = 0;  ///< Paint::Color: sRGB bytes
-  double opacity = 1;       ///< the element's opacity times its (inherited) stroke-opacity
+  int r = 0, g = 0, b = 0;                                      ///< Paint::Color: sRGB bytes
+  double opacity = 1;  ///< the element's opacity times its (inherited) stroke-opacity
   std::vector<SvgPolyline> polylines;
 };
 
 struct SvgDrawing {
-  std::vector<SvgStroke> strokes;    ///< in document order
+  std::vector<SvgStroke> strokes;     ///< in document order
   std::vector<std::string> not_read;  ///< warnings: elements that are drawn but not read
   bool has_style_sheet = false;       ///< a <style> element (its CSS rules are not applied)
 };

@@ -31,7 +31,10 @@ struct ThreeCreaseChain {
     p.boolean("symmetric", true, symmetric_doc);
   }
   explicit ThreeCreaseChain(const oristudio::ParamSet& p)
-      : th1(p.real("theta10")), th2(p.real("theta20")), l1(p.real("l1")), l2(p.real("l2")),
+      : th1(p.real("theta10")),
+        th2(p.real("theta20")),
+        l1(p.real("l1")),
+        l2(p.real("l2")),
         symmetric(p.boolean("symmetric")) {}
   // |theta10|, |theta20| < pi/2 (declared) keeps joint 2 right of the support: x2 > 0.
 
@@ -42,8 +45,10 @@ struct ThreeCreaseChain {
     const double x1 = l1 * std::cos(th1), y1 = l1 * std::sin(th1);
     const double X2 = x1 + l2 * std::cos(th2), Y2 = y1 + l2 * std::sin(th2);
     Eigen::MatrixXd n(rows(), 2);
-    if (symmetric) n << 0, 0, x1, y1, X2, Y2, X2, Y2 + l2;
-    else n << 0, 0, x1, y1, X2, Y2, 2 * X2 - x1, y1, 2 * X2, 0;
+    if (symmetric)
+      n << 0, 0, x1, y1, X2, Y2, X2, Y2 + l2;
+    else
+      n << 0, 0, x1, y1, X2, Y2, 2 * X2 - x1, y1, 2 * X2, 0;
     return n;
   }
 

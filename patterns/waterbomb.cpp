@@ -40,7 +40,8 @@ class Waterbomb : public oristudio::PatternGenerator {
     p.integer("n", 1, "number of units along y").at_least(1);
     p.real("a", 1.0, "side of a square unit (flat)").greater_than(0);
     p.real("fold", 30.0, "fold parameter beta, degrees: the 90-degree panels' rotation about the midline (0 = flat)")
-        .at_least(0).less_than(90);
+        .at_least(0)
+        .less_than(90);
     return p;
   }
 
@@ -61,7 +62,8 @@ class Waterbomb : public oristudio::PatternGenerator {
       for (int j = 0; j < n; ++j) {
         const int c = centre(i, j), bl = corner(i, j), br = corner(i + 1, j), tl = corner(i, j + 1),
                   tr = corner(i + 1, j + 1), ml = mid(i, j), mr = mid(i + 1, j);
-        pat.faces.insert(pat.faces.end(), {{c, bl, br}, {c, br, mr}, {c, mr, tr}, {c, tr, tl}, {c, tl, ml}, {c, ml, bl}});
+        pat.faces.insert(pat.faces.end(),
+                         {{c, bl, br}, {c, br, mr}, {c, mr, tr}, {c, tr, tl}, {c, tl, ml}, {c, ml, bl}});
         for (int k : {bl, br, tr, tl}) add_edge(pat, c, k, 'M');
         add_edge(pat, c, ml, 'V');
         add_edge(pat, c, mr, 'V');
@@ -95,15 +97,13 @@ class Waterbomb : public oristudio::PatternGenerator {
 
   /// Exact d(nodes)/d(a, fold) (fold per degree).
   bool jacobian(const std::vector<std::string>& params, oristudio::PatternJacobian* out) const override {
-    return ad_jacobian(params, {"a", "fold"}, {a_, fold_},
-                       [this](const std::vector<Dual>& p) { return place<Dual>(p); }, out);
+    return ad_jacobian(
+        params, {"a", "fold"}, {a_, fold_}, [this](const std::vector<Dual>& p) { return place<Dual>(p); }, out);
   }
 
  private:
   int corner(int i, int j) const { return i * (static_cast<int>(n_) + 1) + j; }
-  int mid(int i, int j) const {
-    return static_cast<int>((m_ + 1) * (n_ + 1)) + i * static_cast<int>(n_) + j;
-  }
+  int mid(int i, int j) const { return static_cast<int>((m_ + 1) * (n_ + 1)) + i * static_cast<int>(n_) + j; }
   int centre(int i, int j) const {
     return static_cast<int>((m_ + 1) * (n_ + 1) + (m_ + 1) * n_) + i * static_cast<int>(n_) + j;
   }

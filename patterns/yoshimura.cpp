@@ -35,7 +35,8 @@ class Yoshimura : public oristudio::PatternGenerator {
     p.real("fold", 60.0,
            "fold parameter psi, degrees: the panels' inclination from the cross-section; storey height "
            "R (1 - cos(180/n)) tan(psi), polygon creases folded by 180 - 2 psi")
-        .greater_than(0).less_than(90);
+        .greater_than(0)
+        .less_than(90);
     return p;
   }
 
@@ -68,8 +69,9 @@ class Yoshimura : public oristudio::PatternGenerator {
 
   /// Exact d(nodes)/d(radius, fold) (fold per degree).
   bool jacobian(const std::vector<std::string>& params, oristudio::PatternJacobian* out) const override {
-    return ad_jacobian(params, {"radius", "fold"}, {radius_, fold_},
-                       [this](const std::vector<Dual>& p) { return place<Dual>(p); }, out);
+    return ad_jacobian(
+        params, {"radius", "fold"}, {radius_, fold_}, [this](const std::vector<Dual>& p) { return place<Dual>(p); },
+        out);
   }
 
  private:

@@ -42,7 +42,8 @@ class AnimationWriter : public OutputWriter {
     const OutputOptions& o = run.workflow->output;
     if (run.designs().empty()) return;
     if (!o.png)
-      throw std::runtime_error("output.animation is made from the PNG frames: set output.png: true (or animation: false)");
+      throw std::runtime_error(
+          "output.animation is made from the PNG frames: set output.png: true (or animation: false)");
     const std::string ffmpeg = render::find_on_path("ffmpeg");
     if (ffmpeg.empty()) {
       const char* path = std::getenv("PATH");
@@ -91,9 +92,10 @@ class AnimationWriter : public OutputWriter {
         << shell_quoted(scratch + "/%06d.png");
     if (format == "gif") {
       // One palette for the whole animation, made from its frames.
-      cmd << " -vf " << shell_quoted("scale=" + std::to_string(width) +
-                                     ":-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=full[p];[b][p]"
-                                     "paletteuse=dither=bayer:bayer_scale=4")
+      cmd << " -vf "
+          << shell_quoted("scale=" + std::to_string(width) +
+                          ":-1:flags=lanczos,split[a][b];[a]palettegen=stats_mode=full[p];[b][p]"
+                          "paletteuse=dither=bayer:bayer_scale=4")
           << " -loop 0 -f gif";
     } else {
       width += width % 2;  // yuv420p needs even dimensions (-2: the height too)

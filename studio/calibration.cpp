@@ -13,7 +13,7 @@ namespace {
 
 // Binds `law` with `params` to `family` unless the workflow's materials already do.
 std::string bind_law(PluginLoader& loader, SceneDescription* scene, const std::string& family, PluginKind kind,
-                 const std::string& law, ParamSet params, const std::string& where) {
+                     const std::string& law, ParamSet params, const std::string& where) {
   for (const auto& m : scene->materials)
     if (m.family == family) return "";
   try {
@@ -36,19 +36,26 @@ const OptionSpecList<CalibrationPreset>& CalibrationPreset::Declared() {
     o.choice("calibration", &C::name,
              std::vector<std::pair<std::string, std::string>>{
                  {"none", "none"}, {"merlin2-auto", "merlin2-auto"}, {"minimum-norm", "minimum-norm"}},
-             "a material model calibrated from the sheet, which also binds the laws of bar, fold and bend (docs/merlin.md): "
+             "a material model calibrated from the sheet, which also binds the laws of bar, fold and bend "
+             "(docs/merlin.md): "
              "merlin2-auto (MERLIN2's N5B8 'auto', number for number) or minimum-norm (the studio's bar areas and "
              "calibrated-spring hinges)")
         .noun("calibration");
     const auto on = [](const C& c) { return c.enabled(); };
     o.real("E", &C::E, "Young's modulus of the sheet (MERLIN2's ModElastic; required with a calibration, 0: not given)")
-        .at_least(0).when(on, "a calibration");
-    o.real("nu", &C::nu, "Poisson's ratio of the sheet (MERLIN2's Poisson)").at_least(0).less_than(0.5).when(on, "a calibration");
+        .at_least(0)
+        .when(on, "a calibration");
+    o.real("nu", &C::nu, "Poisson's ratio of the sheet (MERLIN2's Poisson)")
+        .at_least(0)
+        .less_than(0.5)
+        .when(on, "a calibration");
     o.real("thickness", &C::thickness, "sheet thickness t (MERLIN2's Thick; required with a calibration, 0: not given)")
-        .at_least(0).when(on, "a calibration");
+        .at_least(0)
+        .when(on, "a calibration");
     o.real("length_scale", &C::length_scale,
            "MERLIN2's LScaleFactor, a length (fold stiffness Kl = G / Ls); 0: its default, twice the mean fold length")
-        .at_least(0).when(on, "a calibration");
+        .at_least(0)
+        .when(on, "a calibration");
     return o;
   }();
   return d;
@@ -80,7 +87,8 @@ std::string apply_calibration(const CalibrationPreset& c, const std::function<bo
     fold.set("theta1", 45.0);
     fold.set("theta2", 315.0);
     bend.set("k", 1.0);
-    if (err.empty()) err = bind_law(loader, scene, "fold", PluginKind::SpringLaw, "enhanced-linear-spring", fold, where);
+    if (err.empty())
+      err = bind_law(loader, scene, "fold", PluginKind::SpringLaw, "enhanced-linear-spring", fold, where);
     if (err.empty()) err = bind_law(loader, scene, "bend", PluginKind::SpringLaw, "superlinear-bend", bend, where);
   } else {  // minimum-norm (the declaration admits no other name)
     o.bar_areas = BarAreaCalibration{true, c.thickness, c.nu};

@@ -82,12 +82,15 @@ struct Writer {
   json j = json::object();
   template <class T>
   void operator()(const char* key, const T& v) {
-    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Eigen::VectorXd>) j[key] = hex(v);
-    else if constexpr (std::is_same_v<T, Termination>) j[key] = to_string(v);
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, Eigen::VectorXd>)
+      j[key] = hex(v);
+    else if constexpr (std::is_same_v<T, Termination>)
+      j[key] = to_string(v);
     else if constexpr (std::is_same_v<T, std::vector<IterationRecord>>) {
       j[key] = json::array();
       for (const auto& r : v) j[key].push_back(write(r));
-    } else j[key] = v;
+    } else
+      j[key] = v;
   }
   template <class T>
   static json write(const T& x) {
@@ -102,12 +105,16 @@ struct Reader {
   template <class T>
   void operator()(const char* key, T& v) {
     const json& x = j.at(key);
-    if constexpr (std::is_same_v<T, double>) v = unhex(x);
-    else if constexpr (std::is_same_v<T, Eigen::VectorXd>) v = unhex_vector(x);
-    else if constexpr (std::is_same_v<T, Termination>) v = termination_from(x.get<std::string>());
+    if constexpr (std::is_same_v<T, double>)
+      v = unhex(x);
+    else if constexpr (std::is_same_v<T, Eigen::VectorXd>)
+      v = unhex_vector(x);
+    else if constexpr (std::is_same_v<T, Termination>)
+      v = termination_from(x.get<std::string>());
     else if constexpr (std::is_same_v<T, std::vector<IterationRecord>>) {
       for (const auto& r : x) v.push_back(read<IterationRecord>(r));
-    } else v = x.get<T>();
+    } else
+      v = x.get<T>();
   }
   template <class T>
   static T read(const json& j) {

@@ -16,14 +16,24 @@ std::string selection_label(const NodeSelector& s) {
       m << (s.ids.size() == 1 ? "node " : "nodes ");
       for (size_t k = 0; k < s.ids.size(); ++k) m << (k ? ", " : "") << s.ids[k];
       break;
-    case NodeSelector::Kind::Set: m << s.set; break;
-    case NodeSelector::Kind::All: m << "all nodes"; break;
-    case NodeSelector::Kind::Boundary: m << "the boundary nodes"; break;
+    case NodeSelector::Kind::Set:
+      m << s.set;
+      break;
+    case NodeSelector::Kind::All:
+      m << "all nodes";
+      break;
+    case NodeSelector::Kind::Boundary:
+      m << "the boundary nodes";
+      break;
     case NodeSelector::Kind::Nearest:
       m << "the node nearest (" << s.point[0] << ", " << s.point[1] << ", " << s.point[2] << ")";
       break;
-    case NodeSelector::Kind::Below: m << "the nodes with " << kAxes[s.axis] << " <= " << s.value; break;
-    case NodeSelector::Kind::Above: m << "the nodes with " << kAxes[s.axis] << " >= " << s.value; break;
+    case NodeSelector::Kind::Below:
+      m << "the nodes with " << kAxes[s.axis] << " <= " << s.value;
+      break;
+    case NodeSelector::Kind::Above:
+      m << "the nodes with " << kAxes[s.axis] << " >= " << s.value;
+      break;
   }
   return m.str();
 }
@@ -98,8 +108,10 @@ std::string DisplacementAxis::label() const {
   const Control& c = controls_[0];
   std::ostringstream m;
   m << "displacement of " << c.label;
-  if (load_control_) m << " (monitored)";
-  else m << " (prescribed " << c.value << (controls_.size() > 1 ? "; the other controls in proportion" : "") << ")";
+  if (load_control_)
+    m << " (monitored)";
+  else
+    m << " (prescribed " << c.value << (controls_.size() > 1 ? "; the other controls in proportion" : "") << ")";
   return m.str();
 }
 

@@ -7,8 +7,8 @@ namespace oristudio::studio {
 void CsvTable::add(const std::vector<Cell>& row) {
   std::string s;
   for (size_t k = 0; k < row.size(); ++k) {
-    const std::string what = "column " + (k < header_.size() ? header_[k] : std::to_string(k)) + ", row " +
-                             std::to_string(rows_.size() + 1);
+    const std::string what =
+        "column " + (k < header_.size() ? header_[k] : std::to_string(k)) + ", row " + std::to_string(rows_.size() + 1);
     s += (k ? "," : "") + number_text(row[k], what);
   }
   rows_.push_back(s);

@@ -15,15 +15,24 @@ namespace {
 // `displacement` is the axis (the first control); with several controls, one column per control
 // follows at the end, so the columns before keep their places.
 CsvTable profile_table(const PathResult& p, const DisplacementAxis& axis) {
-  std::vector<std::string> h = {"step", "load_factor", "displacement", "reaction", "E_total", "E_bar", "E_spring",
-                                "E_fold", "E_bend", "newton_iterations", "min_eigenvalue", "stable"};
+  std::vector<std::string> h = {"step",           "load_factor", "displacement", "reaction", "E_total",
+                                "E_bar",          "E_spring",    "E_fold",       "E_bend",   "newton_iterations",
+                                "min_eigenvalue", "stable"};
   const auto& controls = axis.controls();
   const size_t extra = controls.size() > 1 ? controls.size() : 0;
   for (size_t k = 0; k < extra; ++k) h.push_back(controls[k].column);
   CsvTable t(h);
   for (const auto& s : p.states) {
-    std::vector<Cell> row = {double(s.step), s.load_factor, axis.at(s), s.reaction, s.energy.total(), s.energy.bar,
-                             s.energy.spring, s.energy.fold, s.energy.bend, double(s.newton_iterations),
+    std::vector<Cell> row = {double(s.step),
+                             s.load_factor,
+                             axis.at(s),
+                             s.reaction,
+                             s.energy.total(),
+                             s.energy.bar,
+                             s.energy.spring,
+                             s.energy.fold,
+                             s.energy.bend,
+                             double(s.newton_iterations),
                              s.lowest_eigenvalues.empty() ? Cell() : Cell(s.lowest_eigenvalues[0]),
                              s.stable ? 1.0 : 0.0};
     for (size_t k = 0; k < extra; ++k) row.push_back(axis.value(k, s));
@@ -66,7 +75,9 @@ CsvTable stages_table(const Workflow& w, const std::vector<StageRecord>& stages)
     const StageResult& r = s.result;
     const DesignEvaluation& un = s.unoptimized;
     std::vector<std::string> row = {std::to_string(r.stage)};
-    auto num = [&](const Cell& v) { return number_text(v, "stages.csv, stage " + row[0] + ", column " + h[row.size()]); };
+    auto num = [&](const Cell& v) {
+      return number_text(v, "stages.csv, stage " + row[0] + ", column " + h[row.size()]);
+    };
     for (const auto& e : w.stages.entries) row.push_back(num(r.parameters.at(e.key)));
     for (int k = 0; k < r.optimization.design.size(); ++k) row.push_back(num(r.optimization.design[k]));
     row.push_back(num(r.optimization.objective));
@@ -89,7 +100,8 @@ class CsvWriter : public OutputWriter {
 
   void write_stage(const RunResults& run, const StageRecord& s, OutputFiles& out) override {
     out.write(s.tag + "/profile_optimal.csv", profile_table(s.result.evaluation.path, run.axis).str());
-    if (s.unoptimized.ok) out.write(s.tag + "/profile_unoptimized.csv", profile_table(s.unoptimized.path, run.axis).str());
+    if (s.unoptimized.ok)
+      out.write(s.tag + "/profile_unoptimized.csv", profile_table(s.unoptimized.path, run.axis).str());
     // Rewritten after every stage, so it always lists the stages finished so far.
     out.write("stages.csv", stages_table(*run.workflow, run.stages).str());
   }

@@ -15,14 +15,16 @@ void read_objective(LoadState& s) {
   if (!o) return;
   std::vector<std::pair<YAML::Node, std::string>> items;
   if (o.IsSequence()) {
-    if (o.size() == 0) s.r.error(o, "objective", "an empty list names no objective: give at least one (e.g. stored-energy)");
+    if (o.size() == 0)
+      s.r.error(o, "objective", "an empty list names no objective: give at least one (e.g. stored-energy)");
     for (size_t k = 0; k < o.size(); ++k) items.push_back({o[k], "objective[" + std::to_string(k) + "]"});
   } else {
     items.push_back({o, "objective"});
   }
   for (auto& [n, path] : items) {
     if (!n.IsScalar() && !(n.IsMap() && n["name"])) {
-      s.r.error(n, path, "expected an objective name or {name: NAME, weight: W, parameters...}, got " + Reader::shown(n));
+      s.r.error(n, path,
+                "expected an objective name or {name: NAME, weight: W, parameters...}, got " + Reader::shown(n));
       continue;
     }
     const YAML::Node at = n.IsMap() ? n["name"] : n;
@@ -58,7 +60,8 @@ std::optional<std::vector<CoordinateLink>> read_links(LoadState& s, const YAML::
   } else {
     const YAML::Node c = e["coordinates"];
     if (!c.IsSequence() || c.size() == 0) {
-      s.r.error(c, path + ".coordinates", "expected a list of {node: N, component: x|y|z, factor: F}, got " + Reader::shown(c));
+      s.r.error(c, path + ".coordinates",
+                "expected a list of {node: N, component: x|y|z, factor: F}, got " + Reader::shown(c));
       return std::nullopt;
     }
     for (size_t j = 0; j < c.size(); ++j) {
@@ -104,8 +107,9 @@ void read_design(LoadState& s) {
     DesignVariable v;
     const int forms = (e["param"] ? 1 : 0) + (e["node"] ? 1 : 0) + (e["coordinates"] ? 1 : 0);
     if (forms != 1) {
-      s.r.error(e, path, "give exactly one of: param (a pattern parameter), node + component (one coordinate), "
-                         "coordinates (linked coordinates)");
+      s.r.error(e, path,
+                "give exactly one of: param (a pattern parameter), node + component (one coordinate), "
+                "coordinates (linked coordinates)");
       return;
     }
     if (e["component"] && !e["node"]) {
@@ -119,8 +123,9 @@ void read_design(LoadState& s) {
       const auto& reals = s.pattern_real_params;
       if (std::find(reals.begin(), reals.end(), *name) == reals.end()) {
         if (!s.w.scene.pattern.empty() && !reals.empty())
-          s.r.error(e["param"], path + ".param", "'" + *name + "' is not a real parameter of pattern '" + s.w.scene.pattern +
-                                                     "'" + did_you_mean(*name, reals) + "; design parameters: " + Reader::list(reals));
+          s.r.error(e["param"], path + ".param",
+                    "'" + *name + "' is not a real parameter of pattern '" + s.w.scene.pattern + "'" +
+                        did_you_mean(*name, reals) + "; design parameters: " + Reader::list(reals));
         return;
       }
       v.name = *name;
@@ -148,7 +153,8 @@ void read_design(LoadState& s) {
     if (e["initial"])
       if (auto x = s.r.real(e["initial"], path + ".initial", *lo, *hi)) v.initial = *x;
     if (!std::isnan(v.initial) && (v.initial < v.lower || v.initial > v.upper))
-      s.r.error(e, path, "the initial value " + std::to_string(v.initial) + " (from pattern.params) is outside [lower, upper]");
+      s.r.error(e, path,
+                "the initial value " + std::to_string(v.initial) + " (from pattern.params) is outside [lower, upper]");
     bool twice = false;
     for (const auto& what : driven(v, s.indices, first_index)) {
       const auto [it, fresh] = owner.insert({what, s.r.where(e, path)});
@@ -240,7 +246,8 @@ bool check_material_key(LoadState& s, const YAML::Node& e, const std::string& pa
     if (lp)
       for (const auto& p : lp->params.specs())
         if (p.type == ParamType::Real) reals.push_back(p.name);
-    s.r.error(e["key"], path + ".key", "'" + par + "' is not a real parameter of law '" + ms->law + "'" + did_you_mean(par, reals));
+    s.r.error(e["key"], path + ".key",
+              "'" + par + "' is not a real parameter of law '" + ms->law + "'" + did_you_mean(par, reals));
     return false;
   }
   OptionInfo o;

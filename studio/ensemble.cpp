@@ -123,8 +123,12 @@ json plan_json(const Sweep& s, const std::string& fingerprint) {
     for (const auto& kv : c.values) v[kv.first] = kv.second;
     cases.push_back({{"id", c.id}, {"folder", "cases/" + case_name(c.id, s.plan.cases.size())}, {"values", v}});
   }
-  return {{"oristudio_version", ORISTUDIO_VERSION_STRING}, {"workflow", s.w.file}, {"fingerprint", fingerprint},
-          {"kind", s.plan.kind}, {"columns", s.plan.columns}, {"cases", cases}};
+  return {{"oristudio_version", ORISTUDIO_VERSION_STRING},
+          {"workflow", s.w.file},
+          {"fingerprint", fingerprint},
+          {"kind", s.plan.kind},
+          {"columns", s.plan.columns},
+          {"cases", cases}};
 }
 
 // What rank 0 keeps while the cases run.
@@ -161,8 +165,8 @@ int write_summary(const Sweep& s, const Tally& t, int ranks, const std::vector<s
   j["name"] = s.w.name;
   j["kind"] = s.plan.kind;
   j["status"] = t.interrupted ? "interrupted" : none_ok ? "failed" : complete ? "finished" : "incomplete";
-  j["message"] = t.interrupted ? "interrupted by " + signal_name(t.interrupted) + " after " + std::to_string(t.done) + " of " +
-                                     std::to_string(total) + " cases; rerun the same command to run the others"
+  j["message"] = t.interrupted ? "interrupted by " + signal_name(t.interrupted) + " after " + std::to_string(t.done) +
+                                     " of " + std::to_string(total) + " cases; rerun the same command to run the others"
                  : none_ok ? "every case failed (ensemble.csv gives each reason)"
                            : std::to_string(total) + " cases, " + std::to_string(t.failed) + " failed";
   j["exit_code"] = code;
@@ -207,8 +211,9 @@ std::unique_ptr<OutputFolder> open_folder(Sweep& s, Tally& t, Log& log) {
       ++t.resumed;
     }
   t.done = t.resumed;
-  if (t.resumed) log.info("resuming: " + std::to_string(t.resumed) + " of " + std::to_string(s.plan.cases.size()) +
-                          " cases finished in an earlier run");
+  if (t.resumed)
+    log.info("resuming: " + std::to_string(t.resumed) + " of " + std::to_string(s.plan.cases.size()) +
+             " cases finished in an earlier run");
   return folder;
 }
 
@@ -311,7 +316,8 @@ int run_sweep(const Workflow& w, PluginLoader& loader, const SweepOptions& o) {
     if (code == kExitOk || code == kExitSolver)
       log.info("ensemble " + std::string(code ? "failed" : "finished") + ": " + std::to_string(t.done) + " cases, " +
                std::to_string(t.failed) + " failed; table in " + s.dir + "/ensemble.csv");
-    else std::cerr << "oristudio: ensemble interrupted after " << t.done << " cases; rerun to resume\n";
+    else
+      std::cerr << "oristudio: ensemble interrupted after " << t.done << " cases; rerun to resume\n";
     return code;
   } catch (const std::exception& e) {
     std::cerr << "oristudio: error: " << e.what() << "\n";

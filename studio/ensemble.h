@@ -42,15 +42,15 @@ std::string case_name(int id, size_t count);
 /// What ensemble.csv says of one case (read from its summary.json).
 struct CaseResult {
   int id = 0;
-  std::string status;       ///< the case's summary status; invalid (bad input), error (no summary)
+  std::string status;  ///< the case's summary status; invalid (bad input), error (no summary)
   int exit_code = 0;
-  std::string reason;       ///< the summary's message when the case did not converge
+  std::string reason;  ///< the summary's message when the case did not converge
   std::optional<double> objective, barrier, second_displacement, second_energy;
   std::optional<bool> bistable;
   std::optional<long> iterations, newton_iterations;
   std::vector<std::optional<double>> design;  ///< final value of each design variable (w.design order)
-  double time_s = 0;        ///< timings.csv only: wall time of the case
-  int rank = 0;             ///< timings.csv only
+  double time_s = 0;                          ///< timings.csv only: wall time of the case
+  int rank = 0;                               ///< timings.csv only
   bool ok() const { return exit_code == 0; }
   nlohmann::json to_json() const;
   static CaseResult from_json(const nlohmann::json& j);
@@ -84,7 +84,7 @@ struct SweepOptions {
   std::vector<std::string> sets;  ///< --set / --unset of the sweep, applied to every case
   std::string output_dir;         ///< -o; else the workflow's output.dir
   bool quiet = false;
-  bool restart = false;           ///< discard finished cases of an earlier run of this ensemble
+  bool restart = false;             ///< discard finished cases of an earlier run of this ensemble
   const MpiSession* mpi = nullptr;  ///< the ranks (mpi_session.h); nullptr: serial
 };
 

@@ -20,7 +20,9 @@ const OptionSpecList<EnsembleOptions>& EnsembleOptions::Declared() {
              "how the parameters combine: the full grid of their values, or `samples` points of a Latin hypercube or "
              "a (seeded, rotated) Halton sequence over their ranges")
         .noun("sample");
-    o.integer("samples", &E::samples, "points of an lhs or halton sample").at_least(1).at_most(1000000)
+    o.integer("samples", &E::samples, "points of an lhs or halton sample")
+        .at_least(1)
+        .at_most(1000000)
         .when([](const E& e) { return e.sample != "grid"; }, "sample: lhs or halton");
     o.boolean("multistart", &E::multistart,
               "restart the optimization from designs sampled (Latin hypercube) in the design bounds: true, or a "
@@ -28,13 +30,16 @@ const OptionSpecList<EnsembleOptions>& EnsembleOptions::Declared() {
     o.integer("multistart.starts", &E::starts, "number of starts").at_least(1).at_most(1000000);
     o.real("multistart.tolerance", &E::tolerance,
            "two optima are one when their designs differ by at most this fraction of each variable's range")
-        .greater_than(0).at_most(1);
+        .greater_than(0)
+        .at_most(1);
     o.boolean("imperfections", &E::imperfections,
               "copies of the workflow with its node coordinates perturbed (imperfection.*, seeded per copy): true, "
               "or a mapping of its settings");
     o.integer("imperfections.copies", &E::copies, "number of perturbed copies").at_least(1).at_most(1000000);
-    o.real("imperfections.amplitude", &E::amplitude, "standard deviation (gaussian) or half width (uniform), in "
-           "length units").greater_than(0);
+    o.real("imperfections.amplitude", &E::amplitude,
+           "standard deviation (gaussian) or half width (uniform), in "
+           "length units")
+        .greater_than(0);
     o.choice("imperfections.distribution", &E::distribution,
              std::vector<std::pair<std::string, std::string>>{{"gaussian", "gaussian"}, {"uniform", "uniform"}},
              "distribution of each coordinate's offset")
@@ -80,7 +85,8 @@ void read_parameter(LoadState& s, const YAML::Node& e, const std::string& path) 
   if (!key) return;
   p.key = *key;
   if (p.key.rfind("ensemble", 0) == 0 || p.key.rfind("output", 0) == 0) {
-    s.r.error(e["key"], path + ".key", "'" + p.key + "' cannot be swept (the ensemble block and the outputs are the ensemble's)");
+    s.r.error(e["key"], path + ".key",
+              "'" + p.key + "' cannot be swept (the ensemble block and the outputs are the ensemble's)");
     return;
   }
   if (e["values"] && (e["from"] || e["to"])) {
@@ -132,9 +138,8 @@ void read_ensemble(LoadState& s) {
   const YAML::Node en = s.root["ensemble"];
   s.w.has_ensemble = en.IsDefined() && !en.IsNull();
   if (!s.w.has_ensemble || !en.IsMap()) return;
-  for_entries(s, en["parameters"], "ensemble.parameters", [&](const YAML::Node& e, const std::string& path) {
-    read_parameter(s, e, path);
-  });
+  for_entries(s, en["parameters"], "ensemble.parameters",
+              [&](const YAML::Node& e, const std::string& path) { read_parameter(s, e, path); });
   EnsembleOptions& o = s.w.ensemble;
   const int kinds = !o.parameters.empty() + o.multistart + o.imperfections;
   if (kinds == 0)
@@ -149,7 +154,8 @@ void read_ensemble(LoadState& s) {
         s.r.raw(o.parameters[k].where + ": a range in a grid needs count (the number of values)");
   } else {
     for (size_t k = 0; k < o.parameters.size(); ++k)
-      if (!o.parameters[k].range) s.r.raw(o.parameters[k].where + ": a sample (" + o.sample + ") needs a range (from, to)");
+      if (!o.parameters[k].range)
+        s.r.raw(o.parameters[k].where + ": a sample (" + o.sample + ") needs a range (from, to)");
     if (o.parameters.size() > static_cast<size_t>(kHaltonMaxDim) && o.sample == "halton")
       s.r.error(en["parameters"], "ensemble.parameters", "a halton sample takes at most 16 parameters");
   }

@@ -18,9 +18,9 @@ struct EnsembleParameter {
   std::vector<std::string> values;  ///< a list: the YAML scalars as written (numbers, names)
   bool range = false;               ///< from / to given instead of values
   double from = 0, to = 0;
-  int count = 0;                    ///< points of a range in a grid (0: not given)
-  bool log = false;                 ///< scale: log (geometric spacing; from, to > 0)
-  std::string where;                ///< "file:line:col: ensemble.parameters[k]"
+  int count = 0;      ///< points of a range in a grid (0: not given)
+  bool log = false;   ///< scale: log (geometric spacing; from, to > 0)
+  std::string where;  ///< "file:line:col: ensemble.parameters[k]"
 };
 
 struct EnsembleOptions {
@@ -29,19 +29,19 @@ struct EnsembleOptions {
   int samples = 16;             ///< points of an lhs / halton sample
   bool multistart = false;
   int starts = 8;
-  double tolerance = 1e-3;      ///< two optima are one within this fraction of each range
+  double tolerance = 1e-3;  ///< two optima are one within this fraction of each range
   bool imperfections = false;
   int copies = 20;
   double amplitude = 0.01;
   std::string distribution = "gaussian";
-  std::string case_outputs = "minimal";  ///< minimal | full
+  std::string case_outputs = "minimal";       ///< minimal | full
   std::vector<EnsembleParameter> parameters;  ///< read by read_ensemble (structured)
   static const OptionSpecList<EnsembleOptions>& Declared();
   bool IsValid(std::string* error) const { return Declared().check(*this, error); }
 };
 
 struct ImperfectionOptions {
-  double amplitude = 0;  ///< 0: none
+  double amplitude = 0;                   ///< 0: none
   std::string distribution = "gaussian";  ///< gaussian (standard deviation) | uniform (half width)
   int seed = 0;
   static const OptionSpecList<ImperfectionOptions>& Declared();

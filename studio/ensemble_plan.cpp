@@ -44,7 +44,8 @@ void sweep_cases(const Workflow& w, EnsemblePlan& plan) {
     const auto pts = e.sample == "lhs" ? latin_hypercube(e.samples, dim, e.seed) : halton(e.samples, dim, e.seed);
     for (int i = 0; i < e.samples; ++i) {
       EnsembleCase c{i, {}};
-      for (int d = 0; d < dim; ++d) c.values.push_back({e.parameters[d].key, exact_text(at(e.parameters[d], pts[i][d]))});
+      for (int d = 0; d < dim; ++d)
+        c.values.push_back({e.parameters[d].key, exact_text(at(e.parameters[d], pts[i][d]))});
       plan.cases.push_back(c);
     }
     return;
@@ -101,7 +102,8 @@ EnsemblePlan make_plan(const Workflow& w) {
   return plan;
 }
 
-std::vector<std::string> case_overrides(const Workflow& w, const EnsembleCase& c, const std::vector<std::string>& sets) {
+std::vector<std::string> case_overrides(const Workflow& w, const EnsembleCase& c,
+                                        const std::vector<std::string>& sets) {
   std::vector<std::string> o = sets;
   for (const auto& kv : c.values) o.push_back(kv.first + "=" + kv.second);
   if (w.ensemble.case_outputs == "minimal")

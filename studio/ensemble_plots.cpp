@@ -40,7 +40,8 @@ std::vector<std::string> write_ensemble_plots(const Workflow& w, const EnsembleP
                                               const std::vector<CaseResult>& results, const std::string& dir,
                                               std::string* warning) {
   std::vector<std::string> files;
-  const bool sweep1 = plan.kind == "sweep" && plan.columns.size() == 1, sweep2 = plan.kind == "sweep" && plan.columns.size() == 2;
+  const bool sweep1 = plan.kind == "sweep" && plan.columns.size() == 1,
+             sweep2 = plan.kind == "sweep" && plan.columns.size() == 2;
   if (!w.output.plots || !(sweep1 || sweep2 || plan.kind == "multistart")) return files;
   std::vector<double> x, y;
   if ((sweep1 || sweep2) && !numbers(plan, 0, &x)) return files;
@@ -68,7 +69,8 @@ std::vector<std::string> write_ensemble_plots(const Workflow& w, const EnsembleP
     po.ylabel = "starts that reached it";
     file = "ensemble_optima.png";
   } else {
-    Series b = points("bistable", kBistable), m = points("monostable", kMonostable), f = points("failed", kFailed), curve;
+    Series b = points("bistable", kBistable), m = points("monostable", kMonostable), f = points("failed", kFailed),
+           curve;
     curve.name = "barrier";
     for (const CaseResult& r : results) {
       const double u = x.at(r.id), v = sweep2 ? y.at(r.id) : r.barrier.value_or(0);

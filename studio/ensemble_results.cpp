@@ -45,10 +45,20 @@ std::string num(const std::optional<long>& v) { return v ? std::to_string(*v) : 
 json CaseResult::to_json() const {
   json d = json::array();
   for (const auto& v : design) d.push_back(opt(v));
-  return {{"id", id}, {"status", status}, {"exit_code", exit_code}, {"reason", reason}, {"objective", opt(objective)},
-          {"barrier", opt(barrier)}, {"second_displacement", opt(second_displacement)},
-          {"second_energy", opt(second_energy)}, {"bistable", opt(bistable)}, {"iterations", opt(iterations)},
-          {"newton_iterations", opt(newton_iterations)}, {"design", d}, {"time_s", time_s}, {"rank", rank}};
+  return {{"id", id},
+          {"status", status},
+          {"exit_code", exit_code},
+          {"reason", reason},
+          {"objective", opt(objective)},
+          {"barrier", opt(barrier)},
+          {"second_displacement", opt(second_displacement)},
+          {"second_energy", opt(second_energy)},
+          {"bistable", opt(bistable)},
+          {"iterations", opt(iterations)},
+          {"newton_iterations", opt(newton_iterations)},
+          {"design", d},
+          {"time_s", time_s},
+          {"rank", rank}};
 }
 
 CaseResult CaseResult::from_json(const json& j) {
@@ -64,7 +74,8 @@ CaseResult CaseResult::from_json(const json& j) {
   r.bistable = get<bool>(j, "bistable");
   r.iterations = get<long>(j, "iterations");
   r.newton_iterations = get<long>(j, "newton_iterations");
-  for (const auto& v : j.at("design")) r.design.push_back(v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
+  for (const auto& v : j.at("design"))
+    r.design.push_back(v.is_null() ? std::nullopt : std::optional<double>(v.get<double>()));
   r.time_s = j.at("time_s").get<double>();
   r.rank = j.at("rank").get<int>();
   return r;
@@ -108,8 +119,8 @@ std::string ensemble_table(const Workflow& w, const EnsemblePlan& plan, const st
     const std::string row = "case " + std::to_string(r.id);
     t += std::to_string(r.id);
     for (const auto& kv : plan.cases.at(r.id).values) t += "," + csv_cell(kv.second);
-    t += "," + csv_cell(r.status) + "," + std::to_string(r.exit_code) + "," + num(r.objective, row + " objective") + "," +
-         (r.bistable ? (*r.bistable ? "1" : "0") : "") + "," + num(r.barrier, row + " barrier") + "," +
+    t += "," + csv_cell(r.status) + "," + std::to_string(r.exit_code) + "," + num(r.objective, row + " objective") +
+         "," + (r.bistable ? (*r.bistable ? "1" : "0") : "") + "," + num(r.barrier, row + " barrier") + "," +
          num(r.second_displacement, row + " second_displacement") + "," + num(r.second_energy, row + " second_energy") +
          "," + num(r.iterations) + "," + num(r.newton_iterations);
     if (w.optimize)
@@ -150,18 +161,24 @@ json distinct_optima(const Workflow& w, const std::vector<CaseResult>& results) 
       return true;
     };
     auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& gr) { return same(gr.front()); });
-    if (g == groups.end()) groups.push_back({r});
-    else g->push_back(r);
+    if (g == groups.end())
+      groups.push_back({r});
+    else
+      g->push_back(r);
   }
   json optima = json::array();
   for (const auto& g : groups) {
     json design = json::object(), cases = json::array();
     for (size_t k = 0; k < w.design.size(); ++k) design[w.design[k].name] = *g.front()->design[k];
     for (const CaseResult* r : g) cases.push_back(r->id);
-    optima.push_back({{"objective", *g.front()->objective}, {"design", design}, {"starts", g.size()}, {"cases", cases}});
+    optima.push_back(
+        {{"objective", *g.front()->objective}, {"design", design}, {"starts", g.size()}, {"cases", cases}});
   }
-  return {{"starts", results.size()}, {"converged", ok.size()}, {"tolerance", w.ensemble.tolerance},
-          {"distinct_optima", optima.size()}, {"optima", optima}};
+  return {{"starts", results.size()},
+          {"converged", ok.size()},
+          {"tolerance", w.ensemble.tolerance},
+          {"distinct_optima", optima.size()},
+          {"optima", optima}};
 }
 
 // P(bistable) over the copies that gave a verdict, with a 95 % Wilson interval, and the barrier's
@@ -177,10 +194,14 @@ json bistability_statistics(const std::vector<CaseResult>& results) {
       if (r.barrier) barriers.push_back(*r.barrier);
     }
   }
-  json j = {{"copies", results.size()}, {"sample_size", n}, {"bistable", k}, {"failed", static_cast<long>(results.size()) - n}};
+  json j = {{"copies", results.size()},
+            {"sample_size", n},
+            {"bistable", k},
+            {"failed", static_cast<long>(results.size()) - n}};
   if (n == 0) return j;
   const double p = double(k) / n, z = 1.959963984540054, z2 = z * z;
-  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n), half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n),
+               half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
   j["p_bistable"] = p;
   j["p_bistable_95"] = {std::max(0.0, centre - half), std::min(1.0, centre + half)};
   if (!barriers.empty()) {
@@ -188,7 +209,8 @@ json bistability_statistics(const std::vector<CaseResult>& results) {
     for (double b : barriers) mean += b;
     mean /= barriers.size();
     for (double b : barriers) var += (b - mean) * (b - mean);
-    j["barrier"] = {{"mean", mean}, {"std", barriers.size() > 1 ? std::sqrt(var / (barriers.size() - 1)) : 0.0},
+    j["barrier"] = {{"mean", mean},
+                    {"std", barriers.size() > 1 ? std::sqrt(var / (barriers.size() - 1)) : 0.0},
                     {"min", *std::min_element(barriers.begin(), barriers.end())},
                     {"max", *std::max_element(barriers.begin(), barriers.end())}};
   }

@@ -134,14 +134,16 @@ std::string obj_text(const TriangleMesh& mesh, const std::string& header) {
   o.precision(17);
   std::istringstream h(header);
   for (std::string line; std::getline(h, line);) o << "# " << line << "\n";
-  for (int i = 0; i < mesh.V.rows(); ++i) o << "v " << mesh.V(i, 0) << " " << mesh.V(i, 1) << " " << mesh.V(i, 2) << "\n";
+  for (int i = 0; i < mesh.V.rows(); ++i)
+    o << "v " << mesh.V(i, 0) << " " << mesh.V(i, 1) << " " << mesh.V(i, 2) << "\n";
   // Triangles grouped: one `g` per group, in group order.
   std::vector<std::vector<size_t>> by_group(mesh.group_names.size());
   for (size_t t = 0; t < mesh.F.size(); ++t) by_group[mesh.group[t]].push_back(t);
   for (size_t g = 0; g < by_group.size(); ++g) {
     if (by_group[g].empty()) continue;
     o << "g " << mesh.group_names[g] << "\n";
-    for (size_t t : by_group[g]) o << "f " << mesh.F[t][0] + 1 << " " << mesh.F[t][1] + 1 << " " << mesh.F[t][2] + 1 << "\n";
+    for (size_t t : by_group[g])
+      o << "f " << mesh.F[t][0] + 1 << " " << mesh.F[t][1] + 1 << " " << mesh.F[t][2] + 1 << "\n";
   }
   return o.str();
 }

@@ -34,9 +34,9 @@ Eigen::MatrixXd deformed_nodes(const Model& model, const PathState& state);
 
 /// A triangle mesh with named groups (OBJ `g`).
 struct TriangleMesh {
-  Eigen::MatrixXd V;                         ///< #vertices x 3
-  std::vector<std::array<int, 3>> F;         ///< counter-clockwise seen from outside / the normal side
-  std::vector<int> group;                    ///< per triangle, an index into group_names
+  Eigen::MatrixXd V;                  ///< #vertices x 3
+  std::vector<std::array<int, 3>> F;  ///< counter-clockwise seen from outside / the normal side
+  std::vector<int> group;             ///< per triangle, an index into group_names
   std::vector<std::string> group_names;
 };
 

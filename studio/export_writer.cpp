@@ -37,7 +37,8 @@ class ExportWriter : public OutputWriter {
 
   void write_stage(const RunResults& run, const StageRecord& s, OutputFiles& out) override {
     if (s.result.evaluation.ok)
-      export_design(run, s.tag + "/export_optimal", "optimal", s.result.evaluation.scene, s.result.evaluation.path, out);
+      export_design(run, s.tag + "/export_optimal", "optimal", s.result.evaluation.scene, s.result.evaluation.path,
+                    out);
   }
 
   void write(const RunResults& run, OutputFiles& out) override {

@@ -31,7 +31,8 @@ void walk(nlohmann::json& j, const std::string& path, std::vector<std::string>& 
     bad.push_back(path);
     j = nullptr;
   } else if (j.is_object()) {
-    for (auto it = j.begin(); it != j.end(); ++it) walk(it.value(), path.empty() ? it.key() : path + "." + it.key(), bad);
+    for (auto it = j.begin(); it != j.end(); ++it)
+      walk(it.value(), path.empty() ? it.key() : path + "." + it.key(), bad);
   } else if (j.is_array()) {
     for (size_t k = 0; k < j.size(); ++k) walk(j[k], path + "." + std::to_string(k), bad);
   }
@@ -39,10 +40,10 @@ void walk(nlohmann::json& j, const std::string& path, std::vector<std::string>& 
 
 // The first non-finite quantity of a state, by name; "".
 std::string nonfinite_quantity(const PathState& s) {
-  const std::pair<const char*, double> q[] = {
-      {"load_factor", s.load_factor}, {"displacement", s.displacement}, {"reaction", s.reaction},
-      {"E_bar", s.energy.bar},        {"E_spring", s.energy.spring},    {"E_fold", s.energy.fold},
-      {"E_bend", s.energy.bend}};
+  const std::pair<const char*, double> q[] = {{"load_factor", s.load_factor}, {"displacement", s.displacement},
+                                              {"reaction", s.reaction},       {"E_bar", s.energy.bar},
+                                              {"E_spring", s.energy.spring},  {"E_fold", s.energy.fold},
+                                              {"E_bend", s.energy.bend}};
   for (const auto& [name, v] : q)
     if (!std::isfinite(v)) return std::string(name) + " is " + (std::isnan(v) ? "NaN" : "infinite");
   for (size_t k = 0; k < s.lowest_eigenvalues.size(); ++k)
@@ -100,7 +101,8 @@ std::string nonfinite_iteration(const IterationRecord& r, const std::vector<Desi
   std::string q;
   if (!std::isfinite(r.objective)) q = "the objective";
   for (int k = 0; q.empty() && k < r.design.size(); ++k)
-    if (!std::isfinite(r.design[k])) q = "design variable " + (k < static_cast<int>(vars.size()) ? vars[k].name : std::to_string(k));
+    if (!std::isfinite(r.design[k]))
+      q = "design variable " + (k < static_cast<int>(vars.size()) ? vars[k].name : std::to_string(k));
   if (q.empty() && !std::isfinite(r.step)) q = "the step";
   if (q.empty() && !std::isfinite(r.max_constraint_violation)) q = "the constraint violation";
   if (q.empty() && std::isinf(r.first_order_optimality)) q = "the first-order optimality";

@@ -17,8 +17,7 @@ struct sigaction g_old_int, g_old_term;
 
 }  // namespace
 
-Interrupted::Interrupted(int signal)
-    : std::runtime_error("interrupted by " + signal_name(signal)), signal_(signal) {}
+Interrupted::Interrupted(int signal) : std::runtime_error("interrupted by " + signal_name(signal)), signal_(signal) {}
 
 InterruptHandler::InterruptHandler() {
   g_signal = 0;
@@ -44,9 +43,12 @@ void check_interrupt() {
 
 std::string signal_name(int signal) {
   switch (signal) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    default: return "signal " + std::to_string(signal);
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    default:
+      return "signal " + std::to_string(signal);
   }
 }
 
@@ -60,8 +62,11 @@ void test_signal_point(const std::string& point, int n) {
   if (eq == std::string::npos || colon == std::string::npos || spec.substr(0, eq) != point) return;
   if (std::atoi(spec.substr(eq + 1, colon - eq - 1).c_str()) != n) return;
   const std::string name = spec.substr(colon + 1);
-  const int sig = name == "SIGINT" ? SIGINT : name == "SIGTERM" ? SIGTERM : name == "SIGKILL" ? SIGKILL
-                  : name == "SIGSTOP" ? SIGSTOP : 0;
+  const int sig = name == "SIGINT"    ? SIGINT
+                  : name == "SIGTERM" ? SIGTERM
+                  : name == "SIGKILL" ? SIGKILL
+                  : name == "SIGSTOP" ? SIGSTOP
+                                      : 0;
   if (sig) ::raise(sig);
 }
 

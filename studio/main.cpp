@@ -35,7 +35,8 @@ int print_plugins(PluginLoader& loader, const std::vector<std::string>& extra) {
         std::cout << "    - " << s.name << " (" << to_string(s.type);
         const std::string r = s.range_string();
         if (!r.empty()) std::cout << ", " << r;
-        std::cout << ", " << (s.required() ? "required" : "default " + to_string(*s.default_value)) << "): " << s.doc << "\n";
+        std::cout << ", " << (s.required() ? "required" : "default " + to_string(*s.default_value)) << "): " << s.doc
+                  << "\n";
       }
     }
   }
@@ -50,8 +51,9 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("oristudio ") + ORISTUDIO_VERSION_STRING + " (plugin API " +
                                         std::to_string(ORISTUDIO_API_VERSION) + ")");
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 ok, 1 internal error, 2 bad input, 3 solver/optimizer failure, 4 output not written or "
-             "output folder unusable (e.g. in use by another run), 130/143 interrupted by SIGINT/SIGTERM.");
+  app.footer(
+      "Exit codes: 0 ok, 1 internal error, 2 bad input, 3 solver/optimizer failure, 4 output not written or "
+      "output folder unusable (e.g. in use by another run), 130/143 interrupted by SIGINT/SIGTERM.");
 
   std::string file, outdir;
   std::vector<std::string> sets, plugin_dirs;
@@ -77,15 +79,16 @@ int main(int argc, char** argv) {
   };
   auto* run = app.add_subcommand("run", "Validate and run a workflow, writing every output");
   run->add_option("FILE", file, "workflow YAML file")->required();
-  auto* output_opt = run->add_option("-o,--output", outdir,
-                                     "output folder (overrides output.dir; relative to the current folder)");
+  auto* output_opt =
+      run->add_option("-o,--output", outdir, "output folder (overrides output.dir; relative to the current folder)");
   add_edits(run);
   run->add_flag("-q,--quiet", quiet, "only warnings and errors");
   bool resume = false;
   run->add_flag("--resume", resume,
                 "a staged run continues after the stages that an interrupted or killed run of the same workflow "
                 "and edits into the same output folder finished");
-  auto* sweep = app.add_subcommand("sweep", "Run a workflow's ensemble block: every case a full run (docs/ensembles.md)");
+  auto* sweep =
+      app.add_subcommand("sweep", "Run a workflow's ensemble block: every case a full run (docs/ensembles.md)");
   sweep->add_option("FILE", file, "workflow YAML file with an ensemble block")->required();
   auto* sweep_output = sweep->add_option("-o,--output", outdir, "ensemble folder (overrides output.dir)");
   add_edits(sweep);
@@ -147,7 +150,9 @@ int main(int argc, char** argv) {
       if (!w.pattern_report.figures.empty())
         std::cout << file << ": pattern " << w.scene.pattern << ": " << pattern_report_text(w.pattern_report) << "\n";
       for (const auto& m : w.warnings) std::cerr << "oristudio: warning: " << m << "\n";
-      std::cout << file << ": valid (" << (w.optimize ? "optimization of " + std::to_string(w.design.size()) + " variable(s)" : "analysis only")
+      std::cout << file << ": valid ("
+                << (w.optimize ? "optimization of " + std::to_string(w.design.size()) + " variable(s)"
+                               : "analysis only")
                 << ")\n";
       return kExitOk;
     }
@@ -166,7 +171,8 @@ int main(int argc, char** argv) {
       return run_sweep(w, loader, so);
     }
     if (w.has_ensemble)
-      w.warnings.push_back(file + ": ensemble: `oristudio run` runs the base workflow; `oristudio sweep` runs the ensemble");
+      w.warnings.push_back(file +
+                           ": ensemble: `oristudio run` runs the base workflow; `oristudio sweep` runs the ensemble");
     RunOptions ro;
     ro.output_dir = outdir;
     ro.quiet = quiet;

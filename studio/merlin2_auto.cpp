@@ -45,8 +45,10 @@ void compact(FactorGradient* d) {
   std::sort(d->begin(), d->end(), [](const auto& x, const auto& y) { return x.first < y.first; });
   FactorGradient out;
   for (const auto& e : *d) {
-    if (!out.empty() && out.back().first == e.first) out.back().second += e.second;
-    else out.push_back(e);
+    if (!out.empty() && out.back().first == e.first)
+      out.back().second += e.second;
+    else
+      out.push_back(e);
   }
   d->swap(out);
 }
@@ -101,7 +103,8 @@ void quad_values(const Triangulation& tri, const std::vector<int>& q, int c, con
   g24.add(gH, -ct * s24 * nu * H / W);
   int order[4];
   merlin2_order(edges, cal.merlin2_order && all_folds, order);
-  for (int k = 0; k < 4; ++k) accumulate(out->bar_area, edges[order[k]], k % 2 == 0 ? A13 : A24, k % 2 == 0 ? g13 : g24);
+  for (int k = 0; k < 4; ++k)
+    accumulate(out->bar_area, edges[order[k]], k % 2 == 0 ? A13 : A24, k % 2 == 0 ? g13 : g24);
   // Spokes: ct nu (H^2 + W^2)^(3/2) / (2 H W).
   const double R = H * H + W * W;
   const double As = ct * nu * std::pow(R, 1.5) / (2 * H * W);
@@ -123,7 +126,8 @@ void quad_values(const Triangulation& tri, const std::vector<int>& q, int c, con
 
 // Triangle: each edge 2 t S / (perimeter (1 - nu)).
 void triangle_values(const Triangulation& tri, const std::vector<int>& f, double t, double nu, SheetCalibration* out) {
-  const Vec3 p0 = tri.nodes.row(f[0]).transpose(), p1 = tri.nodes.row(f[1]).transpose(), p2 = tri.nodes.row(f[2]).transpose();
+  const Vec3 p0 = tri.nodes.row(f[0]).transpose(), p1 = tri.nodes.row(f[1]).transpose(),
+             p2 = tri.nodes.row(f[2]).transpose();
   const Vec3 cr = (p1 - p0).cross(p2 - p0);
   const double S = 0.5 * cr.norm();
   const Vec3 n = cr.normalized();
@@ -147,11 +151,15 @@ void triangle_values(const Triangulation& tri, const std::vector<int>& f, double
 }  // namespace
 
 bool Merlin2AutoOptions::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
   if (!(E > 0) || !std::isfinite(E)) return fail("E must be > 0");
   if (!(thickness > 0) || !std::isfinite(thickness)) return fail("thickness must be > 0");
   if (!(nu >= 0 && nu < 0.5)) return fail("nu must be in [0, 0.5)");
-  if (!(length_scale >= 0) || !std::isfinite(length_scale)) return fail("length_scale must be >= 0 (0: MERLIN2's default)");
+  if (!(length_scale >= 0) || !std::isfinite(length_scale))
+    return fail("length_scale must be >= 0 (0: MERLIN2's default)");
   return true;
 }
 
@@ -161,7 +169,10 @@ Merlin2Auto::Merlin2Auto(const Merlin2AutoOptions& options) : o_(options) {
 }
 
 bool Merlin2Auto::check(const ModelOptions& options, std::string* error) const {
-  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
   if (options.panels != PanelScheme::N5B8) return fail("merlin2-auto is MERLIN2's N5B8 model: it needs panels N5B8");
   if (options.centre != PanelCentre::ShorterDiagonal)
     return fail("merlin2-auto needs MERLIN2's centre nodes (PanelCentre::ShorterDiagonal)");

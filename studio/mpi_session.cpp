@@ -123,7 +123,8 @@ MpiSession::MpiSession(int*, char***) {
   const int n = launched_size();
   if (n > 1)
     error_ = "this oristudio was built without MPI (ORISTUDIO_MPI=OFF or no MPI found), so each of the " +
-             std::to_string(n) + " processes the launcher started would run the whole ensemble: run it without "
+             std::to_string(n) +
+             " processes the launcher started would run the whole ensemble: run it without "
              "mpirun, or rebuild with MPI";
 }
 MpiSession::~MpiSession() = default;

@@ -40,10 +40,10 @@ std::vector<Row> rows() {
   }
   for (const auto& s : structured_keys()) r.push_back({s.key, s.form, s.required ? "required" : "", "", "", s.doc, ""});
   // Sections in the order a workflow is usually written; keys in declaration order within each.
-  const std::vector<std::string> order = {"name",    "fidelity", "plugin_paths", "pattern",   "model",
-                                          "materials", "supports", "displacements", "loads",   "analysis",
-                                          "objective", "design",   "constraints",  "optimizer", "stages",
-                                          "bifurcation", "output", "imperfection", "ensemble"};
+  const std::vector<std::string> order = {"name",        "fidelity", "plugin_paths",  "pattern",   "model",
+                                          "materials",   "supports", "displacements", "loads",     "analysis",
+                                          "objective",   "design",   "constraints",   "optimizer", "stages",
+                                          "bifurcation", "output",   "imperfection",  "ensemble"};
   std::vector<Row> sorted;
   for (const auto& s : order)
     for (const auto& x : r)
@@ -80,10 +80,11 @@ std::string markdown() {
   for (const auto& x : rows()) {
     if (x.group != current) {
       current = x.group;
-      m << "\n## " << current << "\n\n| key | type | default | range | when | description |\n|---|---|---|---|---|---|\n";
+      m << "\n## " << current
+        << "\n\n| key | type | default | range | when | description |\n|---|---|---|---|---|---|\n";
     }
-    m << "| `" << x.key << "` | " << cell(x.type) << " | " << (x.fallback.empty() ? "" : "`" + x.fallback + "`") << " | "
-      << cell(x.range) << " | " << cell(x.when) << " | " << cell(x.doc) << " |\n";
+    m << "| `" << x.key << "` | " << cell(x.type) << " | " << (x.fallback.empty() ? "" : "`" + x.fallback + "`")
+      << " | " << cell(x.range) << " | " << cell(x.when) << " | " << cell(x.doc) << " |\n";
   }
   m << "\n## Fidelity presets\n\n`fidelity: NAME` sets these keys before the workflow's own (which override them):\n\n"
     << "| preset | keys |\n|---|---|\n";

@@ -95,9 +95,10 @@ OutputFolder::OutputFolder(const std::string& dir, const std::string& workflow_f
   if (fs::exists(fs::symlink_status(t))) {
     if (!fs::is_directory(t)) throw OutputFolderError("the output folder " + target_ + " exists and is not a folder");
     if (!fs::is_empty(t, ec) && !is_result_folder(t))
-      throw OutputFolderError("the output folder " + target_ +
-                              " holds files that are not an OriStudio result (no summary.json written by oristudio); "
-                              "a run replaces its output folder as a whole, so choose another folder or empty this one");
+      throw OutputFolderError(
+          "the output folder " + target_ +
+          " holds files that are not an OriStudio result (no summary.json written by oristudio); "
+          "a run replaces its output folder as a whole, so choose another folder or empty this one");
     if (::access(target_.c_str(), W_OK) != 0)
       throw OutputFolderError("the output folder " + target_ + " is not writable: " + errno_text());
   }
@@ -129,8 +130,10 @@ OutputFolder::~OutputFolder() {
   std::error_code ec;
   bool kept = committed_;
   if (!committed_ && !staging_.empty()) {
-    if (fs::exists(fs::path(staging_) / kCheckpointFile, ec)) kept = true;
-    else fs::remove_all(staging_, ec);
+    if (fs::exists(fs::path(staging_) / kCheckpointFile, ec))
+      kept = true;
+    else
+      fs::remove_all(staging_, ec);
   }
   // A run that leaves nothing (bad input found once computed) leaves no lock file either; the
   // file goes before the lock is released, so a run that starts meanwhile makes its own.
@@ -216,7 +219,8 @@ void OutputFolder::commit() {
     }
   } else {
     if (std::rename(staging_.c_str(), target_.c_str()) != 0)
-      throw OutputFolderError("cannot move the results to " + target_ + ": " + errno_text() + "; they are in " + staging_);
+      throw OutputFolderError("cannot move the results to " + target_ + ": " + errno_text() + "; they are in " +
+                              staging_);
     committed_ = true;
   }
   fsync_dir(parent_);

@@ -42,8 +42,10 @@ std::string pattern_report_text(const PatternReport& report) {
     const size_t dot = name.find('.');
     const std::string g = dot == std::string::npos ? "" : name.substr(0, dot);
     const std::string leaf = dot == std::string::npos ? name : name.substr(dot + 1);
-    if (g.empty() || g != group) out += (out.empty() ? "" : ", ") + (g.empty() ? leaf : g + " " + leaf);
-    else out += " " + leaf;
+    if (g.empty() || g != group)
+      out += (out.empty() ? "" : ", ") + (g.empty() ? leaf : g + " " + leaf);
+    else
+      out += " " + leaf;
     out += " " + show(value);
     group = g;
   }

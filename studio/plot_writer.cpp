@@ -31,7 +31,9 @@ std::vector<render::Series> energy_profile_series(const DesignOutput& d, const R
     while (j + 1 < states.size() && states[j + 1].stable == states[i].stable) ++j;
     render::Series t;
     const bool stable = states[i].stable;
-    t.name = named[stable] ? "" : !run.workflow->path.stability ? "total" : (stable ? "total, stable" : "total, unstable");
+    t.name = named[stable]                   ? ""
+             : !run.workflow->path.stability ? "total"
+                                             : (stable ? "total, stable" : "total, unstable");
     named[stable] = true;
     t.style = stable ? "line" : "dashed";
     t.color = {0.1, 0.1, 0.1};
@@ -80,7 +82,6 @@ std::vector<render::Series> energy_profile_series(const DesignOutput& d, const R
   return series;
 }
 
-
 namespace {
 
 using Series = std::vector<render::Series>;
@@ -103,8 +104,8 @@ class PlotWriter : public OutputWriter {
   std::shared_ptr<RenderSession> session_;
 
   /// Renders a plot into `file` (relative to the output folder) and lists it.
-  static void plot(const Series& series, const std::string& title, const std::string& xlabel,
-                   const std::string& ylabel, const std::string& file, OutputFiles& out, bool log_y = false) {
+  static void plot(const Series& series, const std::string& title, const std::string& xlabel, const std::string& ylabel,
+                   const std::string& file, OutputFiles& out, bool log_y = false) {
     render::PlotOptions po;
     po.title = title;
     po.xlabel = xlabel;
@@ -191,9 +192,14 @@ class PlotWriter : public OutputWriter {
   static void bifurcation(const BifurcationDiagram& bd, const RunResults& run, OutputFiles& out) {
     const std::vector<DiagramSegment> segments = stability_segments(bd);
     if (segments.empty()) return;
-    const std::array<std::array<double, 3>, 8> pal = {{{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17},
-                                                       {0.84, 0.15, 0.16}, {0.58, 0.4, 0.74}, {0.55, 0.34, 0.29},
-                                                       {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5}}};
+    const std::array<std::array<double, 3>, 8> pal = {{{0.12, 0.47, 0.71},
+                                                       {1.0, 0.5, 0.05},
+                                                       {0.17, 0.63, 0.17},
+                                                       {0.84, 0.15, 0.16},
+                                                       {0.58, 0.4, 0.74},
+                                                       {0.55, 0.34, 0.29},
+                                                       {0.89, 0.47, 0.76},
+                                                       {0.5, 0.5, 0.5}}};
     Series ser;
     std::set<std::pair<int, bool>> named;
     for (const auto& seg : segments) {

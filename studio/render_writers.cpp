@@ -27,8 +27,7 @@ std::vector<render::Frame> frames_of(const SceneInstance& sc, const PathResult& 
   if (!sc.pattern.faces.empty()) {
     try {
       for (const auto& t : triangulate(sc.pattern, PanelScheme::N4B5).triangles) polys.push_back({t[0], t[1], t[2]});
-    } catch (...) {
-    }
+    } catch (...) {}
     // N5B8 adds centre nodes; draw the original faces instead so indices stay valid.
     if (m.num_nodes() != sc.pattern.num_nodes()) polys = sc.pattern.faces;
   }
@@ -139,8 +138,10 @@ class PngFramesWriter : public OutputWriter {
       render::SnapshotOptions so = frame_options(w.output, *d.scene, frames);
       const std::string field = so.color.field;  // a pattern without panels has no panel field
       const render::Frame& f0 = frames[0];
-      if (!field.empty() && !f0.point_data.count(field) && !f0.line_data.count(field) && !f0.polygon_data.count(field)) {
-        out.warn("output.png.color_by: " + d.tag + " has no field '" + field + "' (no panels or hinges): frames drawn plain");
+      if (!field.empty() && !f0.point_data.count(field) && !f0.line_data.count(field) &&
+          !f0.polygon_data.count(field)) {
+        out.warn("output.png.color_by: " + d.tag + " has no field '" + field +
+                 "' (no panels or hinges): frames drawn plain");
         so.color = {};
       }
       const std::vector<size_t> pick = frame_selection(frames.size(), w.output.png_every, w.output.png_frames);
@@ -169,11 +170,12 @@ class PngFramesWriter : public OutputWriter {
         std::snprintf(name, sizeof(name), "/%s_%04zu.png", d.tag.c_str(), k);
         const PathState& s = d.path->states[k];
         std::ostringstream title;
-        title << w.name << " (" << d.tag << "): " << run.axis.short_label() << " " << run.axis.at(s)
-              << ", energy " << s.energy.total() << (s.stable ? "" : "  [unstable]");
+        title << w.name << " (" << d.tag << "): " << run.axis.short_label() << " " << run.axis.at(s) << ", energy "
+              << s.energy.total() << (s.stable ? "" : "  [unstable]");
         seq.render(frames[k], dir + name, title.str(), {run.axis.at(s), s.energy.total()});
         out.add(dir + name);
-        out.log().progress("rendering " + d.tag + " frame " + std::to_string(k + 1) + "/" + std::to_string(frames.size()));
+        out.log().progress("rendering " + d.tag + " frame " + std::to_string(k + 1) + "/" +
+                           std::to_string(frames.size()));
       }
       out.log().end_progress();
       const render::RenderTiming& t = seq.timing();

@@ -28,7 +28,8 @@ std::optional<Checkpoint> find_checkpoint(const OutputFolder& folder, const std:
     std::string why;
     const auto c = parse_checkpoint(text.str(), &why);
     if (!c) {
-      notes->push_back("--resume: " + dir + "/" + kCheckpointFile + " is not readable (" + why + "); not resumed from it");
+      notes->push_back("--resume: " + dir + "/" + kCheckpointFile + " is not readable (" + why +
+                       "); not resumed from it");
     } else if (c->fingerprint != fingerprint) {
       notes->push_back("--resume: the checkpoint in " + dir +
                        " is of another computation (another workflow, other --set/--unset edits, or a changed input "
@@ -61,8 +62,10 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
   std::vector<std::string> notes;
   try {
     folder = std::make_unique<OutputFolder>(dir, w.file);
-    if (ro.resume && !w.staged) notes.push_back("--resume applies to staged runs only; running from the start");
-    else if (ro.resume) resume = find_checkpoint(*folder, fingerprint, &resumed_from, &notes);
+    if (ro.resume && !w.staged)
+      notes.push_back("--resume applies to staged runs only; running from the start");
+    else if (ro.resume)
+      resume = find_checkpoint(*folder, fingerprint, &resumed_from, &notes);
     folder->start();  // removes the folders of earlier killed runs: the checkpoint is read first
   } catch (const OutputFolderError& e) {
     std::cerr << "oristudio: error: " << e.what() << "; nothing was computed\n";
@@ -95,11 +98,14 @@ int run_workflow(const Workflow& w, PluginLoader& loader, const RunOptions& ro) 
     return kExitOutput;
   }
   const std::string& target = folder->target();
-  if (c.code == kExitOk) log.info(c.message + "; outputs in " + target);
+  if (c.code == kExitOk)
+    log.info(c.message + "; outputs in " + target);
   else if (!ro.silent)  // an ensemble's case: the ensemble's progress line and table say it
     std::cerr << "oristudio: "
-              << (c.interrupted ? "" : c.code == kExitSolver ? "solver/optimizer failure: " : "error: ") << c.message
-              << " (outputs in " << target << ")\n";
+              << (c.interrupted           ? ""
+                  : c.code == kExitSolver ? "solver/optimizer failure: "
+                                          : "error: ")
+              << c.message << " (outputs in " << target << ")\n";
   return c.code;
 }
 

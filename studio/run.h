@@ -11,12 +11,12 @@ namespace oristudio::studio {
 /// Exit codes of `oristudio` (documented in docs/cli.md).
 enum ExitCode {
   kExitOk = 0,
-  kExitInternal = 1,   ///< a bug or an unexpected exception
-  kExitBadInput = 2,   ///< malformed workflow, unknown key, plugin problems, degenerate pattern
-  kExitSolver = 3,     ///< the analysis or the optimization did not converge
-  kExitOutput = 4,     ///< an output could not be written, or the output folder cannot be used
-  kExitSigint = 130,   ///< interrupted by SIGINT (128 + 2): the summary says `interrupted`
-  kExitSigterm = 143   ///< interrupted by SIGTERM (128 + 15)
+  kExitInternal = 1,  ///< a bug or an unexpected exception
+  kExitBadInput = 2,  ///< malformed workflow, unknown key, plugin problems, degenerate pattern
+  kExitSolver = 3,    ///< the analysis or the optimization did not converge
+  kExitOutput = 4,    ///< an output could not be written, or the output folder cannot be used
+  kExitSigint = 130,  ///< interrupted by SIGINT (128 + 2): the summary says `interrupted`
+  kExitSigterm = 143  ///< interrupted by SIGTERM (128 + 15)
 };
 
 struct RunOptions {

@@ -23,8 +23,8 @@ struct RunContext {
 
   std::vector<WeightedObjective> objectives;  ///< the workflow's objective plugins, weighted
   SceneBuilder scene;
-  PathOptions path;                           ///< every solve's path options, with the ticker
-  Eigen::VectorXd p0;                         ///< the initial design
+  PathOptions path;    ///< every solve's path options, with the ticker
+  Eigen::VectorXd p0;  ///< the initial design
   RunResults results;
   /// The staged run's checkpoint (checkpoint.h): loaded by --resume, extended after every stage.
   Checkpoint checkpoint;

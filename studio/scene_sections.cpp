@@ -20,8 +20,7 @@ const LoadedPlugin* LoadState::law(const std::string& name) {
   for (PluginKind kind : {PluginKind::BarLaw, PluginKind::SpringLaw}) {
     try {
       return &loader.get(kind, name);
-    } catch (const PluginError&) {
-    }
+    } catch (const PluginError&) {}
   }
   return nullptr;
 }
@@ -44,9 +43,12 @@ void read_plugin_paths(LoadState& s) {
       shown = (slash == std::string::npos ? std::string(".") : s.r.file().substr(0, slash)) + "/" + shown;
     }
     std::error_code ec;
-    if (std::filesystem::is_directory(shown, ec)) s.w.plugin_paths.push_back(shown);
-    else if (std::filesystem::exists(shown, ec)) s.r.error(pp[k], path, "'" + shown + "' is a file, not a folder of plugins");
-    else s.r.error(pp[k], path, "folder '" + shown + "' does not exist");
+    if (std::filesystem::is_directory(shown, ec))
+      s.w.plugin_paths.push_back(shown);
+    else if (std::filesystem::exists(shown, ec))
+      s.r.error(pp[k], path, "'" + shown + "' is a file, not a folder of plugins");
+    else
+      s.r.error(pp[k], path, "folder '" + shown + "' does not exist");
   }
   for (auto it = s.w.plugin_paths.rbegin(); it != s.w.plugin_paths.rend(); ++it) s.loader.prepend_path(*it);
 }
@@ -92,7 +94,8 @@ void read_materials(LoadState& s) {
         m = e.what();
       }
       const std::string kind = std::string(to_string(PluginKind::BarLaw)) + " plugin";
-      if (const auto at = m.find(kind); at != std::string::npos) m.replace(at, kind.size(), "law plugin (bar or spring)");
+      if (const auto at = m.find(kind); at != std::string::npos)
+        m.replace(at, kind.size(), "law plugin (bar or spring)");
       s.r.error(body["law"], path + ".law", m);
       continue;
     }
@@ -123,13 +126,16 @@ std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const 
   }
   if (n.IsScalar()) {
     const std::string v = n.Scalar();
-    sel.kind = v == "all" ? NodeSelector::Kind::All : v == "boundary" ? NodeSelector::Kind::Boundary : NodeSelector::Kind::Set;
+    sel.kind = v == "all"        ? NodeSelector::Kind::All
+               : v == "boundary" ? NodeSelector::Kind::Boundary
+                                 : NodeSelector::Kind::Set;
     sel.set = v;  // a named set of the pattern
     return sel;
   }
   if (!n.IsMap()) {
-    s.r.error(n, path, "expected a node selection (a node set, a list of ids, all, boundary, or a mapping), got " +
-                           Reader::shown(n));
+    s.r.error(
+        n, path,
+        "expected a node selection (a node set, a list of ids, all, boundary, or a mapping), got " + Reader::shown(n));
     return std::nullopt;
   }
   const auto keys = s.r.keys(n, path, {"ids", "set", "nearest", "below", "above", "axis"});
@@ -138,8 +144,9 @@ std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const 
   for (const auto& k : *keys)
     if (k != "axis") forms.push_back(k);
   if (forms.size() != 1) {
-    s.r.error(n, path, "a node selection needs exactly one of: ids, set, nearest, below, above (or a list of ids, or "
-                       "'all' / 'boundary')");
+    s.r.error(n, path,
+              "a node selection needs exactly one of: ids, set, nearest, below, above (or a list of ids, or "
+              "'all' / 'boundary')");
     return std::nullopt;
   }
   const std::string form = forms[0], fpath = path + "." + form;
@@ -188,7 +195,8 @@ std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const 
 }
 
 // {x: 1, y: 2}: a value per component (NaN where none is given).
-std::optional<std::array<double, 3>> read_components(LoadState& s, const YAML::Node& n, const std::string& path, double none) {
+std::optional<std::array<double, 3>> read_components(LoadState& s, const YAML::Node& n, const std::string& path,
+                                                     double none) {
   const auto keys = s.r.keys(n, path, {"x", "y", "z"});
   if (!keys) return std::nullopt;
   std::array<double, 3> v{{none, none, none}};
@@ -212,8 +220,10 @@ void read_boundary(LoadState& s) {
       sp.components = {-1};  // every component the model has
     } else if (fix.IsSequence()) {
       for (size_t j = 0; j < fix.size(); ++j)
-        if (auto c = s.r.component(fix[j], path + ".fix[" + std::to_string(j) + "]")) sp.components.push_back(*c);
-        else return;
+        if (auto c = s.r.component(fix[j], path + ".fix[" + std::to_string(j) + "]"))
+          sp.components.push_back(*c);
+        else
+          return;
     } else {
       s.r.error(fix, path + ".fix", "expected a list of components, e.g. [x, y], or 'all', got " + Reader::shown(fix));
       return;
@@ -246,7 +256,8 @@ void read_calibration(LoadState& s) {
       s.r.error(s.root, "materials", "missing required key 'materials' (or a model.calibration, which binds the laws)");
     if (in_model && s.r.ok())  // a parameter refused for its value is not reported twice
       for (const char* k : {"E", "nu", "thickness", "length_scale"})
-        if (model[k]) s.r.error(model[k], std::string("model.") + k, "is a parameter of model.calibration, which is not given");
+        if (model[k])
+          s.r.error(model[k], std::string("model.") + k, "is a parameter of model.calibration, which is not given");
     return;
   }
   if (!s.r.ok()) return;  // the laws it binds need the pattern and the materials as read
@@ -258,16 +269,19 @@ void read_calibration(LoadState& s) {
 void read_merlin2_steps(LoadState& s) {
   if (!s.w.merlin2_steps) return;
   if (s.w.path.control != PathControl::Displacement)
-    s.r.error(s.root["analysis"]["merlin2_steps"], "analysis.merlin2_steps", "MERLIN2's step count is that of displacement control");
-  else apply_merlin2_steps(&s.w.scene, &s.w.path);
+    s.r.error(s.root["analysis"]["merlin2_steps"], "analysis.merlin2_steps",
+              "MERLIN2's step count is that of displacement control");
+  else
+    apply_merlin2_steps(&s.w.scene, &s.w.path);
 }
 
 void check_indices(LoadState& s, const Pattern& pattern) {
   const long n = pattern.num_nodes();
   for (const auto& i : s.indices)
     if (i.value >= n)
-      s.r.error(i.node, i.path, i.what + " " + std::to_string(i.value) + " does not exist (pattern '" + s.w.scene.pattern +
-                                    "' has " + std::to_string(n) + " nodes, 0.." + std::to_string(n - 1) + ")");
+      s.r.error(i.node, i.path,
+                i.what + " " + std::to_string(i.value) + " does not exist (pattern '" + s.w.scene.pattern + "' has " +
+                    std::to_string(n) + " nodes, 0.." + std::to_string(n - 1) + ")");
 }
 
 void check_displacements(LoadState& s, const Pattern& pattern) {
@@ -288,11 +302,13 @@ void check_displacements(LoadState& s, const Pattern& pattern) {
       for (int c = 0; c < 3; ++c) {
         if (std::isnan(d.value[c])) continue;
         const auto it = given.find({node, c});
-        if (it == given.end()) given[{node, c}] = {d.value[c], d.nodes.where};
+        if (it == given.end())
+          given[{node, c}] = {d.value[c], d.nodes.where};
         else if (it->second.value != d.value[c])
-          s.r.raw(d.nodes.where + ": node " + std::to_string(node) + " " + std::string(1, "xyz"[c]) + " is prescribed " +
-                  to_string(ParamValue(d.value[c])) + " here and " + to_string(ParamValue(it->second.value)) + " at " +
-                  it->second.where + ": a dof has one prescribed displacement");
+          s.r.raw(d.nodes.where + ": node " + std::to_string(node) + " " + std::string(1, "xyz"[c]) +
+                  " is prescribed " + to_string(ParamValue(d.value[c])) + " here and " +
+                  to_string(ParamValue(it->second.value)) + " at " + it->second.where +
+                  ": a dof has one prescribed displacement");
       }
   }
 }

@@ -83,13 +83,15 @@ void staged_summary(RunContext& c, const StagedSummary& ss) {
   c.status = to_string(ss.termination);
   c.message = ss.message;
   if (ss.termination != Termination::Converged) c.raise_code(kExitSolver);
-  s["optimizer"] = {{"algorithm", w.optimizer.algorithm}, {"status", to_string(ss.termination)}, {"message", ss.message}};
+  s["optimizer"] = {
+      {"algorithm", w.optimizer.algorithm}, {"status", to_string(ss.termination)}, {"message", ss.message}};
   if (!ss.stages.empty() && ss.failed_stage != static_cast<int>(ss.stages.size()) - 1) {
     const StageResult& last = ss.stages.back();
     s["design"] = design_json(w.design, last.optimization.design);
     s["objective"]["optimal"] = last.optimization.objective;
     add_verdict(s, last.bistability, last.energy_barrier);
-    if (!w.constraints.empty()) s["constraint_residuals"] = residuals_json(w.constraints, last.optimization.constraint_residuals);
+    if (!w.constraints.empty())
+      s["constraint_residuals"] = residuals_json(w.constraints, last.optimization.constraint_residuals);
     c.results.optimal = last.evaluation;
     c.results.have_optimal = last.evaluation.ok;
     s["analysis"]["optimal"] = path_json(last.evaluation.path, last.evaluation.scene, c.results.axis);

@@ -63,7 +63,8 @@ void RunContext::record_interruption(const std::string& step, int signal) {
   interrupted = stopped = true;
   raise_code(128 + signal);
   status = "interrupted";
-  message = "interrupted by " + signal_name(signal) + " during the " + step + " step; the outputs of what finished are kept";
+  message =
+      "interrupted by " + signal_name(signal) + " during the " + step + " step; the outputs of what finished are kept";
   summary["interrupted"] = {{"signal", signal_name(signal)}, {"step", step}};
   log.end_progress();
 }
@@ -187,14 +188,11 @@ void optimise(RunContext& c) {
   c.log.end_progress();
   json& s = c.summary;
   s["timings"]["optimization_s"] = seconds_since(to);
-  s["optimizer"] = {{"algorithm", w.optimizer.algorithm},
-                    {"status", to_string(os.termination)},
-                    {"nlopt_result", os.nlopt_result},
-                    {"message", os.message},
-                    {"iterations", os.iterations},
-                    {"evaluations", os.evaluations},
-                    {"rejected_designs", os.rejected},
-                    {"numerical_geometry_jacobian", os.numerical_geometry_jacobian}};
+  s["optimizer"] = {
+      {"algorithm", w.optimizer.algorithm}, {"status", to_string(os.termination)},
+      {"nlopt_result", os.nlopt_result},    {"message", os.message},
+      {"iterations", os.iterations},        {"evaluations", os.evaluations},
+      {"rejected_designs", os.rejected},    {"numerical_geometry_jacobian", os.numerical_geometry_jacobian}};
   if (!w.constraints.empty()) s["constraint_residuals"] = residuals_json(w.constraints, os.constraint_residuals);
   if (os.numerical_geometry_jacobian)
     c.out.warn("the pattern provides no exact node Jacobian: d(X0)/d(parameters) by central differences");
@@ -273,12 +271,10 @@ bool staged_applies(const RunContext& c) { return c.w.optimize && c.results.init
 }  // namespace
 
 const std::vector<Step>& run_steps() {
-  static const std::vector<Step> steps = {{"analyse", always, analyse_initial, true},
-                                          {"bifurcation", bifurcation_applies, bifurcation, true},
-                                          {"optimise", optimise_applies, optimise, true},
-                                          {"staged", staged_applies, run_staged, true},
-                                          {"write outputs", always, write_outputs, false},
-                                          {"summarise", always, summarise, false}};
+  static const std::vector<Step> steps = {
+      {"analyse", always, analyse_initial, true},      {"bifurcation", bifurcation_applies, bifurcation, true},
+      {"optimise", optimise_applies, optimise, true},  {"staged", staged_applies, run_staged, true},
+      {"write outputs", always, write_outputs, false}, {"summarise", always, summarise, false}};
   return steps;
 }
 

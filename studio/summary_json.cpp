@@ -13,14 +13,18 @@ json path_json(const PathResult& p, const SceneInstance& scene, const Displaceme
   j["newton_iterations"] = p.summary.iterations;
   if (!p.states.empty()) {
     const auto& s = p.states.back();
-    j["final"] = {{"displacement", axis.at(s)}, {"reaction", s.reaction}, {"E_total", s.energy.total()},
-                  {"E_bar", s.energy.bar}, {"E_spring", s.energy.spring}, {"E_fold", s.energy.fold},
-                  {"E_bend", s.energy.bend}, {"stable", s.stable}};
+    j["final"] = {{"displacement", axis.at(s)}, {"reaction", s.reaction},      {"E_total", s.energy.total()},
+                  {"E_bar", s.energy.bar},      {"E_spring", s.energy.spring}, {"E_fold", s.energy.fold},
+                  {"E_bend", s.energy.bend},    {"stable", s.stable}};
   }
   json ev = json::array();
   for (const auto& e : p.events) {
-    json x = {{"step", e.step}, {"kind", e.kind}, {"displacement", axis.at(e, scene)}, {"energy_before", e.energy_before},
-              {"energy_after", e.energy_after}, {"message", e.message}};
+    json x = {{"step", e.step},
+              {"kind", e.kind},
+              {"displacement", axis.at(e, scene)},
+              {"energy_before", e.energy_before},
+              {"energy_after", e.energy_after},
+              {"message", e.message}};
     if (e.kind == "critical-point") {
       x["load_factor"] = e.load_factor;
       x["refined"] = e.refined;

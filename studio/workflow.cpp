@@ -37,12 +37,15 @@ YAML::Node read_yaml(const std::string& file) {
     throw WorkflowError({file + ": is larger than 16 MiB, the limit for a workflow file"});
   std::ifstream in(file);
   if (!in) throw WorkflowError({file + ": cannot open the workflow file"});
-  auto at = [&](const YAML::Mark& m) { return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1); };
+  auto at = [&](const YAML::Mark& m) {
+    return file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1);
+  };
   try {
     return YAML::Load(in);
   } catch (const YAML::DeepRecursion& e) {
-    throw WorkflowError({at(e.mark) + ": <yaml>: nested too deep: the YAML reader allows at most 2000 levels of nesting "
-                                      "(brackets, braces and indentation together)"});
+    throw WorkflowError({at(e.mark) +
+                         ": <yaml>: nested too deep: the YAML reader allows at most 2000 levels of nesting "
+                         "(brackets, braces and indentation together)"});
   } catch (const YAML::ParserException& e) {
     throw WorkflowError({at(e.mark) + ": <yaml>: malformed YAML: " + e.msg});
   }
@@ -64,7 +67,8 @@ void check_combinations(LoadState& s) {
     w.warnings.push_back(r.where(root["loads"], "loads") +
                          ": loads have no effect under displacement control (analysis.control: load uses them)");
   if (w.optimize && w.scene.model_options.bar_areas.enabled)  // given, or set by a minimum-norm calibration
-    r.error(root["model"][w.calibration.enabled() ? "calibration" : "bar_areas"], w.calibration.enabled() ? "model.calibration" : "model.bar_areas",
+    r.error(root["model"][w.calibration.enabled() ? "calibration" : "bar_areas"],
+            w.calibration.enabled() ? "model.calibration" : "model.bar_areas",
             "calibrated bar areas follow the panel geometry, which a shape design changes, and the design "
             "gradient does not differentiate them: give the bar law's area (e.g. ogden-bar A) for an optimization");
   if (w.optimize && w.objective_names.empty() && !root["objective"])
@@ -73,14 +77,16 @@ void check_combinations(LoadState& s) {
   if (!w.constraints.empty() && !w.optimize)
     r.error(root["constraints"], "constraints", "constraints need design variables (a design block)");
   if (root["output"] && root["output"].IsMap() && root["output"]["dir"]) {  // absent: an invalid node, not a map
-    const std::string bad = output_path_problem(w.output.dir);  // "" and "/" (output_folder.h)
+    const std::string bad = output_path_problem(w.output.dir);              // "" and "/" (output_folder.h)
     if (!bad.empty()) r.error(root["output"]["dir"], "output.dir", bad);
   }
   std::string err;
   // The schedule's messages start with the entry's location (ScheduleEntry::where).
   if (r.ok() && w.staged && !w.stages.IsValid(&err)) {
-    if (err.rfind(w.file, 0) == 0) r.raw(err);
-    else r.error(root["stages"], "stages", err);
+    if (err.rfind(w.file, 0) == 0)
+      r.raw(err);
+    else
+      r.error(root["stages"], "stages", err);
   }
 }
 
@@ -101,7 +107,8 @@ void check_scene(LoadState& s) {
     check_displacements(s, pattern);
     const SceneInstance inst = sb.build();
     w.pattern_report = inst.pattern.report;  // an importer's summary: validate prints it, run writes it
-    for (const auto& m : inst.pattern.report.warnings) w.warnings.push_back(r.where(root["pattern"], "pattern") + ": " + m);
+    for (const auto& m : inst.pattern.report.warnings)
+      w.warnings.push_back(r.where(root["pattern"], "pattern") + ": " + m);
     for (const auto& f : pattern_families(inst.pattern)) {
       bool have = false;
       for (const auto& m : w.scene.materials) have |= m.family == f;
@@ -111,21 +118,24 @@ void check_scene(LoadState& s) {
     }
     if (const std::string note = panel_scheme_note(inst.pattern, w.scene.model_options); !note.empty()) {
       const bool in_model = root["model"] && root["model"].IsMap() && root["model"]["panels"];
-      w.warnings.push_back(r.where(in_model ? root["model"]["panels"] : root["fidelity"], in_model ? "model.panels" : "fidelity") +
-                           ": " + note);
+      w.warnings.push_back(
+          r.where(in_model ? root["model"]["panels"] : root["fidelity"], in_model ? "model.panels" : "fidelity") +
+          ": " + note);
     }
     for (size_t k = 0; k < w.design.size(); ++k) {
       auto& v = w.design[k];
       const std::string path = "design[" + std::to_string(k) + "]";
       for (const auto& l : v.coordinates)
         if (l.component >= inst.pattern.dim)
-          r.error(s.design_nodes[k], path, "node " + std::to_string(l.node) + " component " + std::string(1, "xyz"[l.component]) +
-                                               " does not exist (the pattern's nodes are " + std::to_string(inst.pattern.dim) + "D)");
+          r.error(s.design_nodes[k], path,
+                  "node " + std::to_string(l.node) + " component " + std::string(1, "xyz"[l.component]) +
+                      " does not exist (the pattern's nodes are " + std::to_string(inst.pattern.dim) + "D)");
       if (r.ok() && std::isnan(v.initial) && v.is_coordinate())
         v.initial = inst.pattern.nodes(v.coordinates[0].node, v.coordinates[0].component) / v.coordinates[0].factor;
       if (r.ok() && v.is_coordinate() && (v.initial < v.lower || v.initial > v.upper))
-        r.error(s.design_nodes[k], path, "the initial value " + std::to_string(v.initial) +
-                                             " (the pattern's coordinate) is outside [lower, upper]");
+        r.error(
+            s.design_nodes[k], path,
+            "the initial value " + std::to_string(v.initial) + " (the pattern's coordinate) is outside [lower, upper]");
     }
     for (const auto& c : w.constraints) {
       try {
@@ -135,26 +145,34 @@ void check_scene(LoadState& s) {
       }
     }
     if (drive(w) == PathDrive::Displacements) {
-      if (!root["displacements"]) r.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");
-      else if (inst.bc.prescribed.empty()) r.error(root["displacements"], "displacements", "no degree of freedom is prescribed");
+      if (!root["displacements"])
+        r.error(root, "displacements", "missing required key 'displacements': the prescribed displacement path");
+      else if (inst.bc.prescribed.empty())
+        r.error(root["displacements"], "displacements", "no degree of freedom is prescribed");
       return;
     }
-    if (!root["loads"]) r.error(root, "loads", "missing required key 'loads': load control (analysis.control: load) needs nodal loads");
-    else if (inst.bc.loads.empty()) r.error(root["loads"], "loads", "the loads are all zero");
-    if (w.optimize) r.error(root["design"], "design", "optimization under load control is not supported: use displacement control");
+    if (!root["loads"])
+      r.error(root, "loads", "missing required key 'loads': load control (analysis.control: load) needs nodal loads");
+    else if (inst.bc.loads.empty())
+      r.error(root["loads"], "loads", "the loads are all zero");
+    if (w.optimize)
+      r.error(root["design"], "design", "optimization under load control is not supported: use displacement control");
     if (w.monitor_node >= 0) {
       if (w.monitor_node >= inst.model.num_nodes() || w.monitor_component >= inst.model.dim)
         r.error(root["analysis"]["load"]["monitor"], "analysis.load.monitor",
                 "node " + std::to_string(w.monitor_node) + " component " + std::string(1, "xyz"[w.monitor_component]) +
                     " does not exist in the model (" + std::to_string(inst.model.num_nodes()) + " " +
                     std::to_string(inst.model.dim) + "D nodes)");
-      else w.path.load.monitored_dof = w.monitor_node * inst.model.dim + w.monitor_component;
+      else
+        w.path.load.monitored_dof = w.monitor_node * inst.model.dim + w.monitor_component;
     }
   } catch (const std::exception& e) {
     const std::string m = e.what();
     // Messages from node selections and materials already carry their location.
-    if (m.rfind(w.file + ":", 0) == 0) r.raw(m);
-    else r.error(root["pattern"], "pattern", m);
+    if (m.rfind(w.file + ":", 0) == 0)
+      r.raw(m);
+    else
+      r.error(root["pattern"], "pattern", m);
   }
 }
 
@@ -164,7 +182,8 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   Workflow w;
   w.file = file;
   YAML::Node root = read_yaml(file);
-  if (!root || !root.IsMap()) throw WorkflowError({file + ":1:1: <top>: a workflow is a YAML mapping with keys pattern, materials, ..."});
+  if (!root || !root.IsMap())
+    throw WorkflowError({file + ":1:1: <top>: a workflow is a YAML mapping with keys pattern, materials, ..."});
   Reader r(file);
   for (const auto& o : overrides)
     if (const auto n = apply_override(root, o, file)) r.mark_overridden(*n);

@@ -34,7 +34,7 @@ struct OutputOptions {
   std::string dir = "out";
   bool vtu = true;
   bool png = true;
-  int png_every = 0;   ///< 0: png_frames spread over the path
+  int png_every = 0;  ///< 0: png_frames spread over the path
   int png_frames = 30;
   int width = 800, height = 600;
   std::string png_color_by = "none";
@@ -76,7 +76,7 @@ struct Workflow {
   /// model.calibration and its parameters: applied to scene (its model options and the laws it
   /// binds) once the workflow is read.
   CalibrationPreset calibration;
-  bool has_panels = false;      ///< the pattern has faces: the model options apply
+  bool has_panels = false;  ///< the pattern has faces: the model options apply
   PathOptions path;
   /// analysis.merlin2_steps: MERLIN2's step count (apply_merlin2_steps, calibration.h), applied
   /// to path and the prescribed displacements once the workflow is read.
@@ -94,7 +94,7 @@ struct Workflow {
   OptimizerOptions optimizer;
   bool staged = false;
   StageSchedule stages;
-  bool bifurcation = false;     ///< trace the bifurcation diagram of the initial design
+  bool bifurcation = false;  ///< trace the bifurcation diagram of the initial design
   BifurcationOptions bifurcation_options;
   OutputOptions output;
   /// imperfection: node coordinates perturbed (seeded); scene.node_offsets holds the offsets.

@@ -17,56 +17,77 @@ const OptionSpecList<OutputOptions>& OutputOptions::Declared() {
     o.boolean("csv", &O::csv, "energy profiles, optimization history and stages as CSV");
     o.boolean("vtu", &O::vtu, "one VTU per increment and a PVD series per analysed design (ParaView)");
     o.boolean("png", &O::png, "PNG snapshots of the deformation: true / false, or a mapping of their settings");
-    o.integer("png.every", &O::png_every, "a snapshot every this many increments (and the last); 0: png.frames spread over the path")
+    o.integer("png.every", &O::png_every,
+              "a snapshot every this many increments (and the last); 0: png.frames spread over the path")
         .at_least(0);
-    o.integer("png.frames", &O::png_frames, "with png.every 0: at most this many snapshots, spread evenly over the path (first and last included)")
+    o.integer("png.frames", &O::png_frames,
+              "with png.every 0: at most this many snapshots, spread evenly over the path (first and last included)")
         .at_least(2);
     o.integer("png.width", &O::width, "snapshot width, pixels").at_least(16).at_most(8192);
     o.integer("png.height", &O::height, "snapshot height, pixels").at_least(16).at_most(8192);
     o.choice("png.color_by", &O::png_color_by,
-             std::vector<std::pair<std::string, std::string>>{{"none", "none"}, {"strain_energy_density", "strain_energy_density"},
-                                                              {"fold_energy", "fold_energy"}, {"bar_strain", "bar_strain"},
+             std::vector<std::pair<std::string, std::string>>{{"none", "none"},
+                                                              {"strain_energy_density", "strain_energy_density"},
+                                                              {"fold_energy", "fold_energy"},
+                                                              {"bar_strain", "bar_strain"},
                                                               {"displacement", "displacement"}},
-             "colour the panels by strain energy density (bars + bending, per area) or displacement magnitude, or the bars by fold energy or strain; one colour range over the sequence, with a colour bar")
+             "colour the panels by strain energy density (bars + bending, per area) or displacement magnitude, or the "
+             "bars by fold energy or strain; one colour range over the sequence, with a colour bar")
         .noun("field");
-    o.boolean("png.creases", &O::png_creases, "crease colours: mountain red, valley blue, flat and facet grey, boundary black");
+    o.boolean("png.creases", &O::png_creases,
+              "crease colours: mountain red, valley blue, flat and facet grey, boundary black");
     o.boolean("png.ghost", &O::png_ghost, "the undeformed shape as a light outline behind each frame");
     o.boolean("png.profile", &O::png_profile, "each frame side by side with the energy profile, a marker at its state");
     o.choice("png.view", &O::png_view,
-             std::vector<std::pair<std::string, std::string>>{{"auto", "auto"}, {"top", "top"}, {"front", "front"},
-                                                              {"iso", "iso"}, {"angles", "angles"}},
-             "camera, fixed over the sequence: auto (top for a flat path, else iso), top, front, iso, or angles (png.azimuth, png.elevation)")
+             std::vector<std::pair<std::string, std::string>>{
+                 {"auto", "auto"}, {"top", "top"}, {"front", "front"}, {"iso", "iso"}, {"angles", "angles"}},
+             "camera, fixed over the sequence: auto (top for a flat path, else iso), top, front, iso, or angles "
+             "(png.azimuth, png.elevation)")
         .noun("view");
     const auto angles = [](const O& x) { return x.png_view == "angles"; };
     o.real("png.azimuth", &O::png_azimuth, "degrees about z, from the front (-y) towards +x")
-        .at_least(-360).at_most(360).when(angles, "png.view: angles");
-    o.real("png.elevation", &O::png_elevation, "degrees above the xy plane").at_least(-90).at_most(90).when(angles, "png.view: angles");
+        .at_least(-360)
+        .at_most(360)
+        .when(angles, "png.view: angles");
+    o.real("png.elevation", &O::png_elevation, "degrees above the xy plane")
+        .at_least(-90)
+        .at_most(90)
+        .when(angles, "png.view: angles");
     o.boolean("plots", &O::plots, "energy profiles and convergence plots as PNG");
     o.boolean("fold", &O::fold,
               "a FOLD 1.2 file per design: the crease pattern and its folded states as file_frames (FOLD viewer, "
               "Origami Simulator, fold-file)");
     o.integer("fold.every", &O::fold_every, "a folded frame every this many increments (and the last)").at_least(1);
     o.boolean("obj", &O::obj, "Wavefront OBJ of the sheet at the output.mesh.states, one group per panel (Blender)");
-    o.boolean("stl", &O::stl, "binary STL of the sheet at the output.mesh.states (slicers: give output.mesh.thickness)");
+    o.boolean("stl", &O::stl,
+              "binary STL of the sheet at the output.mesh.states (slicers: give output.mesh.thickness)");
     const auto mesh = [](const O& s) { return s.obj || s.stl; };
     o.choice("mesh.states", &O::mesh_states,
              std::vector<std::pair<std::string, std::string>>{{"final", "final"}, {"ends", "ends"}, {"every", "every"}},
              "states exported as OBJ / STL: final, ends (initial and final), every (every mesh.every-th increment "
              "and the last); staged runs also export each stage's optimum")
-        .noun("state selection").when(mesh, "obj or stl");
+        .noun("state selection")
+        .when(mesh, "obj or stl");
     o.integer("mesh.every", &O::mesh_every, "with states: every, a mesh every this many increments (and the last)")
-        .at_least(1).when([](const O& s) { return (s.obj || s.stl) && s.mesh_states == "every"; }, "states: every");
+        .at_least(1)
+        .when([](const O& s) { return (s.obj || s.stl) && s.mesh_states == "every"; }, "states: every");
     o.real("mesh.thickness", &O::mesh_thickness,
            "sheet thickness: 0 = the mid-surface; t > 0 = a closed solid for 3D printing, the surface offset by "
            "+-t/2 (every panel t thick) with side walls")
-        .at_least(0).when(mesh, "obj or stl");
-    o.boolean("animation", &O::animation, "an animation of each design's PNG frames (needs png and the ffmpeg program): true / false, or a mapping of its settings");
+        .at_least(0)
+        .when(mesh, "obj or stl");
+    o.boolean("animation", &O::animation,
+              "an animation of each design's PNG frames (needs png and the ffmpeg program): true / false, or a mapping "
+              "of its settings");
     o.choice("animation.format", &O::animation_format,
              std::vector<std::pair<std::string, std::string>>{{"gif", "gif"}, {"mp4", "mp4"}, {"both", "both"}},
-             "gif, mp4 (H.264) or both").noun("format");
+             "gif, mp4 (H.264) or both")
+        .noun("format");
     o.real("animation.fps", &O::animation_fps, "frames per second").greater_than(0).at_most(120);
-    o.integer("animation.width", &O::animation_width, "width in pixels (the height keeps the frames' aspect); 0: the frames' width")
-        .at_least(0).at_most(8192);
+    o.integer("animation.width", &O::animation_width,
+              "width in pixels (the height keeps the frames' aspect); 0: the frames' width")
+        .at_least(0)
+        .at_most(8192);
     return o;
   }();
   return d;
@@ -75,13 +96,21 @@ const OptionSpecList<OutputOptions>& OutputOptions::Declared() {
 const std::vector<FidelityPreset>& fidelity_presets() {
   // Values from the measured speed-accuracy table (docs/speed-accuracy.md): beyond ~100
   // increments the end state does not change.
-  static const std::vector<FidelityPreset> p = {
-      {"draft", {{"analysis.increments", 20L}, {"analysis.newton.residual_tolerance", 1e-6},
-                 {"analysis.newton.correction_tolerance", 1e-6}, {"model.panels", std::string("N4B5")}}},
-      {"standard", {{"analysis.increments", 50L}, {"analysis.newton.residual_tolerance", 1e-9},
-                    {"analysis.newton.correction_tolerance", 1e-9}, {"model.panels", std::string("N4B5")}}},
-      {"exact", {{"analysis.increments", 100L}, {"analysis.newton.residual_tolerance", 1e-12},
-                 {"analysis.newton.correction_tolerance", 1e-12}, {"model.panels", std::string("N5B8")}}}};
+  static const std::vector<FidelityPreset> p = {{"draft",
+                                                 {{"analysis.increments", 20L},
+                                                  {"analysis.newton.residual_tolerance", 1e-6},
+                                                  {"analysis.newton.correction_tolerance", 1e-6},
+                                                  {"model.panels", std::string("N4B5")}}},
+                                                {"standard",
+                                                 {{"analysis.increments", 50L},
+                                                  {"analysis.newton.residual_tolerance", 1e-9},
+                                                  {"analysis.newton.correction_tolerance", 1e-9},
+                                                  {"model.panels", std::string("N4B5")}}},
+                                                {"exact",
+                                                 {{"analysis.increments", 100L},
+                                                  {"analysis.newton.residual_tolerance", 1e-12},
+                                                  {"analysis.newton.correction_tolerance", 1e-12},
+                                                  {"model.panels", std::string("N5B8")}}}};
   return p;
 }
 
@@ -93,24 +122,32 @@ const OptionSpecList<Workflow>& workflow_options() {
     o.choice("fidelity", &Workflow::fidelity, presets,
              "a preset of analysis and model settings (below), applied first: explicit keys override it")
         .noun("fidelity preset");
-    o.include("model.", [](Workflow& w) -> ModelOptions& { return w.scene.model_options; }, ModelOptions::Declared(),
-              [](const Workflow& w) { return w.has_panels; }, "a pattern with panels");
-    o.include("model.", &Workflow::calibration, CalibrationPreset::Declared(), [](const Workflow& w) { return w.has_panels; },
-              "a pattern with panels");
+    o.include(
+        "model.", [](Workflow& w) -> ModelOptions& { return w.scene.model_options; }, ModelOptions::Declared(),
+        [](const Workflow& w) { return w.has_panels; }, "a pattern with panels");
+    o.include(
+        "model.", &Workflow::calibration, CalibrationPreset::Declared(), [](const Workflow& w) { return w.has_panels; },
+        "a pattern with panels");
     o.include("analysis.", &Workflow::path, PathOptions::Declared());
     o.boolean("analysis.merlin2_steps", &Workflow::merlin2_steps,
-              "take MERLIN2's step count: n + 1 steps (each of the same size, the target moved by (n + 1)/n) where MERLIN2's n "
+              "take MERLIN2's step count: n + 1 steps (each of the same size, the target moved by (n + 1)/n) where "
+              "MERLIN2's n "
               "steps of 1/n sum below 1")
         .when([](const Workflow& w) { return w.path.control == PathControl::Displacement; }, "control: displacement");
     const auto load = [](const Workflow& w) { return w.path.control == PathControl::Load; };
     o.integer("analysis.load.monitor.node", &Workflow::monitor_node,
               "node whose displacement is reported (-1: the dof of the largest load)")
-        .at_least(-1).required().when(load, "control: load");
+        .at_least(-1)
+        .required()
+        .when(load, "control: load");
     o.choice("analysis.load.monitor.component", &Workflow::monitor_component,
              std::vector<std::pair<std::string, int>>{{"x", 0}, {"y", 1}, {"z", 2}}, "... and its component")
-        .noun("component").required().when(load, "control: load");
-    o.include("optimizer.", &Workflow::optimizer, OptimizerOptions::Declared(),
-              [](const Workflow& w) { return w.optimize; }, "a design block");
+        .noun("component")
+        .required()
+        .when(load, "control: load");
+    o.include(
+        "optimizer.", &Workflow::optimizer, OptimizerOptions::Declared(), [](const Workflow& w) { return w.optimize; },
+        "a design block");
     o.boolean("stages", &Workflow::staged,
               "staged continuation (eq. 26-27; needs a design): a mapping {count, law, schedule}, or false");
     o.include("stages.", &Workflow::stages, StageSchedule::Declared());
@@ -119,8 +156,9 @@ const OptionSpecList<Workflow>& workflow_options() {
     o.include("bifurcation.", &Workflow::bifurcation_options, BifurcationOptions::Declared());
     o.include("output.", &Workflow::output, OutputOptions::Declared());
     o.include("imperfection.", &Workflow::imperfection, ImperfectionOptions::Declared());
-    o.include("ensemble.", &Workflow::ensemble, EnsembleOptions::Declared(),
-              [](const Workflow& w) { return w.has_ensemble; }, "an ensemble block (oristudio sweep)");
+    o.include(
+        "ensemble.", &Workflow::ensemble, EnsembleOptions::Declared(), [](const Workflow& w) { return w.has_ensemble; },
+        "an ensemble block (oristudio sweep)");
     return o;
   }();
   return d;
@@ -183,7 +221,8 @@ const std::vector<StructuredKey>& structured_keys() {
       {"ensemble.parameters", "list of {key, values} or {key, from, to, count, scale}", false,
        "the swept parameters (oristudio sweep; docs/ensembles.md)"},
       {"ensemble.parameters[].key", "string", true,
-       "a key path as --set takes it: pattern.params.NAME, materials.FAMILY.PARAM, analysis.*, optimizer.*, fidelity, ..."},
+       "a key path as --set takes it: pattern.params.NAME, materials.FAMILY.PARAM, analysis.*, optimizer.*, fidelity, "
+       "..."},
       {"ensemble.parameters[].values", "list of values", false, "the values, as the key takes them"},
       {"ensemble.parameters[].from", "real", false, "... or a range: its first value ..."},
       {"ensemble.parameters[].to", "real", false, "... its last value ..."},
@@ -235,7 +274,8 @@ class Walker {
       if (key.rfind(prefix, 0) != 0 || key.size() == prefix.size()) return;
       const std::string c = child(key, prefix);
       if (std::find(allowed.begin(), allowed.end(), c) == allowed.end()) allowed.push_back(c);
-      if (req && key == prefix + c && std::find(required.begin(), required.end(), c) == required.end()) required.push_back(c);
+      if (req && key == prefix + c && std::find(required.begin(), required.end(), c) == required.end())
+        required.push_back(c);
     };
     for (const auto& o : d_.options()) add(o.key(), o.required);
     for (const auto& s : structured_keys())

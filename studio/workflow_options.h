@@ -30,7 +30,7 @@ const std::vector<FidelityPreset>& fidelity_presets();
 /// another structured key is only documented here, its parser checks it.
 struct StructuredKey {
   std::string key;
-  std::string form;   ///< what the value is, in words ("list of {nodes, fix}")
+  std::string form;  ///< what the value is, in words ("list of {nodes, fix}")
   bool required = false;
   std::string doc;
 };

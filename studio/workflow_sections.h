@@ -44,7 +44,8 @@ template <class Read>
 void for_entries(LoadState& s, const YAML::Node& list, const std::string& key, Read read) {
   if (!list) return;
   if (!list.IsSequence()) {
-    s.r.error(list, key, "expected a list of {" + Reader::list(entry_keys(key + "[]")) + "}, got " + Reader::shown(list));
+    s.r.error(list, key,
+              "expected a list of {" + Reader::list(entry_keys(key + "[]")) + "}, got " + Reader::shown(list));
     return;
   }
   for (size_t k = 0; k < list.size(); ++k) {

@@ -43,7 +43,7 @@ Writers make_writers(const OutputOptions& options, OutputFiles& out) {
   Writers w;
   if (options.csv) w.push_back(make_csv_writer());
   if (options.fold || options.obj || options.stl) w.push_back(make_export_writer());
-  // The one place that knows whether the render layer was built.
+    // The one place that knows whether the render layer was built.
 #ifdef ORISTUDIO_HAVE_RENDER
   add_render_writers(options, w);
 #else

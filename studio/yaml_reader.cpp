@@ -16,11 +16,16 @@ namespace {
 
 const char* type_words(ParamType t) {
   switch (t) {
-    case ParamType::Real: return "a real number";
-    case ParamType::Integer: return "an integer";
-    case ParamType::Boolean: return "true or false";
-    case ParamType::String: return "a string";
-    case ParamType::RealList: return "a list of real numbers, e.g. [1, 2, 3]";
+    case ParamType::Real:
+      return "a real number";
+    case ParamType::Integer:
+      return "an integer";
+    case ParamType::Boolean:
+      return "true or false";
+    case ParamType::String:
+      return "a string";
+    case ParamType::RealList:
+      return "a list of real numbers, e.g. [1, 2, 3]";
   }
   return "a value";
 }
@@ -29,8 +34,14 @@ const char* type_words(ParamType t) {
 bool parse_real(const std::string& s, double* x, std::string* why) {
   static const std::regex number("[-+]?(\\.[0-9]+|[0-9]+(\\.[0-9]*)?)([eE][-+]?[0-9]+)?");
   static const std::regex inf("[-+]?\\.(inf|Inf|INF)"), nan("\\.(nan|NaN|NAN)");
-  if (std::regex_match(s, inf)) { *x = s[0] == '-' ? -INFINITY : INFINITY; return true; }
-  if (std::regex_match(s, nan)) { *x = NAN; return true; }
+  if (std::regex_match(s, inf)) {
+    *x = s[0] == '-' ? -INFINITY : INFINITY;
+    return true;
+  }
+  if (std::regex_match(s, nan)) {
+    *x = NAN;
+    return true;
+  }
   if (!std::regex_match(s, number)) return false;
   errno = 0;
   *x = std::strtod(s.c_str(), nullptr);
@@ -69,8 +80,10 @@ std::string Reader::where(const YAML::Node& n, const std::string& path) const {
   const YAML::Mark m = n.Mark();
   bool from_set = m.line < 0;
   for (const auto& o : overridden_) from_set = from_set || n.is(o);
-  if (!from_set) s << ":" << m.line + 1 << ":" << m.column + 1;
-  else s << ":(--set)";
+  if (!from_set)
+    s << ":" << m.line + 1 << ":" << m.column + 1;
+  else
+    s << ":(--set)";
   s << ": " << (path.empty() ? "<top>" : path);
   return s.str();
 }
@@ -126,13 +139,15 @@ std::optional<std::vector<std::string>> Reader::keys(const YAML::Node& map, cons
     }
     seen.push_back(k);
     if (!allowed.empty() && std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-      error(kv.first, join(path, k), "unknown key '" + k + "'" + did_you_mean(k, allowed) + "; allowed: " + list(allowed));
+      error(kv.first, join(path, k),
+            "unknown key '" + k + "'" + did_you_mean(k, allowed) + "; allowed: " + list(allowed));
       continue;
     }
     good.push_back(k);
   }
   for (const auto& r : required)
-    if (std::find(seen.begin(), seen.end(), r) == seen.end()) error(map, join(path, r), "missing required key '" + r + "'");
+    if (std::find(seen.begin(), seen.end(), r) == seen.end())
+      error(map, join(path, r), "missing required key '" + r + "'");
   return good;
 }
 
@@ -152,7 +167,8 @@ std::optional<ParamValue> Reader::scalar(const YAML::Node& n, const std::string&
   const std::string s = n.Scalar();
   if (type == ParamType::String) return ParamValue(s);
   if (n.Tag() == "!") {  // a quoted scalar: a string, whatever it spells
-    error(n, path, expected + ", got the quoted string \"" + s + "\" (quotes make a string: write " + s + " without them)");
+    error(n, path,
+          expected + ", got the quoted string \"" + s + "\" (quotes make a string: write " + s + " without them)");
     return std::nullopt;
   }
   std::string why;
@@ -191,8 +207,8 @@ std::optional<ParamValue> Reader::value(const YAML::Node& n, const std::string& 
   if (!o.admits(*v, &why)) {
     // Say the value as it was written (".inf", "1e3"), not as it was parsed.
     if (n.IsScalar() && o.spec.type != ParamType::String) {
-      const std::string parsed = "value " + (std::holds_alternative<long>(*v) ? std::to_string(std::get<long>(*v))
-                                                                                : to_string(*v));
+      const std::string parsed =
+          "value " + (std::holds_alternative<long>(*v) ? std::to_string(std::get<long>(*v)) : to_string(*v));
       if (why.rfind(parsed, 0) == 0) why = "value " + n.Scalar() + why.substr(parsed.size());
     }
     error(n, path, why);
@@ -271,9 +287,9 @@ std::optional<ParamSet> Reader::params(const YAML::Node& map, const std::string&
     for (const auto& kv : map)  // unknown parameters, reported with the plugin's own list
       if (kv.first.IsScalar() && std::find(all.begin(), all.end(), kv.first.Scalar()) == all.end()) {
         const std::string k = kv.first.Scalar();
-        error(kv.first, join(path, k), "unknown parameter '" + k + "' for " + to_string(lp.entry.kind) + " '" +
-                                           lp.entry.name + "'" + did_you_mean(k, all) +
-                                           "; it accepts: " + (names.empty() ? "no parameters" : list(names)));
+        error(kv.first, join(path, k),
+              "unknown parameter '" + k + "' for " + to_string(lp.entry.kind) + " '" + lp.entry.name + "'" +
+                  did_you_mean(k, all) + "; it accepts: " + (names.empty() ? "no parameters" : list(names)));
       }
     present = *keys(map, path, {});
     for (const auto& k : present) {
@@ -290,8 +306,8 @@ std::optional<ParamSet> Reader::params(const YAML::Node& map, const std::string&
   for (const auto& s : lp.params.specs())
     if (s.required() && std::find(present.begin(), present.end(), s.name) == present.end())
       error(map && map.IsDefined() && map.Mark().line >= 0 ? map : at, join(path, s.name),
-            "missing required parameter '" + s.name + "' of " + to_string(lp.entry.kind) + " '" + lp.entry.name + "' (" +
-                s.doc + ")");
+            "missing required parameter '" + s.name + "' of " + to_string(lp.entry.kind) + " '" + lp.entry.name +
+                "' (" + s.doc + ")");
   if (errors_.size() != before) return std::nullopt;
   std::string err;
   if (!ps.complete(lp.params, &err)) {
@@ -311,7 +327,8 @@ bool is_index(const std::string& key) {
 
 std::optional<YAML::Node> apply_override(YAML::Node root, const std::string& spec, const std::string& file) {
   const auto eq = spec.find('=');
-  if (eq == std::string::npos || eq == 0) throw WorkflowError({file + ":(--set): " + spec + ": expected key.path=value"});
+  if (eq == std::string::npos || eq == 0)
+    throw WorkflowError({file + ":(--set): " + spec + ": expected key.path=value"});
   const std::string path = spec.substr(0, eq), value = spec.substr(eq + 1);
   auto bad = [&](const std::string& msg) { return WorkflowError({file + ":(--set): " + path + ": " + msg}); };
   YAML::Node v;

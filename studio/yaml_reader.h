@@ -52,8 +52,8 @@ class Reader {
 
   /// A value of the declared type, admitted by the declared range or choices (OptionInfo::admits).
   std::optional<ParamValue> value(const YAML::Node& n, const std::string& path, const OptionInfo& o);
-  std::optional<double> real(const YAML::Node& n, const std::string& path, double lo = -INFINITY,
-                             double hi = INFINITY, bool lo_open = false, bool hi_open = false);
+  std::optional<double> real(const YAML::Node& n, const std::string& path, double lo = -INFINITY, double hi = INFINITY,
+                             bool lo_open = false, bool hi_open = false);
   std::optional<long> integer(const YAML::Node& n, const std::string& path, long lo = LONG_MIN, long hi = LONG_MAX);
   std::optional<bool> boolean(const YAML::Node& n, const std::string& path);
   std::optional<std::string> string(const YAML::Node& n, const std::string& path);

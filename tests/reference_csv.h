@@ -19,7 +19,10 @@ inline std::vector<std::vector<double>> read_csv(const std::string& name) {
   bool header_seen = false;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    if (!header_seen) { header_seen = true; continue; }
+    if (!header_seen) {
+      header_seen = true;
+      continue;
+    }
     std::vector<double> row;
     std::stringstream ss(line);
     std::string cell;

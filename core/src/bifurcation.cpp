@@ -121,7 +121,11 @@ class DeflatedStep : public detail::NewtonStep {
 class Tracer {
  public:
   Tracer(const Model& m, const BoundaryConditions& bc, const BifurcationOptions& o)
-      : model_(m), bc_(bc), opt_(o), free_(bc.free_dofs(m.num_dofs())), size_(structure_size(m)),
+      : model_(m),
+        bc_(bc),
+        opt_(o),
+        free_(bc.free_dofs(m.num_dofs())),
+        size_(structure_size(m)),
         pnorm_(bc.prescribed_norm()) {}
 
   BifurcationDiagram run();
@@ -136,8 +140,8 @@ class Tracer {
   // checked.
   std::optional<detail::SolveContext> c_;
   BifurcationDiagram d_;
-  std::vector<std::vector<Solution>> at_step_;          // claimed solutions per step
-  std::vector<std::vector<Eigen::MatrixXd>> vecs_step_; // lowest eigenvectors, same order
+  std::vector<std::vector<Solution>> at_step_;           // claimed solutions per step
+  std::vector<std::vector<Eigen::MatrixXd>> vecs_step_;  // lowest eigenvectors, same order
 
   double t_of(int k) const { return static_cast<double>(k) / opt_.steps; }
 
@@ -276,7 +280,8 @@ void Tracer::continue_step(int k) {
     Candidate c;
     c.b = static_cast<int>(b);
     const std::vector<const Eigen::VectorXd*> none;
-    if (!attempt(c.b, predict(br.points.back().u, t0, t1), none, &c)) attempt(c.b, with_t(br.points.back().u, t1), none, &c);
+    if (!attempt(c.b, predict(br.points.back().u, t0, t1), none, &c))
+      attempt(c.b, with_t(br.points.back().u, t1), none, &c);
     cands.push_back(c);
   }
   // Phase 2: a solution reached by several branches goes to the one that moved least (the
@@ -287,8 +292,10 @@ void Tracer::continue_step(int k) {
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cands[a].move < cands[b].move; });
   std::vector<int> losers;
   for (int i : order) {
-    if (find_same(k, gather(cands[i].u, free_)) < 0) accept(cands[i].b, cands[i]);
-    else losers.push_back(i);
+    if (find_same(k, gather(cands[i].u, free_)) < 0)
+      accept(cands[i].b, cands[i]);
+    else
+      losers.push_back(i);
   }
   for (const auto& c : cands)
     if (!c.ok) d_.branches[c.b].end = "lost";  // Newton failed or jumped: a fold, or the branch ends
@@ -319,7 +326,10 @@ void Tracer::continue_step(int k) {
     const Eigen::VectorXd xl = gather(last.u, free_);
     for (size_t q = 0; q < at_step_[k].size(); ++q) {
       const double dist = (at_step_[k][q].xf - xl).norm();
-      if (dist < best) { best = dist; nearest = static_cast<int>(q); }
+      if (dist < best) {
+        best = dist;
+        nearest = static_cast<int>(q);
+      }
     }
     Branch& bm = d_.branches[b];
     if (nearest >= 0) {
@@ -345,8 +355,7 @@ void Tracer::continue_backwards(int b) {
     const int j = first.step - 1;
     const double t0 = t_of(first.step), t1 = t_of(j);
     double prev_step = 0;
-    if (br.points.size() >= 2)
-      prev_step = (gather(br.points[1].u, free_) - gather(first.u, free_)).norm();
+    if (br.points.size() >= 2) prev_step = (gather(br.points[1].u, free_) - gather(first.u, free_)).norm();
     Eigen::VectorXd sol;
     int its = 0;
     bool ok = false;
@@ -484,7 +493,10 @@ BifurcationDiagram Tracer::run() {
   for (auto& b : d_.branches)
     if (b.end == "end" && b.points.back().step != opt_.steps) b.end = "lost";
   int ns = 0, nu = 0;
-  for (const auto& b : d_.branches) { ns += b.num_stable(); nu += b.num_unstable(); }
+  for (const auto& b : d_.branches) {
+    ns += b.num_stable();
+    nu += b.num_unstable();
+  }
   std::ostringstream m;
   m << "traced " << d_.branches.size() << " branch" << (d_.branches.size() == 1 ? "" : "es") << " over " << opt_.steps
     << " steps (" << ns << " stable and " << nu << " unstable points)";

@@ -15,7 +15,10 @@ std::string to_csv(const BifurcationDiagram& d, bool include_state) {
        "min_eigenvalue,stable";
   int n = 0;
   for (const auto& b : d.branches)
-    if (!b.points.empty()) { n = static_cast<int>(b.points.front().u.size()); break; }
+    if (!b.points.empty()) {
+      n = static_cast<int>(b.points.front().u.size());
+      break;
+    }
   if (include_state)
     for (int i = 0; i < n; ++i) o << ",u" << i;
   o << "\n";
@@ -28,17 +31,29 @@ std::string to_csv(const BifurcationDiagram& d, bool include_state) {
     for (size_t k = 0; k < b.points.size(); ++k) {
       const auto& p = b.points[k];
       o << b.id << "," << b.parent << "," << k << "," << p.step << ",";
-      num(p.load_factor); o << ",";
-      num(p.displacement); o << ",";
-      num(p.energy.total()); o << ",";
-      num(p.energy.bar); o << ",";
-      num(p.energy.spring); o << ",";
-      num(p.energy.fold); o << ",";
-      num(p.energy.bend); o << ",";
-      num(p.reaction); o << ",";
-      num(p.min_eigenvalue); o << "," << (p.stable ? 1 : 0);
+      num(p.load_factor);
+      o << ",";
+      num(p.displacement);
+      o << ",";
+      num(p.energy.total());
+      o << ",";
+      num(p.energy.bar);
+      o << ",";
+      num(p.energy.spring);
+      o << ",";
+      num(p.energy.fold);
+      o << ",";
+      num(p.energy.bend);
+      o << ",";
+      num(p.reaction);
+      o << ",";
+      num(p.min_eigenvalue);
+      o << "," << (p.stable ? 1 : 0);
       if (include_state)
-        for (int i = 0; i < n; ++i) { o << ","; num(i < p.u.size() ? p.u[i] : std::nan("")); }
+        for (int i = 0; i < n; ++i) {
+          o << ",";
+          num(i < p.u.size() ? p.u[i] : std::nan(""));
+        }
       o << "\n";
     }
   return o.str();

@@ -10,12 +10,18 @@ namespace oristudio {
 
 const char* to_string(Termination t) {
   switch (t) {
-    case Termination::Converged: return "converged";
-    case Termination::StepLimit: return "step_limit";
-    case Termination::Diverged: return "diverged";
-    case Termination::Unstable: return "unstable";
-    case Termination::Infeasible: return "infeasible";
-    case Termination::Failed: return "failed";
+    case Termination::Converged:
+      return "converged";
+    case Termination::StepLimit:
+      return "step_limit";
+    case Termination::Diverged:
+      return "diverged";
+    case Termination::Unstable:
+      return "unstable";
+    case Termination::Infeasible:
+      return "infeasible";
+    case Termination::Failed:
+      return "failed";
   }
   return "failed";
 }
@@ -23,21 +29,38 @@ const char* to_string(Termination t) {
 bool BoundaryConditions::check(int n, std::string* error) const {
   std::set<int> fx;
   for (int d : fixed) {
-    if (d < 0 || d >= n) { if (error) *error = "support refers to dof " + std::to_string(d) + " outside the model"; return false; }
+    if (d < 0 || d >= n) {
+      if (error) *error = "support refers to dof " + std::to_string(d) + " outside the model";
+      return false;
+    }
     fx.insert(d);
   }
   std::set<int> pr;
   for (const auto& p : prescribed) {
-    if (p.dof < 0 || p.dof >= n) { if (error) *error = "prescribed displacement refers to dof " + std::to_string(p.dof) + " outside the model"; return false; }
-    if (fx.count(p.dof)) {
-      if (error) *error = "dof " + std::to_string(p.dof) + " (node " + std::to_string(p.dof) + ") is both supported and prescribed";
+    if (p.dof < 0 || p.dof >= n) {
+      if (error) *error = "prescribed displacement refers to dof " + std::to_string(p.dof) + " outside the model";
       return false;
     }
-    if (!pr.insert(p.dof).second) { if (error) *error = "dof " + std::to_string(p.dof) + " is prescribed twice"; return false; }
-    if (!std::isfinite(p.value)) { if (error) *error = "prescribed displacement is not finite"; return false; }
+    if (fx.count(p.dof)) {
+      if (error)
+        *error =
+            "dof " + std::to_string(p.dof) + " (node " + std::to_string(p.dof) + ") is both supported and prescribed";
+      return false;
+    }
+    if (!pr.insert(p.dof).second) {
+      if (error) *error = "dof " + std::to_string(p.dof) + " is prescribed twice";
+      return false;
+    }
+    if (!std::isfinite(p.value)) {
+      if (error) *error = "prescribed displacement is not finite";
+      return false;
+    }
   }
   for (const auto& l : loads)
-    if (l.dof < 0 || l.dof >= n) { if (error) *error = "load refers to dof " + std::to_string(l.dof) + " outside the model"; return false; }
+    if (l.dof < 0 || l.dof >= n) {
+      if (error) *error = "load refers to dof " + std::to_string(l.dof) + " outside the model";
+      return false;
+    }
   return true;
 }
 
@@ -46,7 +69,8 @@ std::vector<int> BoundaryConditions::free_dofs(int n) const {
   for (int d : fixed) c[d] = 1;
   for (const auto& p : prescribed) c[p.dof] = 1;
   std::vector<int> f;
-  for (int d = 0; d < n; ++d) if (!c[d]) f.push_back(d);
+  for (int d = 0; d < n; ++d)
+    if (!c[d]) f.push_back(d);
   return f;
 }
 
@@ -75,9 +99,9 @@ int BoundaryConditions::free_rigid_motions(const Eigen::VectorXd& X0, int dim, s
       R(i * 2 + 1, 2) = r[0];
     } else {
       // rotation about axis a: a x r
-      R(i * 3 + 1, 3) = -r[2], R(i * 3 + 2, 3) = r[1];   // about x
-      R(i * 3 + 0, 4) = r[2], R(i * 3 + 2, 4) = -r[0];   // about y
-      R(i * 3 + 0, 5) = -r[1], R(i * 3 + 1, 5) = r[0];   // about z
+      R(i * 3 + 1, 3) = -r[2], R(i * 3 + 2, 3) = r[1];  // about x
+      R(i * 3 + 0, 4) = r[2], R(i * 3 + 2, 4) = -r[0];  // about y
+      R(i * 3 + 0, 5) = -r[1], R(i * 3 + 1, 5) = r[0];  // about z
     }
   }
   if (size > 0) R.rightCols(modes - dim) /= size;  // rotations scaled like translations

@@ -8,9 +8,12 @@ namespace oristudio {
 
 const char* to_string(ConstraintKind k) {
   switch (k) {
-    case ConstraintKind::Developability: return "developability";
-    case ConstraintKind::Kawasaki: return "kawasaki";
-    case ConstraintKind::Reach: return "reach";
+    case ConstraintKind::Developability:
+      return "developability";
+    case ConstraintKind::Kawasaki:
+      return "kawasaki";
+    case ConstraintKind::Reach:
+      return "reach";
   }
   return "?";
 }
@@ -36,7 +39,9 @@ Eigen::Vector3d node3(const Pattern& p, int n) {
 std::vector<double> sector_angles(const Pattern& p, int v, std::vector<Eigen::VectorXd>* grads) {
   // Faces around v, each contributing (prev, next) neighbours; chain them into the cyclic order
   // (consistently oriented faces: one face's next is the following face's prev).
-  struct Corner { int prev, next; };
+  struct Corner {
+    int prev, next;
+  };
   std::vector<Corner> corners;
   for (const auto& f : p.faces)
     for (size_t k = 0; k < f.size(); ++k)
@@ -54,10 +59,13 @@ std::vector<double> sector_angles(const Pattern& p, int v, std::vector<Eigen::Ve
         found = true;
         break;
       }
-    if (!found) throw std::invalid_argument("node " + std::to_string(v) + " is not an interior vertex (its faces do not close around it)");
+    if (!found)
+      throw std::invalid_argument("node " + std::to_string(v) +
+                                  " is not an interior vertex (its faces do not close around it)");
   }
   if (ordered.back().prev != ordered.front().next)
-    throw std::invalid_argument("node " + std::to_string(v) + " is not an interior vertex (its faces do not close around it)");
+    throw std::invalid_argument("node " + std::to_string(v) +
+                                " is not an interior vertex (its faces do not close around it)");
   const int n = p.num_nodes();
   std::vector<double> out;
   if (grads) grads->clear();
@@ -93,7 +101,8 @@ ConstraintValue evaluate_constraint(const ConstraintSpec& c, const SceneInstance
   switch (c.kind) {
     case ConstraintKind::Developability:
     case ConstraintKind::Kawasaki: {
-      if (p.faces.empty()) throw std::invalid_argument(prefix(c.where) + std::string(to_string(c.kind)) + " needs a pattern with faces");
+      if (p.faces.empty())
+        throw std::invalid_argument(prefix(c.where) + std::string(to_string(c.kind)) + " needs a pattern with faces");
       if (c.vertex < 0 || c.vertex >= p.num_nodes())
         throw std::invalid_argument(prefix(c.where) + "vertex " + std::to_string(c.vertex) + " does not exist");
       std::vector<Eigen::VectorXd> g;
@@ -104,7 +113,8 @@ ConstraintValue evaluate_constraint(const ConstraintSpec& c, const SceneInstance
         throw std::invalid_argument(prefix(c.where) + e.what());
       }
       if (c.kind == ConstraintKind::Kawasaki && a.size() % 2)
-        throw std::invalid_argument(prefix(c.where) + "Kawasaki's condition needs an even number of creases at vertex " +
+        throw std::invalid_argument(prefix(c.where) +
+                                    "Kawasaki's condition needs an even number of creases at vertex " +
                                     std::to_string(c.vertex) + " (it has " + std::to_string(a.size()) + ")");
       Eigen::VectorXd gsum = Eigen::VectorXd::Zero(3 * p.num_nodes());
       double v = 0;
@@ -123,7 +133,8 @@ ConstraintValue evaluate_constraint(const ConstraintSpec& c, const SceneInstance
       return r;
     }
     case ConstraintKind::Reach: {
-      if (c.chain.size() < 2) throw std::invalid_argument(prefix(c.where) + "reach needs a chain of at least two nodes");
+      if (c.chain.size() < 2)
+        throw std::invalid_argument(prefix(c.where) + "reach needs a chain of at least two nodes");
       const int last = c.chain.back();
       Eigen::Vector3d ubar = Eigen::Vector3d::Zero();
       for (const auto& pd : scene.bc.prescribed)
@@ -138,7 +149,9 @@ ConstraintValue evaluate_constraint(const ConstraintSpec& c, const SceneInstance
         const int a = c.chain[k], b = c.chain[k + 1];
         const Eigen::Vector3d d = node3(p, b) - node3(p, a);
         const double l = d.norm();
-        if (!(l > 0)) throw std::invalid_argument(prefix(c.where) + "reach: nodes " + std::to_string(a) + " and " + std::to_string(b) + " coincide");
+        if (!(l > 0))
+          throw std::invalid_argument(prefix(c.where) + "reach: nodes " + std::to_string(a) + " and " +
+                                      std::to_string(b) + " coincide");
         L += l;
         g3.segment<3>(3 * b) -= d / l;  // d(-L)/dx_b
         g3.segment<3>(3 * a) += d / l;

@@ -35,13 +35,13 @@ using ResolveAt = std::function<bool(double x, const ZeroBracket& bracket, PathS
 
 struct ZeroSearch {
   enum Outcome {
-    OnZero,     ///< a re-solved state has |lambda_min| at round-off level: `last`
-    Tight,      ///< the bracket is narrower than the tolerance
-    Failed,     ///< a re-solve found no equilibrium (note set by ResolveAt)
-    Exhausted   ///< 60 re-solves
+    OnZero,    ///< a re-solved state has |lambda_min| at round-off level: `last`
+    Tight,     ///< the bracket is narrower than the tolerance
+    Failed,    ///< a re-solve found no equilibrium (note set by ResolveAt)
+    Exhausted  ///< 60 re-solves
   } outcome = Exhausted;
-  ZeroBracket bracket;   ///< the final bracket
-  PathState last;        ///< the last re-solved state (valid when solves > 0 and not only failed)
+  ZeroBracket bracket;  ///< the final bracket
+  PathState last;       ///< the last re-solved state (valid when solves > 0 and not only failed)
   bool have_last = false;
   int solves = 0;
   std::string note;

@@ -109,8 +109,8 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
     if (!v.ok()) {
       ev.ok = false;
       ev.objective_error = v.status == ObjectiveStatus::Error;
-      ev.message = (ev.objective_error && !wo.where.empty() ? wo.where + ": " : std::string()) + "objective '" + wo.name +
-                   (ev.objective_error ? "': " : "' is undefined at this design: ") + v.message;
+      ev.message = (ev.objective_error && !wo.where.empty() ? wo.where + ": " : std::string()) + "objective '" +
+                   wo.name + (ev.objective_error ? "': " : "' is undefined at this design: ") + v.message;
       return ev;
     }
     ev.objective += wo.weight * v.value;

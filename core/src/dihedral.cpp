@@ -34,9 +34,7 @@ using Row12 = Eigen::Matrix<double, 1, 12>;
 // Matrix [v]_x with [v]_x y = v x y.
 Mat3 cross_matrix(const Vec3& v) {
   Mat3 c;
-  c << 0, -v.z(), v.y(),
-       v.z(), 0, -v.x(),
-       -v.y(), v.x(), 0;
+  c << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
   return c;
 }
 
@@ -45,9 +43,9 @@ constexpr int J = 0, K = 3, I = 6, L = 9;
 
 }  // namespace
 
-double dihedral_angle(const Eigen::Vector3d& xj, const Eigen::Vector3d& xk,
-                      const Eigen::Vector3d& xi, const Eigen::Vector3d& xl,
-                      Eigen::Matrix<double, 12, 1>* grad, Eigen::Matrix<double, 12, 12>* hess) {
+double dihedral_angle(const Eigen::Vector3d& xj, const Eigen::Vector3d& xk, const Eigen::Vector3d& xi,
+                      const Eigen::Vector3d& xl, Eigen::Matrix<double, 12, 1>* grad,
+                      Eigen::Matrix<double, 12, 12>* hess) {
   const Vec3 e = xk - xj;
   const Vec3 u = xi - xj;
   const Vec3 w = xk - xl;
@@ -101,10 +99,8 @@ double dihedral_angle(const Eigen::Vector3d& xj, const Eigen::Vector3d& xk,
   const Row12 de_len = (e / e_len).transpose() * de;
 
   // dg_i and dg_l from the rule for f(v) = c v / |v|^2 (c = |e| resp. -|e|).
-  const Block3x12 Dgi = (e_len / mm) * (Id - (2.0 / mm) * m * m.transpose()) * dm +
-                        (m / mm) * de_len;
-  const Block3x12 Dgl = -(e_len / nn) * (Id - (2.0 / nn) * n * n.transpose()) * dn -
-                        (n / nn) * de_len;
+  const Block3x12 Dgi = (e_len / mm) * (Id - (2.0 / mm) * m * m.transpose()) * dm + (m / mm) * de_len;
+  const Block3x12 Dgl = -(e_len / nn) * (Id - (2.0 / nn) * n * n.transpose()) * dn - (n / nn) * de_len;
   // a = u.e/|e|^2 and b = w.e/|e|^2.
   const Row12 Da = (e.transpose() * du + (u - 2 * a * e).transpose() * de) / ee;
   const Row12 Db = (e.transpose() * dw + (w - 2 * b * e).transpose() * de) / ee;

@@ -20,12 +20,16 @@ namespace {
 class DisplacementPath {
  public:
   DisplacementPath(const Model& model, const BoundaryConditions& bc, const PathOptions& opt)
-      : bc_(bc), opt_(opt), c_(model, bc.free_dofs(model.num_dofs()), opt.linear_solver, opt.threads, opt.dense_eigen_max_dofs),
+      : bc_(bc),
+        opt_(opt),
+        c_(model, bc.free_dofs(model.num_dofs()), opt.linear_solver, opt.threads, opt.dense_eigen_max_dofs),
         nominal_(1.0 / opt.increments),
         // Step cutting halves the step down to this and no further (a converged small step must
         // not let the next failures halve it again: the path would creep towards a fold for
         // ever), and a path gets at most max_substeps tries.
-        min_dt_(std::ldexp(nominal_, -opt.max_cuts)), max_substeps_(50L * opt.increments + 100), dt_(nominal_) {
+        min_dt_(std::ldexp(nominal_, -opt.max_cuts)),
+        max_substeps_(50L * opt.increments + 100),
+        dt_(nominal_) {
     c_.inertia_labels =
         opt.stability && use_inertia_labels(opt.labels, static_cast<int>(c_.free().size()), opt.dense_eigen_max_dofs);
   }
@@ -128,8 +132,8 @@ Summary DisplacementPath::equilibrate(const Eigen::VectorXd& from, double t0, do
 DisplacementPath::Try DisplacementPath::attempt(double t1, Eigen::VectorXd& trial, Summary& ns, std::string& jump_up) {
   // The secant needs two states of one branch: none across a branch switch.
   const size_t n = res_.states.size();
-  const bool one_branch = n >= 2 && (res_.events.empty() || res_.events.back().step < step_ ||
-                                     res_.events.back().kind != "branch-switch");
+  const bool one_branch =
+      n >= 2 && (res_.events.empty() || res_.events.back().step < step_ || res_.events.back().kind != "branch-switch");
   ns = equilibrate(u_, t_, t1, trial, one_branch ? &res_.states[n - 2] : nullptr);
   total_newton_ += ns.iterations;
   auto descend_from_last = [&](Eigen::VectorXd& down) {
@@ -270,8 +274,9 @@ int DisplacementPath::refine_critical(const PathState& lo_state, const PathState
     at.displacement = b.lo.displacement + x * (b.hi.displacement - b.lo.displacement);
     const double ends = std::max(std::abs(lo_state.lowest_eigenvalues[0]), std::abs(hi_state.lowest_eigenvalues[0]));
     if (std::min(std::abs(b.f_lo), std::abs(b.f_hi)) > 1e-3 * ends)
-      *note = "; the lowest eigenvalue jumps there instead of passing through zero: the path changes branch "
-              "inside this increment";
+      *note =
+          "; the lowest eigenvalue jumps there instead of passing through zero: the path changes branch "
+          "inside this increment";
   } else if (z.outcome == ZeroSearch::Exhausted) {
     *note = "; refinement stopped after " + std::to_string(z.solves) + " re-solves";
   }

@@ -73,8 +73,7 @@ void spring_local(const Model& m, const PlanarSpring& s, const Eigen::VectorXd& 
   Eigen::Matrix<double, 6, 6> Hp;
   auto P = [&](const Eigen::VectorXd& v, int n) { return Eigen::Vector2d(v[2 * n], v[2 * n + 1]); };
   const bool need_h = want & (kHess | kMixed);
-  const double phi = planar_angle(P(x, s.n[0]), P(x, s.n[1]), P(x, s.n[2]), s.theta0, &gp,
-                                  need_h ? &Hp : nullptr);
+  const double phi = planar_angle(P(x, s.n[0]), P(x, s.n[1]), P(x, s.n[2]), s.theta0, &gp, need_h ? &Hp : nullptr);
   // Planar springs carry their stiffness directly: length scale 1.
   const SpringLawEval e = law.evaluate(phi, s.theta0, 1.0);
   L.U = e.U;
@@ -95,8 +94,7 @@ void hinge_local(const Model& m, const Hinge& h, const Eigen::VectorXd& x, int w
   Eigen::Matrix<double, 12, 12> Ht;
   auto P = [&](const Eigen::VectorXd& v, int n) { return Eigen::Vector3d(v[3 * n], v[3 * n + 1], v[3 * n + 2]); };
   const bool need_h = want & (kHess | kMixed);
-  const double th = dihedral_angle(P(x, h.n[0]), P(x, h.n[1]), P(x, h.n[2]), P(x, h.n[3]), &gt,
-                                   need_h ? &Ht : nullptr);
+  const double th = dihedral_angle(P(x, h.n[0]), P(x, h.n[1]), P(x, h.n[2]), P(x, h.n[3]), &gt, need_h ? &Ht : nullptr);
   SpringLawEval e = law.evaluate(th, h.theta0, h.L0);
   if (want & kUnit) {  // per unit stiffness factor, for d(stiffness_factor)/dX0
     L.U1 = e.U;

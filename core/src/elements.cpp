@@ -5,8 +5,7 @@
 
 namespace oristudio {
 
-double bar_length(const double* xa, const double* xb, int dim, Eigen::VectorXd* grad,
-                  Eigen::MatrixXd* hess) {
+double bar_length(const double* xa, const double* xb, int dim, Eigen::VectorXd* grad, Eigen::MatrixXd* hess) {
   Eigen::VectorXd d(dim);
   for (int c = 0; c < dim; ++c) d[c] = xb[c] - xa[c];
   const double l = d.norm();
@@ -32,9 +31,7 @@ double bar_length(const double* xa, const double* xb, int dim, Eigen::VectorXd* 
 
 namespace {
 // Polar angle alpha(r) = atan2(r.y, r.x): gradient (-y, x)/rho^2 and its Hessian.
-Eigen::Vector2d polar_gradient(const Eigen::Vector2d& r) {
-  return Eigen::Vector2d(-r.y(), r.x()) / r.squaredNorm();
-}
+Eigen::Vector2d polar_gradient(const Eigen::Vector2d& r) { return Eigen::Vector2d(-r.y(), r.x()) / r.squaredNorm(); }
 Eigen::Matrix2d polar_hessian(const Eigen::Vector2d& r) {
   const double x = r.x(), y = r.y(), rho4 = r.squaredNorm() * r.squaredNorm();
   Eigen::Matrix2d H;
@@ -43,9 +40,8 @@ Eigen::Matrix2d polar_hessian(const Eigen::Vector2d& r) {
 }
 }  // namespace
 
-double planar_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c,
-                    double reference, Eigen::Matrix<double, 6, 1>* grad,
-                    Eigen::Matrix<double, 6, 6>* hess) {
+double planar_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, double reference,
+                    Eigen::Matrix<double, 6, 1>* grad, Eigen::Matrix<double, 6, 6>* hess) {
   const Eigen::Vector2d ra = a - b, rc = c - b;
   const double cross = ra.x() * rc.y() - ra.y() * rc.x();
   const double dot = ra.dot(rc);

@@ -14,8 +14,8 @@ EnergyBarrier find_energy_barrier(const std::vector<double>& E, const std::vecto
   const int n = static_cast<int>(std::min(E.size(), R.size()));
   first = std::max(first, 0);
   if (first >= n - 1) {
-    b.message = "the path has " + std::to_string(n) + " states, none after state " + std::to_string(first) +
-                " to fall into";
+    b.message =
+        "the path has " + std::to_string(n) + " states, none after state " + std::to_string(first) + " to fall into";
     return b;
   }
   double scale = 0;

@@ -16,23 +16,34 @@ namespace oristudio {
 
 const char* to_string(LinearSolverKind kind) {
   switch (kind) {
-    case LinearSolverKind::Auto: return "auto";
-    case LinearSolverKind::DenseLDLT: return "dense";
-    case LinearSolverKind::SimplicialLDLT: return "simplicial";
-    case LinearSolverKind::Cholmod: return "cholmod";
-    case LinearSolverKind::Mumps: return "mumps";
+    case LinearSolverKind::Auto:
+      return "auto";
+    case LinearSolverKind::DenseLDLT:
+      return "dense";
+    case LinearSolverKind::SimplicialLDLT:
+      return "simplicial";
+    case LinearSolverKind::Cholmod:
+      return "cholmod";
+    case LinearSolverKind::Mumps:
+      return "mumps";
   }
   return "auto";
 }
 
 bool parse_linear_solver(const std::string& name, LinearSolverKind* kind) {
   LinearSolverKind k;
-  if (name == "auto") k = LinearSolverKind::Auto;
-  else if (name == "dense" || name == "dense-ldlt") k = LinearSolverKind::DenseLDLT;
-  else if (name == "simplicial" || name == "simplicial-ldlt" || name == "eigen") k = LinearSolverKind::SimplicialLDLT;
-  else if (name == "cholmod") k = LinearSolverKind::Cholmod;
-  else if (name == "mumps") k = LinearSolverKind::Mumps;
-  else return false;
+  if (name == "auto")
+    k = LinearSolverKind::Auto;
+  else if (name == "dense" || name == "dense-ldlt")
+    k = LinearSolverKind::DenseLDLT;
+  else if (name == "simplicial" || name == "simplicial-ldlt" || name == "eigen")
+    k = LinearSolverKind::SimplicialLDLT;
+  else if (name == "cholmod")
+    k = LinearSolverKind::Cholmod;
+  else if (name == "mumps")
+    k = LinearSolverKind::Mumps;
+  else
+    return false;
   if (kind) *kind = k;
   return true;
 }
@@ -93,7 +104,10 @@ struct Cholmod {
     c.method[0].ordering = CHOLMOD_AMD;
     c.method[1].ordering = CHOLMOD_METIS;
   }
-  ~Cholmod() { reset(); cholmod_finish(&c); }
+  ~Cholmod() {
+    reset();
+    cholmod_finish(&c);
+  }
   void reset() {
     if (llt) cholmod_free_factor(&llt, &c);
     if (ldl) cholmod_free_factor(&ldl, &c);
@@ -329,7 +343,7 @@ struct SymmetricSolver::Impl {
         }
         dldlt.compute(M);
         ++stats.factorizations;
-            dense_ldlt = true;
+        dense_ldlt = true;
         backend = "dense-ldlt";
         if (dldlt.info() != Eigen::Success) break;
         indefinite = (dldlt.vectorD().array() <= 0).any();
@@ -354,7 +368,7 @@ struct SymmetricSolver::Impl {
       case LinearSolverKind::Auto:
         sldlt.factorize(A);
         ++stats.factorizations;
-            backend = "simplicial-ldlt";
+        backend = "simplicial-ldlt";
         if (sldlt.info() != Eigen::Success) break;
         indefinite = (sldlt.vectorD().array() <= 0).any();
         negative = static_cast<int>((sldlt.vectorD().array() < 0).count());
@@ -385,8 +399,10 @@ struct SymmetricSolver::Impl {
     switch (kind) {
       case LinearSolverKind::Mumps:
       case LinearSolverKind::DenseLDLT:
-        if (dense_ldlt) x = dldlt.solve(b);
-        else x = dllt.solve(b);
+        if (dense_ldlt)
+          x = dldlt.solve(b);
+        else
+          x = dllt.solve(b);
         break;
       case LinearSolverKind::Cholmod:
 #ifdef ORISTUDIO_HAVE_CHOLMOD

@@ -21,9 +21,9 @@ namespace {
 struct Increment {
   Eigen::VectorXd u0;  ///< converged state it starts from, at load factor lam0
   double lam0 = 0;
-  double b = 0;        ///< load step b_lambda
+  double b = 0;          ///< load step b_lambda
   Eigen::VectorXd prev;  ///< the previous increment's first load-response vector (empty: first increment)
-  double sign = 1;     ///< generalized stiffness sign before the increment (updated past a limit point)
+  double sign = 1;       ///< generalized stiffness sign before the increment (updated past a limit point)
   /// The previous increment's change of the free dofs and of the load factor (empty: none);
   /// NewtonAcceleration::secant_predictor.
   Eigen::VectorXd secant;
@@ -66,7 +66,8 @@ Eigen::VectorXd load_vector(const BoundaryConditions& bc, int n) {
 }
 
 LoadPath::LoadPath(const Model& model, const BoundaryConditions& bc, const LoadPathOptions& opt)
-    : opt_(opt), c_(model, bc.free_dofs(model.num_dofs()), opt.linear_solver, opt.threads, opt.dense_eigen_max_dofs),
+    : opt_(opt),
+      c_(model, bc.free_dofs(model.num_dofs()), opt.linear_solver, opt.threads, opt.dense_eigen_max_dofs),
       F_(load_vector(bc, model.num_dofs())) {
   res_.free_dofs = c_.free();
   c_.inertia_labels =
@@ -102,8 +103,8 @@ bool LoadPath::increment(Increment& inc) {
   inc.u = inc.u0;
   inc.lam = inc.lam0;
   double last = std::numeric_limits<double>::infinity(), prev = last;  // |du| of the last two iterations
-  Eigen::VectorXd dp;   // load-response vector of the factorization at hand
-  bool chord = false;   // the factorization at hand is this increment's
+  Eigen::VectorXd dp;  // load-response vector of the factorization at hand
+  bool chord = false;  // the factorization at hand is this increment's
   for (inc.iterations = 1;; ++inc.iterations) {
     const int it = inc.iterations;
     Eigen::VectorXd g;
@@ -276,8 +277,8 @@ PathResult LoadPath::run() {
       if (++cuts > opt_.max_cuts) {
         c_.finish(res_, Termination::Diverged,
                   "MGDCM increment " + std::to_string(inc) + " failed to converge after " +
-                      std::to_string(opt_.max_cuts) + " reductions of the load step (lambda = " +
-                      std::to_string(lambda) + "); the path stops there",
+                      std::to_string(opt_.max_cuts) +
+                      " reductions of the load step (lambda = " + std::to_string(lambda) + "); the path stops there",
                   total_);
         return std::move(res_);
       }

@@ -38,10 +38,14 @@ int bucket_index(const std::string& bucket) {
 }
 
 void add_bucket(EnergySplit& e, const std::string& bucket, double U) {
-  if (bucket == "spring") e.spring += U;
-  else if (bucket == "fold") e.fold += U;
-  else if (bucket == "bend") e.bend += U;
-  else e.bar += U;
+  if (bucket == "spring")
+    e.spring += U;
+  else if (bucket == "fold")
+    e.fold += U;
+  else if (bucket == "bend")
+    e.bend += U;
+  else
+    e.bar += U;
 }
 
 }  // namespace
@@ -92,16 +96,18 @@ void walk_elements(const Model& m, const Eigen::VectorXd& x, int want, F&& visit
     const PlanarSpring& s = m.springs[k];
     if (m.families[s.family].is_null()) continue;
     spring_local(m, s, x, want, L);
-    if (visit(L, m.families[s.family],
-              [&] { return "spring " + std::to_string(k) + " (nodes " + nodes(s.n, 3) + ", " + family(s.family) + ")"; }))
+    if (visit(L, m.families[s.family], [&] {
+          return "spring " + std::to_string(k) + " (nodes " + nodes(s.n, 3) + ", " + family(s.family) + ")";
+        }))
       return;
   }
   for (size_t k = 0; k < m.hinges.size(); ++k) {
     const Hinge& h = m.hinges[k];
     if (m.families[h.family].is_null()) continue;
     hinge_local(m, h, x, want, L);
-    if (visit(L, m.families[h.family],
-              [&] { return "hinge " + std::to_string(k) + " (nodes " + nodes(h.n, 4) + ", " + family(h.family) + ")"; }))
+    if (visit(L, m.families[h.family], [&] {
+          return "hinge " + std::to_string(k) + " (nodes " + nodes(h.n, 4) + ", " + family(h.family) + ")";
+        }))
       return;
   }
 }
@@ -180,11 +186,15 @@ double Model::energy_gradient_hessian(const Eigen::VectorXd& u, Eigen::VectorXd*
   const Eigen::VectorXd x = X0 + u;
   const int n = num_dofs();
   int want = kEnergy;
-  if (g) { want |= kGrad; g->setZero(n); }
+  if (g) {
+    want |= kGrad;
+    g->setZero(n);
+  }
   double E = 0;
   for_each_element(*this, x, want, [&](const Local& L, const Family&) {
     E += L.U;
-    if (g) for (int a = 0; a < L.ndof; ++a) (*g)[L.dofs[a]] += L.g[a];
+    if (g)
+      for (int a = 0; a < L.ndof; ++a) (*g)[L.dofs[a]] += L.g[a];
   });
   return E;
 }
@@ -203,11 +213,13 @@ void add_factor_sensitivities(const Model& m, const Eigen::VectorXd& x, Eigen::V
   auto add = [&](const FactorGradient& d, double d_scale) {
     for (const auto& [dof, v] : d) {
       if (gX) (*gX)[dof] += L.U1 * v;
-      if (trip) for (int a = 0; a < L.ndof; ++a) trip->emplace_back(L.dofs[a], dof, L.g1[a] * v);
+      if (trip)
+        for (int a = 0; a < L.ndof; ++a) trip->emplace_back(L.dofs[a], dof, L.g1[a] * v);
     }
     if (d_scale == 0) return;
     sU += L.U1 * d_scale;
-    if (trip) for (int a = 0; a < L.ndof; ++a) sg[L.dofs[a]] += L.g1[a] * d_scale;
+    if (trip)
+      for (int a = 0; a < L.ndof; ++a) sg[L.dofs[a]] += L.g1[a] * d_scale;
   };
   for (const auto& b : m.bars) {
     if (b.area_factor_dX0.empty() || m.families[b.family].is_null()) continue;
@@ -233,11 +245,15 @@ void Model::reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* g
   const Eigen::VectorXd x = X0 + u;
   const int n = num_dofs();
   int want = 0;
-  if (gX) { want |= kRefGrad; gX->setZero(n); }
+  if (gX) {
+    want |= kRefGrad;
+    gX->setZero(n);
+  }
   std::vector<Eigen::Triplet<double>> trip;
   if (KuX) want |= kMixed;
   for_each_element(*this, x, want, [&](const Local& L, const Family&) {
-    if (gX) for (int a = 0; a < L.ndof; ++a) (*gX)[L.dofs[a]] += L.gX[a];
+    if (gX)
+      for (int a = 0; a < L.ndof; ++a) (*gX)[L.dofs[a]] += L.gX[a];
     if (KuX)
       for (int a = 0; a < L.ndof; ++a)
         for (int b = 0; b < L.ndof; ++b) trip.emplace_back(L.dofs[a], L.dofs[b], L.KuX(a, b));
@@ -286,12 +302,14 @@ Assembler::Assembler(const Model& model, std::vector<int> free_dofs, int threads
 
   // Elements that take part (null families cost nothing), in Model's order: bars, springs, hinges.
   auto fam_ok = [&](int f) {
-    if (f < 0 || f >= static_cast<int>(m.families.size())) throw std::invalid_argument("Assembler: element family out of range");
+    if (f < 0 || f >= static_cast<int>(m.families.size()))
+      throw std::invalid_argument("Assembler: element family out of range");
     return !m.families[f].is_null();
   };
   auto nodes_ok = [&](const int* v, int k) {
     for (int a = 0; a < k; ++a)
-      if (v[a] < 0 || v[a] >= nn) throw std::invalid_argument("Assembler: element refers to a node that does not exist");
+      if (v[a] < 0 || v[a] >= nn)
+        throw std::invalid_argument("Assembler: element refers to a node that does not exist");
   };
   long nslots = 0;
   for (size_t k = 0; k < m.bars.size(); ++k)
@@ -369,7 +387,8 @@ Assembler::Assembler(const Model& model, std::vector<int> free_dofs, int threads
   // Free dofs in the caller's order (ascending in practice; any order works).
   std::vector<int> map(n, -1);
   for (size_t k = 0; k < free_.size(); ++k) {
-    if (map[free_[k]] >= 0) throw std::invalid_argument("Assembler: free dof " + std::to_string(free_[k]) + " listed twice");
+    if (map[free_[k]] >= 0)
+      throw std::invalid_argument("Assembler: free dof " + std::to_string(free_[k]) + " listed twice");
     map[free_[k]] = static_cast<int>(k);
   }
   const int nf = static_cast<int>(free_.size());

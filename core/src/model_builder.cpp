@@ -16,26 +16,36 @@ const OptionSpecList<ModelOptions>& ModelOptions::Declared() {
              std::vector<std::pair<std::string, PanelScheme>>{{"N4B5", PanelScheme::N4B5}, {"N5B8", PanelScheme::N5B8}},
              "panel discretisation: N4B5 (shorter diagonal, MERLIN v1) or N5B8 (centre node, MERLIN2)")
         .noun("panel scheme");
-    o.choice("centre", &M::centre,
-             std::vector<std::pair<std::string, PanelCentre>>{{"crossing", PanelCentre::DiagonalCrossing},
-                                                              {"shorter-diagonal", PanelCentre::ShorterDiagonal}},
-             "N5B8 centre node: where the diagonals cross, or on the shorter diagonal (MERLIN2: a non-planar quad bends "
-             "along it)")
+    o.choice(
+         "centre", &M::centre,
+         std::vector<std::pair<std::string, PanelCentre>>{{"crossing", PanelCentre::DiagonalCrossing},
+                                                          {"shorter-diagonal", PanelCentre::ShorterDiagonal}},
+         "N5B8 centre node: where the diagonals cross, or on the shorter diagonal (MERLIN2: a non-planar quad bends "
+         "along it)")
         .noun("panel centre")
         .when([](const M& m) { return m.panels == PanelScheme::N5B8; }, "panels: N5B8");
-    o.choice("bend_rest", &M::bend_rest,
-             std::vector<std::pair<std::string, BendRest>>{{"flat", BendRest::Flat}, {"as-is", BendRest::AsIs}, {"angle", BendRest::Angle}},
-             "bending hinges rest flat (theta0 = pi), at their initial angle, or at bend_rest_angle (MERLIN2's ZeroBend)")
+    o.choice(
+         "bend_rest", &M::bend_rest,
+         std::vector<std::pair<std::string, BendRest>>{
+             {"flat", BendRest::Flat}, {"as-is", BendRest::AsIs}, {"angle", BendRest::Angle}},
+         "bending hinges rest flat (theta0 = pi), at their initial angle, or at bend_rest_angle (MERLIN2's ZeroBend)")
         .noun("bend rest");
-    o.real("bend_rest_angle", &M::bend_rest_angle, "rest angle of every bending hinge, degrees (MERLIN2's ZeroBend value)")
-        .greater_than(0).less_than(360)
+    o.real("bend_rest_angle", &M::bend_rest_angle,
+           "rest angle of every bending hinge, degrees (MERLIN2's ZeroBend value)")
+        .greater_than(0)
+        .less_than(360)
         .when([](const M& m) { return m.bend_rest == BendRest::Angle; }, "bend_rest: angle");
-    o.boolean("bar_areas", [](M& m) -> bool& { return m.bar_areas.enabled; },
-              "bar areas calibrated from the sheet (minimum-norm, after Filipov et al.): a mapping {thickness, nu}");
-    o.real("bar_areas.thickness", [](M& m) -> double& { return m.bar_areas.thickness; }, "sheet thickness t")
-        .greater_than(0).required();
-    o.real("bar_areas.nu", [](M& m) -> double& { return m.bar_areas.nu; }, "Poisson's ratio of the sheet")
-        .at_least(0).less_than(0.5);
+    o.boolean(
+        "bar_areas", [](M& m) -> bool& { return m.bar_areas.enabled; },
+        "bar areas calibrated from the sheet (minimum-norm, after Filipov et al.): a mapping {thickness, nu}");
+    o.real(
+         "bar_areas.thickness", [](M& m) -> double& { return m.bar_areas.thickness; }, "sheet thickness t")
+        .greater_than(0)
+        .required();
+    o.real(
+         "bar_areas.nu", [](M& m) -> double& { return m.bar_areas.nu; }, "Poisson's ratio of the sheet")
+        .at_least(0)
+        .less_than(0.5);
     o.boolean("fold_every_shared_edge", &M::fold_every_shared_edge,
               "every edge two panels share is a fold hinge, 'F' and 'J' edges too (MERLIN2 knows no assignments)");
     o.real("tangent_shift", &M::tangent_shift,
@@ -51,7 +61,9 @@ bool ModelOptions::IsValid(std::string* error) const {
   if (!Declared().check(*this, error)) return false;
   if (!calibrator) return true;
   if (bar_areas.enabled) {
-    if (error) *error = "bar_areas: a sheet calibrator (" + calibrator->name() + ") and bar_areas are two calibrations of the bar areas: choose one";
+    if (error)
+      *error = "bar_areas: a sheet calibrator (" + calibrator->name() +
+               ") and bar_areas are two calibrations of the bar areas: choose one";
     return false;
   }
   std::string why;
@@ -132,8 +144,8 @@ void calibrated_factor(const std::map<EdgeKey, CalibratedValue>& values, EdgeKey
   if (it == values.end()) return;
   const double own = family.kind == ElementKind::Bar ? family.bar_law->area() : family.spring_law->stiffness();
   if (!(own > 0))
-    throw std::invalid_argument(calibrator.name() + ": the law '" + family.law_name + "' of family '" + family.name + "' has no " +
-                                what + " to calibrate (use " + use + ")");
+    throw std::invalid_argument(calibrator.name() + ": the law '" + family.law_name + "' of family '" + family.name +
+                                "' has no " + what + " to calibrate (use " + use + ")");
   *factor = it->second.value / own;
   for (const auto& [dof, v] : it->second.d) d->emplace_back(dof, v / own);
   *d_scale = it->second.d_scale / own;
@@ -141,8 +153,7 @@ void calibrated_factor(const std::map<EdgeKey, CalibratedValue>& values, EdgeKey
 
 }  // namespace
 
-Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws,
-                  const ModelOptions& options) {
+Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws, const ModelOptions& options) {
   Model m;
   m.dim = pattern.dim;
   if (m.dim != 2 && m.dim != 3) throw std::invalid_argument("pattern dimension must be 2 or 3");
@@ -161,7 +172,8 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     throw std::invalid_argument((calibrator ? calibrator->name() : std::string("bar_areas")) +
                                 ": calibrated bar areas need a pattern with faces (panels)");
   if (!pattern.faces.empty()) {
-    if (m.dim != 3) throw std::invalid_argument("faces (panels) need a 3D pattern; planar patterns list bars and springs");
+    if (m.dim != 3)
+      throw std::invalid_argument("faces (panels) need a 3D pattern; planar patterns list bars and springs");
     Triangulation tri;
     if (options.fold_every_shared_edge) {
       Pattern p = pattern;
@@ -204,12 +216,14 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     f.law_name = it->second.law_name;
     f.bucket = bucket_for(kind, name);
     if (kind == ElementKind::Bar) {
-      if (!it->second.bar_law) throw std::invalid_argument("family '" + name + "' holds bars but its law '" + it->second.law_name + "' is not a bar law");
+      if (!it->second.bar_law)
+        throw std::invalid_argument("family '" + name + "' holds bars but its law '" + it->second.law_name +
+                                    "' is not a bar law");
       f.bar_law = it->second.bar_law;
     } else {
       if (!it->second.spring_law)
-        throw std::invalid_argument("family '" + name + "' holds rotational springs but its law '" + it->second.law_name +
-                                    "' is not a spring law");
+        throw std::invalid_argument("family '" + name + "' holds rotational springs but its law '" +
+                                    it->second.law_name + "' is not a spring law");
       f.spring_law = it->second.spring_law;
     }
     m.families.push_back(f);
@@ -218,7 +232,8 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
 
   const int nn = static_cast<int>(nodes.rows());
   auto check_node = [&](int v, const std::string& what) {
-    if (v < 0 || v >= nn) throw std::invalid_argument(what + " refers to node " + std::to_string(v) + ", which does not exist");
+    if (v < 0 || v >= nn)
+      throw std::invalid_argument(what + " refers to node " + std::to_string(v) + ", which does not exist");
   };
   for (size_t k = 0; k < bars.size(); ++k) {
     const auto& b = bars[k];
@@ -236,7 +251,8 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
       if (it != areas.end()) {
         const double law_area = m.families[f].bar_law->area();
         if (!(law_area > 0))
-          throw std::invalid_argument("bar_areas: the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
+          throw std::invalid_argument("bar_areas: the law '" + m.families[f].law_name + "' of family '" +
+                                      m.families[f].name +
                                       "' has no cross-section area to calibrate (use a law such as ogden-bar)");
         bar.area_factor = it->second / law_area;
       }

@@ -37,8 +37,8 @@ struct MumpsLdlt::Impl {
     icntl(id, 2) = -1;
     icntl(id, 3) = -1;
     icntl(id, 4) = 0;
-    icntl(id, 7) = 5;   // ordering: METIS, as CHOLMOD's (MUMPS' automatic choice: docs/performance.md)
-    icntl(id, 14) = 40; // 40 % extra working space: delayed pivots of indefinite tangents
+    icntl(id, 7) = 5;    // ordering: METIS, as CHOLMOD's (MUMPS' automatic choice: docs/performance.md)
+    icntl(id, 14) = 40;  // 40 % extra working space: delayed pivots of indefinite tangents
   }
   ~Impl() {
     if (!started) return;

@@ -18,7 +18,8 @@ double force_scale(const Eigen::VectorXd& g, const std::vector<int>& free, doubl
   std::vector<char> isfree(g.size(), 0);
   for (int d : free) isfree[d] = 1;
   double react = 0;
-  for (int d = 0; d < g.size(); ++d) if (!isfree[d]) react += g[d] * g[d];
+  for (int d = 0; d < g.size(); ++d)
+    if (!isfree[d]) react += g[d] * g[d];
   react = std::sqrt(react);
   return std::max({react, kmax * size, 1e-300});
 }

@@ -24,13 +24,13 @@ namespace detail {
 /// The iterate a step starts from.
 struct NewtonIterate {
   double E = 0;
-  Eigen::VectorXd g;   ///< gradient, all dofs
-  Eigen::VectorXd r;   ///< residual of the free dofs
-  double rn = 0;       ///< |r|
-  double scale = 0;    ///< force scale of the relative residual
-  double kdiag = 0;    ///< max |K_ii| of the free-dof tangent
-  bool converged_residual = false;  ///< |r| already meets the residual tolerance
-  double length = 1;   ///< length scale of the correction test
+  Eigen::VectorXd g;                                           ///< gradient, all dofs
+  Eigen::VectorXd r;                                           ///< residual of the free dofs
+  double rn = 0;                                               ///< |r|
+  double scale = 0;                                            ///< force scale of the relative residual
+  double kdiag = 0;                                            ///< max |K_ii| of the free-dof tangent
+  bool converged_residual = false;                             ///< |r| already meets the residual tolerance
+  double length = 1;                                           ///< length scale of the correction test
   double last_step = std::numeric_limits<double>::infinity();  ///< |du| of the last two steps taken
   double prev_step = std::numeric_limits<double>::infinity();
 };

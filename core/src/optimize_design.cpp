@@ -18,18 +18,30 @@ namespace {
 
 const char* nlopt_words(nlopt_result r) {
   switch (r) {
-    case NLOPT_SUCCESS: return "success";
-    case NLOPT_STOPVAL_REACHED: return "objective reached the stop value";
-    case NLOPT_FTOL_REACHED: return "relative/absolute change of the objective below ftol";
-    case NLOPT_XTOL_REACHED: return "relative change of the design below xtol (step tolerance)";
-    case NLOPT_MAXEVAL_REACHED: return "evaluation budget (max_evaluations) exhausted";
-    case NLOPT_MAXTIME_REACHED: return "time budget exhausted";
-    case NLOPT_FAILURE: return "NLopt failure (often: the algorithm does not support this kind of constraint)";
-    case NLOPT_INVALID_ARGS: return "invalid arguments (bounds, start point, or a constraint the algorithm does not support)";
-    case NLOPT_OUT_OF_MEMORY: return "out of memory";
-    case NLOPT_ROUNDOFF_LIMITED: return "roundoff errors limited progress";
-    case NLOPT_FORCED_STOP: return "stopped by OriStudio";
-    default: return "unknown result";
+    case NLOPT_SUCCESS:
+      return "success";
+    case NLOPT_STOPVAL_REACHED:
+      return "objective reached the stop value";
+    case NLOPT_FTOL_REACHED:
+      return "relative/absolute change of the objective below ftol";
+    case NLOPT_XTOL_REACHED:
+      return "relative change of the design below xtol (step tolerance)";
+    case NLOPT_MAXEVAL_REACHED:
+      return "evaluation budget (max_evaluations) exhausted";
+    case NLOPT_MAXTIME_REACHED:
+      return "time budget exhausted";
+    case NLOPT_FAILURE:
+      return "NLopt failure (often: the algorithm does not support this kind of constraint)";
+    case NLOPT_INVALID_ARGS:
+      return "invalid arguments (bounds, start point, or a constraint the algorithm does not support)";
+    case NLOPT_OUT_OF_MEMORY:
+      return "out of memory";
+    case NLOPT_ROUNDOFF_LIMITED:
+      return "roundoff errors limited progress";
+    case NLOPT_FORCED_STOP:
+      return "stopped by OriStudio";
+    default:
+      return "unknown result";
   }
 }
 
@@ -103,9 +115,10 @@ int worst_violated(const Eigen::VectorXd& c, const std::vector<ConstraintSpec>& 
 // In the optimizer's own scale (Ctx::f_scale, var_scale): the gradient of f / f_scale with
 // respect to p_i / var_scale_i is g_i var_scale_i / f_scale, and a constraint's gradient row is
 // scaled by var_scale the same way (its value keeps its own units).
-double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g_raw, const std::vector<DesignVariable>& v,
-                              const Eigen::VectorXd& c, const Eigen::MatrixXd& A_raw, const std::vector<ConstraintSpec>& cs,
-                              double f_scale, const Eigen::VectorXd& var_scale) {
+double first_order_optimality(const Eigen::VectorXd& x, const Eigen::VectorXd& g_raw,
+                              const std::vector<DesignVariable>& v, const Eigen::VectorXd& c,
+                              const Eigen::MatrixXd& A_raw, const std::vector<ConstraintSpec>& cs, double f_scale,
+                              const Eigen::VectorXd& var_scale) {
   const int n = static_cast<int>(x.size());
   const Eigen::VectorXd g = g_raw.cwiseProduct(var_scale) / f_scale;
   const Eigen::MatrixXd A = A_raw.size() ? Eigen::MatrixXd(A_raw * var_scale.asDiagonal()) : A_raw;
@@ -159,11 +172,13 @@ double objective_value(Ctx& c, unsigned n, const double* x, double* grad) {
     const double base = c.have_best ? c.best_f : c.sum->initial_objective;
     const double w = 1e3 * std::max(1.0, std::abs(base));
     const Eigen::VectorXd d = p - ref;
-    if (grad) for (unsigned i = 0; i < n; ++i) grad[i] = 2 * w * d[i];
+    if (grad)
+      for (unsigned i = 0; i < n; ++i) grad[i] = 2 * w * d[i];
     return base + w * (1e-3 + d.squaredNorm());
   }
   if (ev.numerical_geometry_jacobian) c.sum->numerical_geometry_jacobian = true;
-  if (grad) for (unsigned i = 0; i < n; ++i) grad[i] = ev.gradient[i];
+  if (grad)
+    for (unsigned i = 0; i < n; ++i) grad[i] = ev.gradient[i];
   const double viol = P.constraints.empty() ? 0.0 : violation(cv, P.constraints);
   const bool feasible = P.constraints.empty() || worst_violated(cv, P.constraints) < 0;
   const bool better = !c.have_best || (feasible && (!c.best_feasible || ev.objective < c.best_f)) ||
@@ -175,8 +190,9 @@ double objective_value(Ctx& c, unsigned n, const double* x, double* grad) {
     r.objective = ev.objective;
     r.design = p;
     r.max_constraint_violation = viol;
-    r.first_order_optimality = grad ? first_order_optimality(p, ev.gradient, P.variables, cv, A, P.constraints, c.f_scale, c.var_scale)
-                                  : std::nan("");
+    r.first_order_optimality =
+        grad ? first_order_optimality(p, ev.gradient, P.variables, cv, A, P.constraints, c.f_scale, c.var_scale)
+             : std::nan("");
     r.step = c.have_best ? (p - c.best_x).norm() : 0.0;
     c.sum->history.push_back(r);
     if (c.cb) c.cb(r);
@@ -187,7 +203,8 @@ double objective_value(Ctx& c, unsigned n, const double* x, double* grad) {
     c.have_best = true;
     // The projected gradient is blind to a violated equality (it projects onto the level set
     // through p, not onto h = 0): first-order optimality counts only at a feasible design.
-    if (grad && feasible && P.optimizer.optimality_tolerance > 0 && r.first_order_optimality <= P.optimizer.optimality_tolerance) {
+    if (grad && feasible && P.optimizer.optimality_tolerance > 0 &&
+        r.first_order_optimality <= P.optimizer.optimality_tolerance) {
       c.optimality_reached = true;
       if (c.opt) nlopt_force_stop(c.opt);
     }
@@ -200,7 +217,8 @@ double objective_cb(unsigned n, const double* x, double* grad, void* data) {
   try {
     const double f = objective_value(c, n, x, grad);
     if (c.f_scale != 1) {
-      if (grad) for (unsigned i = 0; i < n; ++i) grad[i] /= c.f_scale;
+      if (grad)
+        for (unsigned i = 0; i < n; ++i) grad[i] /= c.f_scale;
       return f / c.f_scale;
     }
     return f;
@@ -225,10 +243,12 @@ double constraint_cb(unsigned n, const double* x, double* grad, void* data) {
     Eigen::MatrixXd A;
     std::vector<ConstraintSpec> one{P.constraints[cc.index]};
     const Eigen::VectorXd v = evaluate_constraints(*cc.c->scene, P.variables, one, p, grad ? &A : nullptr);
-    if (grad) for (unsigned i = 0; i < n; ++i) grad[i] = A(0, i);
+    if (grad)
+      for (unsigned i = 0; i < n; ++i) grad[i] = A(0, i);
     return v[0];
   } catch (const std::exception&) {
-    if (grad) for (unsigned i = 0; i < n; ++i) grad[i] = 0;
+    if (grad)
+      for (unsigned i = 0; i < n; ++i) grad[i] = 0;
     return 1e3;  // an infeasible geometry violates the constraint
   }
 }
@@ -255,8 +275,10 @@ nlopt_result run_nlopt(Ctx& c, const std::vector<double>& lb, const std::vector<
   std::vector<ConCtx> cons(P.constraints.size());
   for (size_t k = 0; k < P.constraints.size(); ++k) {
     cons[k] = {&c, k};
-    if (P.constraints[k].equality()) nlopt_add_equality_constraint(o, constraint_cb, &cons[k], P.constraints[k].tolerance);
-    else nlopt_add_inequality_constraint(o, constraint_cb, &cons[k], 1e-12);
+    if (P.constraints[k].equality())
+      nlopt_add_equality_constraint(o, constraint_cb, &cons[k], P.constraints[k].tolerance);
+    else
+      nlopt_add_inequality_constraint(o, constraint_cb, &cons[k], 1e-12);
   }
   nlopt_set_xtol_rel(o, O.xtol_rel);
   nlopt_set_ftol_rel(o, O.ftol_rel);
@@ -285,8 +307,10 @@ void set_scales(Ctx& c, const OptimizerOptions& O, const std::vector<double>& lb
   if (std::isfinite(f0) && f0 > 1e-300) c.f_scale = f0;
   for (int i = 0; i < n; ++i) {
     const double range = ub[i] - lb[i];
-    if (std::isfinite(range) && range > 0) c.var_scale[i] = range;
-    else if (std::abs(p0[i]) > 0) c.var_scale[i] = std::abs(p0[i]);
+    if (std::isfinite(range) && range > 0)
+      c.var_scale[i] = range;
+    else if (std::abs(p0[i]) > 0)
+      c.var_scale[i] = std::abs(p0[i]);
   }
 }
 
@@ -347,7 +371,8 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
       std::vector<double> l2(n), u2(n), xk(pk.data(), pk.data() + n);
       for (unsigned i = 0; i < n; ++i) {
         const double range = std::isfinite(ub[i] - lb[i]) ? ub[i] - lb[i] : std::max(1.0, std::abs(pk[i]));
-        const double d = std::max(std::abs(pk[i] - p0[i]), O.move_limit_min * range) / (O.move_limit_iterations + k + 1);
+        const double d =
+            std::max(std::abs(pk[i] - p0[i]), O.move_limit_min * range) / (O.move_limit_iterations + k + 1);
         l2[i] = std::max(lb[i], pk[i] - d);
         u2[i] = std::min(ub[i], pk[i] + d);
       }
@@ -374,7 +399,8 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
   }
   const int bad = constraint_error.empty() ? worst_violated(sum.constraint_residuals, P.constraints) : -1;
   const char* advice =
-      "; try tighter optimizer tolerances (optimizer.xtol_rel, optimizer.ftol_rel; with AUGLAG they also bound the inner "
+      "; try tighter optimizer tolerances (optimizer.xtol_rel, optimizer.ftol_rel; with AUGLAG they also bound the "
+      "inner "
       "optimizer), another algorithm (optimizer.algorithm: LD_SLSQP or LN_COBYLA, or AUGLAG with another "
       "inner_algorithm) or more evaluations (optimizer.max_evaluations)";
   std::ostringstream m;
@@ -412,7 +438,8 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
     sum.termination = c.have_best ? Termination::Failed : Termination::Diverged;
     m << "NLopt stopped: " << nlopt_words(r);
   }
-  if (c.failures > 0 && c.objective_error.empty()) m << " (" << c.failures << " trial designs rejected; last: " << c.last_failure << ")";
+  if (c.failures > 0 && c.objective_error.empty())
+    m << " (" << c.failures << " trial designs rejected; last: " << c.last_failure << ")";
   sum.message = m.str();
   sum.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return sum;

@@ -35,7 +35,8 @@ const OptionSpecList<OptimizerOptions>& OptimizerOptions::Declared() {
     o.real("optimality_tolerance", &OptimizerOptions::optimality_tolerance,
            "stop at a feasible design whose projected gradient's inf-norm is below this (delta_opt of eq. 27)")
         .at_least(0);
-    o.choice("scaling", &OptimizerOptions::scaling, std::vector<std::pair<std::string, std::string>>{{"initial", "initial"}, {"none", "none"}},
+    o.choice("scaling", &OptimizerOptions::scaling,
+             std::vector<std::pair<std::string, std::string>>{{"initial", "initial"}, {"none", "none"}},
              "initial: the optimizer sees f / |f(p0)| and optimality is measured against p / (upper - lower), "
              "so a problem scaled by any factor stops where the unscaled one does; none: f as it is, optimality "
              "absolute (fmincon's way)");
@@ -47,7 +48,8 @@ const OptionSpecList<OptimizerOptions>& OptimizerOptions::Declared() {
               "N of eq. (28): update k moves variable i by at most |p_i - p_i^0| / (N + k + 1)")
         .at_least(0);
     o.real("move_limit.min", &OptimizerOptions::move_limit_min, "... and at least this times (upper - lower)")
-        .at_least(0).at_most(1);
+        .at_least(0)
+        .at_most(1);
     return o;
   }();
   return d;

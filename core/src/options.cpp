@@ -14,7 +14,10 @@ bool infinite_ok(const OptionInfo& o, double x) { return o.infinity_ok && x > 0 
 
 // A real or integer value against the bounds.
 bool in_range(const OptionInfo& o, double x, const std::string& shown, std::string* why) {
-  auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
   if (std::isnan(x)) return fail("value " + shown + " is not a number (NaN is not accepted)");
   if (std::isinf(x) && !infinite_ok(o, x))
     return fail("value " + shown + " is infinite: only finite numbers are accepted" +
@@ -49,7 +52,10 @@ std::string OptionInfo::range_string() const {
 }
 
 bool OptionInfo::admits(const ParamValue& v, std::string* why) const {
-  auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
   switch (spec.type) {
     case ParamType::Real: {
       if (auto d = std::get_if<double>(&v)) return in_range(*this, *d, num(*d), why);

@@ -7,11 +7,16 @@ namespace oristudio {
 
 const char* to_string(ParamType t) {
   switch (t) {
-    case ParamType::Real: return "real";
-    case ParamType::Integer: return "integer";
-    case ParamType::Boolean: return "boolean";
-    case ParamType::String: return "string";
-    case ParamType::RealList: return "list of reals";
+    case ParamType::Real:
+      return "real";
+    case ParamType::Integer:
+      return "integer";
+    case ParamType::Boolean:
+      return "boolean";
+    case ParamType::String:
+      return "string";
+    case ParamType::RealList:
+      return "list of reals";
   }
   return "?";
 }
@@ -63,24 +68,39 @@ bool ParamSpec::admits(const ParamValue& v, std::string* why) const {
   switch (type) {
     case ParamType::Real: {
       double x;
-      if (auto d = std::get_if<double>(&v)) x = *d;
-      else if (auto i = std::get_if<long>(&v)) x = static_cast<double>(*i);
-      else { if (why) *why = "expected a real number"; return false; }
+      if (auto d = std::get_if<double>(&v))
+        x = *d;
+      else if (auto i = std::get_if<long>(&v))
+        x = static_cast<double>(*i);
+      else {
+        if (why) *why = "expected a real number";
+        return false;
+      }
       return in_range(*this, x, why);
     }
     case ParamType::Integer: {
       auto i = std::get_if<long>(&v);
-      if (!i) { if (why) *why = "expected an integer"; return false; }
+      if (!i) {
+        if (why) *why = "expected an integer";
+        return false;
+      }
       return in_range(*this, static_cast<double>(*i), why);
     }
     case ParamType::Boolean:
-      if (!std::holds_alternative<bool>(v)) { if (why) *why = "expected true or false"; return false; }
+      if (!std::holds_alternative<bool>(v)) {
+        if (why) *why = "expected true or false";
+        return false;
+      }
       return true;
     case ParamType::String: {
       auto s = std::get_if<std::string>(&v);
-      if (!s) { if (why) *why = "expected a string"; return false; }
+      if (!s) {
+        if (why) *why = "expected a string";
+        return false;
+      }
       if (!choices.empty()) {
-        for (const auto& c : choices) if (c == *s) return true;
+        for (const auto& c : choices)
+          if (c == *s) return true;
         if (why) *why = "\"" + *s + "\" is not " + range_string();
         return false;
       }
@@ -88,8 +108,12 @@ bool ParamSpec::admits(const ParamValue& v, std::string* why) const {
     }
     case ParamType::RealList: {
       auto l = std::get_if<std::vector<double>>(&v);
-      if (!l) { if (why) *why = "expected a list of real numbers"; return false; }
-      for (double x : *l) if (!in_range(*this, x, why)) return false;
+      if (!l) {
+        if (why) *why = "expected a list of real numbers";
+        return false;
+      }
+      for (double x : *l)
+        if (!in_range(*this, x, why)) return false;
       return true;
     }
   }
@@ -104,34 +128,50 @@ ParamSpecList::Ref ParamSpecList::add(ParamSpec s) {
 }
 
 ParamSpecList::Ref ParamSpecList::real(const std::string& n, std::optional<double> d, const std::string& doc) {
-  ParamSpec s; s.name = n; s.type = ParamType::Real; s.doc = doc;
+  ParamSpec s;
+  s.name = n;
+  s.type = ParamType::Real;
+  s.doc = doc;
   if (d) s.default_value = *d;
   return add(std::move(s));
 }
 ParamSpecList::Ref ParamSpecList::integer(const std::string& n, std::optional<long> d, const std::string& doc) {
-  ParamSpec s; s.name = n; s.type = ParamType::Integer; s.doc = doc;
+  ParamSpec s;
+  s.name = n;
+  s.type = ParamType::Integer;
+  s.doc = doc;
   if (d) s.default_value = *d;
   return add(std::move(s));
 }
 ParamSpecList::Ref ParamSpecList::boolean(const std::string& n, std::optional<bool> d, const std::string& doc) {
-  ParamSpec s; s.name = n; s.type = ParamType::Boolean; s.doc = doc;
+  ParamSpec s;
+  s.name = n;
+  s.type = ParamType::Boolean;
+  s.doc = doc;
   if (d) s.default_value = *d;
   return add(std::move(s));
 }
 ParamSpecList::Ref ParamSpecList::string(const std::string& n, std::optional<std::string> d, const std::string& doc) {
-  ParamSpec s; s.name = n; s.type = ParamType::String; s.doc = doc;
+  ParamSpec s;
+  s.name = n;
+  s.type = ParamType::String;
+  s.doc = doc;
   if (d) s.default_value = *d;
   return add(std::move(s));
 }
 ParamSpecList::Ref ParamSpecList::real_list(const std::string& n, std::optional<std::vector<double>> d,
                                             const std::string& doc) {
-  ParamSpec s; s.name = n; s.type = ParamType::RealList; s.doc = doc;
+  ParamSpec s;
+  s.name = n;
+  s.type = ParamType::RealList;
+  s.doc = doc;
   if (d) s.default_value = *d;
   return add(std::move(s));
 }
 
 const ParamSpec* ParamSpecList::find(const std::string& name) const {
-  for (const auto& s : specs_) if (s.name == name) return &s;
+  for (const auto& s : specs_)
+    if (s.name == name) return &s;
   return nullptr;
 }
 

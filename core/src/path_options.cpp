@@ -6,13 +6,15 @@ namespace oristudio {
 
 namespace {
 
-const char* kTolNote = "a relative tolerance below 1e-15 is under the roundoff of double precision "
-                       "(machine epsilon 2.2e-16) and cannot be reached";
+const char* kTolNote =
+    "a relative tolerance below 1e-15 is under the roundoff of double precision "
+    "(machine epsilon 2.2e-16) and cannot be reached";
 // A converged state may miss equilibrium by the tolerance times the force scale: above 1e-3 the
 // reported reactions could be off by more than a tenth of a percent (at 1 they were 18 % off).
 constexpr double kMaxRelativeTolerance = 1e-3;
-const char* kLooseTolNote = "a looser tolerance lets a 'converged' state miss equilibrium by that fraction of the "
-                            "forces (its reactions and energies would be wrong by as much)";
+const char* kLooseTolNote =
+    "a looser tolerance lets a 'converged' state miss equilibrium by that fraction of the "
+    "forces (its reactions and energies would be wrong by as much)";
 
 bool displacement_control(const PathOptions& o) { return o.control == PathControl::Displacement; }
 bool load_control(const PathOptions& o) { return o.control == PathControl::Load; }
@@ -21,9 +23,12 @@ bool load_control(const PathOptions& o) { return o.control == PathControl::Load;
 
 const char* to_string(StabilityLabels labels) {
   switch (labels) {
-    case StabilityLabels::Auto: return "auto";
-    case StabilityLabels::Eigenvalues: return "eigenvalues";
-    case StabilityLabels::Inertia: return "inertia";
+    case StabilityLabels::Auto:
+      return "auto";
+    case StabilityLabels::Eigenvalues:
+      return "eigenvalues";
+    case StabilityLabels::Inertia:
+      return "inertia";
   }
   return "auto";
 }
@@ -47,16 +52,24 @@ const OptionSpecList<NewtonOptions>& NewtonOptions::Declared() {
   static const OptionSpecList<NewtonOptions> d = [] {
     OptionSpecList<NewtonOptions> o;
     o.integer("max_iterations", &NewtonOptions::max_iterations, "Newton iterations per increment before it is cut")
-        .at_least(1).at_most(100000);
+        .at_least(1)
+        .at_most(100000);
     o.real("residual_tolerance", &NewtonOptions::residual_tolerance,
            "converged when |R_free| <= this * force scale (the reactions, or max |K_ii| * size)")
-        .at_least(kMinRelativeTolerance).at_most(kMaxRelativeTolerance).note(kTolNote).upper_note(kLooseTolNote);
+        .at_least(kMinRelativeTolerance)
+        .at_most(kMaxRelativeTolerance)
+        .note(kTolNote)
+        .upper_note(kLooseTolNote);
     o.real("correction_tolerance", &NewtonOptions::correction_tolerance,
            "... and the last correction |du| <= this * max(size, |u|)")
-        .at_least(kMinRelativeTolerance).at_most(kMaxRelativeTolerance).note(kTolNote).upper_note(kLooseTolNote);
+        .at_least(kMinRelativeTolerance)
+        .at_most(kMaxRelativeTolerance)
+        .note(kTolNote)
+        .upper_note(kLooseTolNote);
     o.boolean("line_search", &NewtonOptions::line_search, "backtracking (Armijo) line search on the energy");
     o.integer("max_line_search", &NewtonOptions::max_line_search, "halvings of a step by the line search")
-        .at_least(0).at_most(1000);
+        .at_least(0)
+        .at_most(1000);
     return o;
   }();
   return d;
@@ -73,24 +86,31 @@ const OptionSpecList<PathCommonOptions>& PathCommonOptions::Declared() {
               "lowest eigenvalues of the free-dof tangent at every state (stable / unstable labels)");
     const auto labels = [](const PathCommonOptions& p) { return p.stability; };
     o.integer("eigenvalues", &PathCommonOptions::num_eigenvalues, "number of lowest eigenvalues computed per state")
-        .at_least(1).at_most(100).when(labels, "stability: true");
+        .at_least(1)
+        .at_most(100)
+        .when(labels, "stability: true");
     o.real("stability_tolerance", &PathCommonOptions::stability_tolerance,
            "the stability rule (docs/solver.md): stable when lambda_min >= -this * max |K_ii|")
-        .at_least(0).less_than(1).when(labels, "stability: true");
+        .at_least(0)
+        .less_than(1)
+        .when(labels, "stability: true");
     o.boolean("refine_critical_points", &PathCommonOptions::refine_critical_points,
               "locate each zero crossing of the lowest eigenvalue by re-solving inside its increment "
               "(false: linear interpolation)")
         .when(labels, "stability: true");
     o.integer("dense_eigen_max_dofs", &PathCommonOptions::dense_eigen_max_dofs,
               "dense eigen-decomposition up to this many free dofs, shift-invert Lanczos above")
-        .at_least(0).at_most(100000).when(labels, "stability: true");
+        .at_least(0)
+        .at_most(100000)
+        .when(labels, "stability: true");
     std::vector<std::pair<std::string, StabilityLabels>> label_kinds;
     for (auto l : {StabilityLabels::Auto, StabilityLabels::Eigenvalues, StabilityLabels::Inertia})
       label_kinds.push_back({to_string(l), l});
     o.choice("labels", &PathCommonOptions::labels, label_kinds,
              "stability labels from eigenvalues or from the inertia of the factorization (Sylvester's law); "
              "auto: eigenvalues up to dense_eigen_max_dofs free dofs, inertia above (docs/solver.md)")
-        .noun("stability label method").when(labels, "stability: true");
+        .noun("stability label method")
+        .when(labels, "stability: true");
     std::vector<std::pair<std::string, LinearSolverKind>> solvers;
     for (auto k : {LinearSolverKind::Auto, LinearSolverKind::DenseLDLT, LinearSolverKind::SimplicialLDLT,
                    LinearSolverKind::Cholmod, LinearSolverKind::Mumps})
@@ -99,7 +119,8 @@ const OptionSpecList<PathCommonOptions>& PathCommonOptions::Declared() {
              "factorization of K_ff; auto chooses by size (docs/performance.md)")
         .noun("linear solver");
     o.integer("threads", &PathCommonOptions::threads, "element-loop threads; 0 = automatic by size, 1 = serial")
-        .at_least(0).at_most(64);
+        .at_least(0)
+        .at_most(64);
     return o;
   }();
   return d;
@@ -109,27 +130,39 @@ const OptionSpecList<LoadControlOptions>& LoadControlOptions::Declared() {
   static const OptionSpecList<LoadControlOptions> d = [] {
     OptionSpecList<LoadControlOptions> o;
     o.integer("increments", &LoadControlOptions::max_increments, "MGDCM increments at most")
-        .at_least(1).at_most(10000000);
+        .at_least(1)
+        .at_most(10000000);
     o.real("initial_load_factor", &LoadControlOptions::initial_load_factor,
            "load factor of the first increment (b_lambda); the loads give the direction")
         .greater_than(0);
     o.real("correction_tolerance", &LoadControlOptions::correction_tolerance,
            "converged when the correction |du| <= this * size ...")
-        .at_least(kMinRelativeTolerance).at_most(kMaxRelativeTolerance).note(kTolNote).upper_note(kLooseTolNote);
+        .at_least(kMinRelativeTolerance)
+        .at_most(kMaxRelativeTolerance)
+        .note(kTolNote)
+        .upper_note(kLooseTolNote);
     o.real("residual_tolerance", &LoadControlOptions::residual_tolerance, "... and |R| <= this * lambda |F|")
-        .at_least(kMinRelativeTolerance).at_most(kMaxRelativeTolerance).note(kTolNote).upper_note(kLooseTolNote);
+        .at_least(kMinRelativeTolerance)
+        .at_most(kMaxRelativeTolerance)
+        .note(kTolNote)
+        .upper_note(kLooseTolNote);
     o.integer("max_iterations", &LoadControlOptions::max_iterations, "MGDCM iterations per increment")
-        .at_least(2).at_most(100000);
+        .at_least(2)
+        .at_most(100000);
     o.integer("slow_iterations", &LoadControlOptions::slow_iterations,
               "more iterations than this halve the load step and redo the increment")
-        .at_least(1).at_most(100000);
+        .at_least(1)
+        .at_most(100000);
     o.integer("fast_iterations", &LoadControlOptions::fast_iterations,
               "fewer iterations than this grow the next load step by `growth`")
-        .at_least(0).at_most(100000);
+        .at_least(0)
+        .at_most(100000);
     o.real("growth", &LoadControlOptions::growth, "factor of the load step after a fast increment")
-        .at_least(1).at_most(10);
+        .at_least(1)
+        .at_most(10);
     o.integer("max_cuts", &LoadControlOptions::max_cuts, "halvings of the load step before the path stops")
-        .at_least(0).at_most(60);
+        .at_least(0)
+        .at_most(60);
     o.real("max_load_factor", &LoadControlOptions::max_load_factor, "stop once |lambda| reaches this (0: no limit)")
         .at_least(0);
     o.real("max_displacement", &LoadControlOptions::max_displacement,
@@ -143,8 +176,10 @@ const OptionSpecList<LoadControlOptions>& LoadControlOptions::Declared() {
 const OptionSpecList<LoadPathOptions>& LoadPathOptions::Declared() {
   static const OptionSpecList<LoadPathOptions> d = [] {
     OptionSpecList<LoadPathOptions> o;
-    o.include("", [](LoadPathOptions& s) -> PathCommonOptions& { return s; }, PathCommonOptions::Declared());
-    o.include("", [](LoadPathOptions& s) -> LoadControlOptions& { return s; }, LoadControlOptions::Declared());
+    o.include(
+        "", [](LoadPathOptions& s) -> PathCommonOptions& { return s; }, PathCommonOptions::Declared());
+    o.include(
+        "", [](LoadPathOptions& s) -> LoadControlOptions& { return s; }, LoadControlOptions::Declared());
     return o;
   }();
   return d;
@@ -157,28 +192,36 @@ bool LoadPathOptions::IsValid(std::string* error) const {
 const OptionSpecList<PathOptions>& PathOptions::Declared() {
   static const OptionSpecList<PathOptions> d = [] {
     OptionSpecList<PathOptions> o;
-    o.string("control", [](PathOptions& s) -> std::string& { return s.control.name; },
-             "the path method (path_method.h); displacement: the prescribed displacements stepped from 0; "
-             "load: MGDCM on the nodal loads")
+    o.string(
+         "control", [](PathOptions& s) -> std::string& { return s.control.name; },
+         "the path method (path_method.h); displacement: the prescribed displacements stepped from 0; "
+         "load: MGDCM on the nodal loads")
         .choices_from(path_method_names)
         .noun("path method");
-    o.include("", [](PathOptions& s) -> PathCommonOptions& { return s; }, PathCommonOptions::Declared());
+    o.include(
+        "", [](PathOptions& s) -> PathCommonOptions& { return s; }, PathCommonOptions::Declared());
     const char* disp = "control: displacement";
     o.integer("increments", &PathOptions::increments, "equal steps of the prescribed path (cut and regrown adaptively)")
-        .at_least(1).at_most(1000000).when(displacement_control, disp);
+        .at_least(1)
+        .at_most(1000000)
+        .when(displacement_control, disp);
     o.integer("max_cuts", &PathOptions::max_cuts, "halvings of a failed step, down to 1 / (increments 2^max_cuts)")
-        .at_least(0).at_most(60).when(displacement_control, disp);
+        .at_least(0)
+        .at_most(60)
+        .when(displacement_control, disp);
     o.boolean("stable_tracking", &PathOptions::stable_tracking,
               "leave an unstable equilibrium for the nearby stable branch (a branch switch)")
         .when(displacement_control, disp);
     o.real("perturbation", &PathOptions::perturbation,
            "stable tracking: perturbation along the unstable eigenvector, relative to the structure size")
-        .greater_than(0).less_than(1)
+        .greater_than(0)
+        .less_than(1)
         .when([](const PathOptions& p) { return displacement_control(p) && p.stability && p.stable_tracking; },
               "control: displacement, stability and stable_tracking: true");
     o.real("critical_point_tolerance", &PathOptions::critical_point_tolerance,
            "a critical point is located to this fraction of an increment")
-        .greater_than(0).less_than(1)
+        .greater_than(0)
+        .less_than(1)
         .when([](const PathOptions& p) { return displacement_control(p) && p.stability && p.refine_critical_points; },
               "control: displacement, stability and refine_critical_points: true");
     o.include("newton.", &PathOptions::newton, NewtonOptions::Declared(), displacement_control, disp);

@@ -27,10 +27,14 @@ namespace oristudio {
 
 const char* to_string(PluginKind k) {
   switch (k) {
-    case PluginKind::Pattern: return "pattern";
-    case PluginKind::BarLaw: return "bar-law";
-    case PluginKind::SpringLaw: return "spring-law";
-    case PluginKind::Objective: return "objective";
+    case PluginKind::Pattern:
+      return "pattern";
+    case PluginKind::BarLaw:
+      return "bar-law";
+    case PluginKind::SpringLaw:
+      return "spring-law";
+    case PluginKind::Objective:
+      return "objective";
   }
   return "?";
 }
@@ -71,9 +75,12 @@ std::vector<std::string> default_plugin_dirs() {
     return dirs;
   }
   const std::string rel = exe + "/../lib/oristudio/plugins";
-  if (is_dir(rel)) dirs.push_back(real_path(rel));
-  else if (is_dir(ORISTUDIO_INSTALL_PLUGIN_DIR)) dirs.push_back(ORISTUDIO_INSTALL_PLUGIN_DIR);
-  else if (is_dir(ORISTUDIO_BUILD_PLUGIN_DIR)) dirs.push_back(ORISTUDIO_BUILD_PLUGIN_DIR);
+  if (is_dir(rel))
+    dirs.push_back(real_path(rel));
+  else if (is_dir(ORISTUDIO_INSTALL_PLUGIN_DIR))
+    dirs.push_back(ORISTUDIO_INSTALL_PLUGIN_DIR);
+  else if (is_dir(ORISTUDIO_BUILD_PLUGIN_DIR))
+    dirs.push_back(ORISTUDIO_BUILD_PLUGIN_DIR);
   return dirs;
 }
 
@@ -148,7 +155,8 @@ PluginManifest PluginLoader::checked_manifest(const std::string& file) const {
     auto clash = plugins_.find(p.second);
     if (clash != plugins_.end() && real_path(clash->second.library) != real_path(file))
       throw PluginError("duplicate plugin name '" + p.second + "': registered by " + clash->second.library +
-                        " and by " + file + " (which was not loaded). Rename one of them or remove one library "
+                        " and by " + file +
+                        " (which was not loaded). Rename one of them or remove one library "
                         "from the plugin path.");
   }
   return m;
@@ -169,7 +177,8 @@ void PluginLoader::load_library(const std::string& file, const PluginManifest& m
   auto entries = reinterpret_cast<EntriesFn>(dlsym(h, "oristudio_plugin_entries"));
   if (!entries) {
     dlclose(h);
-    throw PluginError("plugin library " + file + " has no oristudio_plugin_entries entry; rebuild it with oristudio_add_plugin()");
+    throw PluginError("plugin library " + file +
+                      " has no oristudio_plugin_entries entry; rebuild it with oristudio_add_plugin()");
   }
   int count = 0;
   const PluginEntry* list = entries(&count);
@@ -193,7 +202,8 @@ void PluginLoader::load_library(const std::string& file, const PluginManifest& m
       lp.params = e.params();
     } catch (const std::exception& ex) {
       dlclose(h);
-      throw PluginError("plugin '" + std::string(e.name) + "' in " + file + " has an invalid parameter declaration: " + ex.what());
+      throw PluginError("plugin '" + std::string(e.name) + "' in " + file +
+                        " has an invalid parameter declaration: " + ex.what());
     }
     mine.emplace(e.name, std::move(lp));
   }
@@ -216,9 +226,11 @@ const LoadedPlugin& PluginLoader::get(PluginKind kind, const std::string& name) 
       const PluginManifest m = checked_manifest(files[0]);
       auto declared = std::find_if(m.plugins.begin(), m.plugins.end(), [&](const auto& p) { return p.second == name; });
       if (declared == m.plugins.end())
-        throw PluginError("library " + files[0] + " is named for plugin '" + name + "' but does not declare it (it declares " +
-                          declared_list(m) + "); it was not loaded. Rename the file or rebuild it with "
-                          "oristudio_add_plugin(" + name + " ...)");
+        throw PluginError("library " + files[0] + " is named for plugin '" + name +
+                          "' but does not declare it (it declares " + declared_list(m) +
+                          "); it was not loaded. Rename the file or rebuild it with "
+                          "oristudio_add_plugin(" +
+                          name + " ...)");
       if (declared->first != kind) throw wrong_kind(name, files[0] + ", not loaded", declared->first, kind);
       load_library(files[0], m);
     }
@@ -228,8 +240,8 @@ const LoadedPlugin& PluginLoader::get(PluginKind kind, const std::string& name) 
     std::string dirs;
     for (const auto& d : path_) dirs += (dirs.empty() ? "" : ", ") + d;
     throw PluginError("no " + std::string(to_string(kind)) + " plugin named '" + name + "'" +
-                      did_you_mean(name, available_names()) + " (looked for ori-" + name + ".so in: " +
-                      (dirs.empty() ? "<empty path>" : dirs) +
+                      did_you_mean(name, available_names()) + " (looked for ori-" + name +
+                      ".so in: " + (dirs.empty() ? "<empty path>" : dirs) +
                       "); run `oristudio plugins` to list them, or add its folder to ORISTUDIO_PLUGIN_PATH");
   }
   if (it->second.entry.kind != kind) throw wrong_kind(name, it->second.library, it->second.entry.kind, kind);

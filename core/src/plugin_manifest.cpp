@@ -45,8 +45,7 @@ class ManifestParser {
   PluginManifest parse() {
     const std::string notes = note_section();
     PluginManifest m = parse_notes(notes);
-    if (m.api_version < 0)
-      fail_plugin("its " + std::string(kSection) + " section has no API version note");
+    if (m.api_version < 0) fail_plugin("its " + std::string(kSection) + " section has no API version note");
     if (m.plugins.empty()) fail_plugin("its " + std::string(kSection) + " section declares no plugin");
     return m;
   }
@@ -55,7 +54,8 @@ class ManifestParser {
   [[noreturn]] void fail_elf(const std::string& why) const {
     throw PluginError("cannot load plugin library " + file_ + ": " + why +
                       "; it was not loaded (none of its code ran). Rebuild it with oristudio_add_plugin() "
-                      "(check it with `file " + file_ + "`) or remove it from the plugin path");
+                      "(check it with `file " +
+                      file_ + "`) or remove it from the plugin path");
   }
   [[noreturn]] void fail_plugin(const std::string& why) const {
     throw PluginError("library " + file_ + " is not an OriStudio plugin of this version: " + why +
@@ -74,13 +74,15 @@ class ManifestParser {
   }
 
   std::string note_section() const {
-    if (size_ < sizeof(Elf64_Ehdr)) fail_elf("not an ELF file (" + std::to_string(size_) + " bytes, shorter than an ELF header)");
+    if (size_ < sizeof(Elf64_Ehdr))
+      fail_elf("not an ELF file (" + std::to_string(size_) + " bytes, shorter than an ELF header)");
     Elf64_Ehdr eh;
     std::memcpy(&eh, bytes(0, sizeof eh, "the ELF header").data(), sizeof eh);
     if (std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0) fail_elf("not an ELF file (it does not start with \\x7fELF)");
     if (eh.e_ident[EI_CLASS] != ELFCLASS64 || eh.e_ident[EI_DATA] != ELFDATA2LSB)
       fail_elf("not a 64-bit little-endian ELF file, as this oristudio is");
-    if (eh.e_type != ET_DYN) fail_elf("an ELF file but not a shared library (e_type " + std::to_string(eh.e_type) + ")");
+    if (eh.e_type != ET_DYN)
+      fail_elf("an ELF file but not a shared library (e_type " + std::to_string(eh.e_type) + ")");
     if (kHostMachine >= 0 && eh.e_machine != kHostMachine)
       fail_elf("a shared library for another machine (e_machine " + std::to_string(eh.e_machine) + ")");
     if (eh.e_shoff == 0) fail_plugin("it has no section headers, so no " + std::string(kSection) + " section");
@@ -109,7 +111,8 @@ class ManifestParser {
         fail_plugin("its " + std::string(kSection) + " section is malformed");
       return bytes(sh.sh_offset, sh.sh_size, "the " + std::string(kSection) + " section");
     }
-    fail_plugin("it has no " + std::string(kSection) + " section (the manifest oristudio_add_plugin() and "
+    fail_plugin("it has no " + std::string(kSection) +
+                " section (the manifest oristudio_add_plugin() and "
                 "ORISTUDIO_REGISTER_* write)");
   }
 
@@ -183,10 +186,12 @@ struct Fd {
 }  // namespace
 
 PluginManifest parse_plugin_manifest(const std::string& bytes, const std::string& file) {
-  return ManifestParser(file, bytes.size(), [&](uint64_t offset, uint64_t size, void* out) {
-           std::memcpy(out, bytes.data() + offset, static_cast<size_t>(size));
-           return true;
-         }).parse();
+  return ManifestParser(file, bytes.size(),
+                        [&](uint64_t offset, uint64_t size, void* out) {
+                          std::memcpy(out, bytes.data() + offset, static_cast<size_t>(size));
+                          return true;
+                        })
+      .parse();
 }
 
 PluginManifest read_plugin_manifest(const std::string& file) {
@@ -196,18 +201,20 @@ PluginManifest read_plugin_manifest(const std::string& file) {
   struct stat st;
   if (::fstat(f.fd, &st) != 0 || !S_ISREG(st.st_mode))
     throw PluginError("cannot load plugin library " + file + ": not a regular file; remove it from the plugin path");
-  return ManifestParser(file, static_cast<uint64_t>(st.st_size), [&](uint64_t offset, uint64_t size, void* out) {
-           char* p = static_cast<char*>(out);
-           while (size > 0) {
-             const ssize_t n = ::pread(f.fd, p, static_cast<size_t>(size), static_cast<off_t>(offset));
-             if (n < 0 && errno == EINTR) continue;
-             if (n <= 0) return false;
-             p += n;
-             offset += static_cast<uint64_t>(n);
-             size -= static_cast<uint64_t>(n);
-           }
-           return true;
-         }).parse();
+  return ManifestParser(file, static_cast<uint64_t>(st.st_size),
+                        [&](uint64_t offset, uint64_t size, void* out) {
+                          char* p = static_cast<char*>(out);
+                          while (size > 0) {
+                            const ssize_t n = ::pread(f.fd, p, static_cast<size_t>(size), static_cast<off_t>(offset));
+                            if (n < 0 && errno == EINTR) continue;
+                            if (n <= 0) return false;
+                            p += n;
+                            offset += static_cast<uint64_t>(n);
+                            size -= static_cast<uint64_t>(n);
+                          }
+                          return true;
+                        })
+      .parse();
 }
 
 }  // namespace oristudio

@@ -24,11 +24,18 @@ std::vector<int> boundary_nodes(const Pattern& p) {
         count[{std::min(a, b), std::max(a, b)}]++;
       }
     for (const auto& kv : count)
-      if (kv.second == 1) { out.insert(kv.first.first); out.insert(kv.first.second); }
+      if (kv.second == 1) {
+        out.insert(kv.first.first);
+        out.insert(kv.first.second);
+      }
   } else {
     std::map<int, int> deg;
-    for (const auto& b : p.bars) { deg[b.a]++; deg[b.b]++; }
-    for (const auto& kv : deg) if (kv.second == 1) out.insert(kv.first);
+    for (const auto& b : p.bars) {
+      deg[b.a]++;
+      deg[b.b]++;
+    }
+    for (const auto& kv : deg)
+      if (kv.second == 1) out.insert(kv.first);
   }
   return {out.begin(), out.end()};
 }
@@ -42,8 +49,9 @@ std::vector<int> select_nodes(const Pattern& p, const NodeSelector& s) {
     case NodeSelector::Kind::Ids:
       for (int id : s.ids) {
         if (id < 0 || id >= nn)
-          throw std::invalid_argument(prefix(s.where) + "node id " + std::to_string(id) + " is out of range (the pattern has " +
-                                      std::to_string(nn) + " nodes, ids 0.." + std::to_string(nn - 1) + ")");
+          throw std::invalid_argument(prefix(s.where) + "node id " + std::to_string(id) +
+                                      " is out of range (the pattern has " + std::to_string(nn) + " nodes, ids 0.." +
+                                      std::to_string(nn - 1) + ")");
         out.push_back(id);
       }
       break;
@@ -72,7 +80,10 @@ std::vector<int> select_nodes(const Pattern& p, const NodeSelector& s) {
       for (int n = 0; n < nn; ++n) {
         double d = 0;
         for (int c = 0; c < 3; ++c) d += std::pow(coord(n, c) - s.point[c], 2);
-        if (best < 0 || d < bd) { best = n; bd = d; }
+        if (best < 0 || d < bd) {
+          best = n;
+          bd = d;
+        }
       }
       if (best >= 0) out.push_back(best);
       break;
@@ -80,7 +91,10 @@ std::vector<int> select_nodes(const Pattern& p, const NodeSelector& s) {
     case NodeSelector::Kind::Below:
     case NodeSelector::Kind::Above: {
       double lo = 0, hi = 0;
-      for (int n = 0; n < nn; ++n) { lo = std::min(lo, coord(n, s.axis)); hi = std::max(hi, coord(n, s.axis)); }
+      for (int n = 0; n < nn; ++n) {
+        lo = std::min(lo, coord(n, s.axis));
+        hi = std::max(hi, coord(n, s.axis));
+      }
       const double slack = 1e-9 * std::max(1.0, hi - lo);
       for (int n = 0; n < nn; ++n) {
         const double v = coord(n, s.axis);
@@ -111,8 +125,10 @@ void SceneBuilder::make_laws() {
     FamilyLaw fl;
     fl.law_name = m.law;
     try {
-      if (lp.entry.kind == PluginKind::BarLaw) fl.bar_law = loader_.make_bar_law(m.law, m.params);
-      else fl.spring_law = loader_.make_spring_law(m.law, m.params);
+      if (lp.entry.kind == PluginKind::BarLaw)
+        fl.bar_law = loader_.make_bar_law(m.law, m.params);
+      else
+        fl.spring_law = loader_.make_spring_law(m.law, m.params);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(prefix(m.where) + e.what());
     } catch (const PluginError& e) {
@@ -193,8 +209,8 @@ SceneInstance SceneBuilder::build(const std::map<std::string, double>& overrides
   const auto fams = pattern_families(s.pattern);
   for (const auto& m : desc_.materials)
     if (std::find(fams.begin(), fams.end(), m.family) == fams.end())
-      throw std::invalid_argument(prefix(m.where) + "pattern '" + desc_.pattern + "' has no element family '" + m.family +
-                                  "'" +
+      throw std::invalid_argument(prefix(m.where) + "pattern '" + desc_.pattern + "' has no element family '" +
+                                  m.family + "'" +
                                   (m.family == "bend" && !s.pattern.faces.empty()
                                        ? " (its panels are triangles with no 'F' or 'J' edge between two of them: no "
                                          "bending hinges; remove this material)"
@@ -203,8 +219,8 @@ SceneInstance SceneBuilder::build(const std::map<std::string, double>& overrides
   const int dim = s.model.dim;
   auto comp_ok = [&](int c, const std::string& where) {
     if (c < 0 || c >= dim)
-      throw std::invalid_argument(prefix(where) + "component " + std::string(1, "xyz"[std::min(c, 2)]) + " does not exist in a " +
-                                  std::to_string(dim) + "D model");
+      throw std::invalid_argument(prefix(where) + "component " + std::string(1, "xyz"[std::min(c, 2)]) +
+                                  " does not exist in a " + std::to_string(dim) + "D model");
   };
   std::set<int> fixed;
   for (const auto& sp : desc_.supports) {

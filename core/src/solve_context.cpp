@@ -58,7 +58,8 @@ bool factor_solve(SolveContext& c, const Eigen::SparseMatrix<double>& K, const E
   return c.S.solve(b, x);
 }
 
-bool tangent_solve(SolveContext& c, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool* indefinite, bool definite_only) {
+bool tangent_solve(SolveContext& c, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool* indefinite,
+                   bool definite_only) {
   const bool ok = c.factorize_tangent(definite_only);
   if (indefinite) *indefinite = c.S.indefinite();
   if (!ok) return false;

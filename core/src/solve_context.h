@@ -18,16 +18,14 @@ namespace oristudio {
 namespace detail {
 
 using Clock = std::chrono::steady_clock;
-inline double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+inline double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 struct SolveContext {
   Assembler A;
   SymmetricSolver S;        ///< the tangent's factorization (Newton steps, predictors, labels)
   SymmetricSolver S_shift;  ///< shifted tangents of labels and shift-invert eigenvalues (own analysis)
-  double size;           ///< structure_size() of the model: the length scale of tolerances
-  int dense_eigen_max;   ///< stability labels: dense eigen-decompositions up to this many free dofs
+  double size;              ///< structure_size() of the model: the length scale of tolerances
+  int dense_eigen_max;      ///< stability labels: dense eigen-decompositions up to this many free dofs
   LinearSolverKind kind;
   double eigen_seconds = 0;
   /// Stability labels from the inertia of the factorization (stability.h, label()) instead of
@@ -63,7 +61,7 @@ struct SolveContext {
   }
 
  private:
-  long factorized_ = -1;      // A.hessian_evaluations() of the tangent S holds (-1: none)
+  long factorized_ = -1;  // A.hessian_evaluations() of the tangent S holds (-1: none)
   bool factorized_ok_ = false, factorized_definite_only_ = false;
   int reused_ = 0;
 };
@@ -101,8 +99,8 @@ Eval evaluate(SolveContext& c, const Eigen::VectorXd& u, bool hessian);
 /// Solves K x = b with the context's factorization S of the matrix K (a shifted tangent: S then
 /// no longer holds the tangent's); false if the factorization fails.
 /// definite_only: a factorization is only wanted when K is positive definite.
-bool factor_solve(SolveContext& c, const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b,
-                  Eigen::VectorXd& x, bool* indefinite = nullptr, bool definite_only = false);
+bool factor_solve(SolveContext& c, const Eigen::SparseMatrix<double>& K, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                  bool* indefinite = nullptr, bool definite_only = false);
 /// Same with the tangent of the last assembly, A.Kff() (factorized once: factorize_tangent).
 bool tangent_solve(SolveContext& c, const Eigen::VectorXd& b, Eigen::VectorXd& x, bool* indefinite = nullptr,
                    bool definite_only = false);
@@ -112,8 +110,8 @@ void prescribe(const BoundaryConditions& bc, double t, Eigen::VectorXd& u);
 
 /// Right-hand side -K_fp du_p of the tangent predictor K_ff du_f = -K_fp du_p from the converged
 /// state `from` at load factor t0 to t1 (assembles the tangent at `from`, which stays in c.A).
-Eigen::VectorXd predictor_rhs(SolveContext& c, const BoundaryConditions& bc, const Eigen::VectorXd& from,
-                              double t0, double t1);
+Eigen::VectorXd predictor_rhs(SolveContext& c, const BoundaryConditions& bc, const Eigen::VectorXd& from, double t0,
+                              double t1);
 
 /// dE/d(displacement): the force along the prescribed displacement vector (0 without one), from
 /// the gradient g (all dofs).

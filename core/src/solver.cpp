@@ -9,8 +9,7 @@
 
 namespace oristudio {
 
-Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K,
-                                        const std::vector<int>& free_dofs) {
+Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K, const std::vector<int>& free_dofs) {
   std::vector<int> map(K.rows(), -1);
   for (size_t k = 0; k < free_dofs.size(); ++k) map[free_dofs[k]] = static_cast<int>(k);
   std::vector<Eigen::Triplet<double>> t;
@@ -37,7 +36,10 @@ double structure_size(const Model& m) {
   double s = 0;
   for (int c = 0; c < m.dim && nn > 0; ++c) {
     double lo = m.X0[c], hi = m.X0[c];
-    for (int k = 0; k < nn; ++k) { lo = std::min(lo, m.X0[k * m.dim + c]); hi = std::max(hi, m.X0[k * m.dim + c]); }
+    for (int k = 0; k < nn; ++k) {
+      lo = std::min(lo, m.X0[k * m.dim + c]);
+      hi = std::max(hi, m.X0[k * m.dim + c]);
+    }
     s = std::max(s, hi - lo);
   }
   return s > 0 ? s : 1.0;

@@ -38,8 +38,10 @@ class ShiftSolve {
   SymmetricSolver& S_;
 };
 
-void dense_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors) {
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(Kff), vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
+void dense_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values,
+                      Eigen::MatrixXd* vectors) {
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(Kff),
+                                                    vectors ? Eigen::ComputeEigenvectors : Eigen::EigenvaluesOnly);
   if (values) *values = es.eigenvalues().head(count);
   if (vectors) *vectors = es.eigenvectors().leftCols(count);
 }
@@ -64,8 +66,8 @@ bool dense_decomposition(int n, int count, int dense_max_dofs) {
 
 namespace detail {
 
-void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
-                       int dense_max_dofs, SymmetricSolver& solver) {
+void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values,
+                       Eigen::MatrixXd* vectors, int dense_max_dofs, SymmetricSolver& solver) {
   const int n = static_cast<int>(Kff.rows());
   count = std::min(count, n);
   if (n == 0) {
@@ -87,21 +89,19 @@ void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen:
   try {
     ShiftSolve op(Kff, solver);
     if (lanczos(op, n, count, sigma, values, vectors)) return;
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
   // The sparse symmetric factorization failed (a zero pivot without pivoting): pivoted LU.
   try {
     Spectra::SparseSymShiftSolve<double> op(Kff);
     if (lanczos(op, n, count, sigma, values, vectors)) return;
-  } catch (const std::invalid_argument&) {
-  }
+  } catch (const std::invalid_argument&) {}
   dense_eigenpairs(Kff, count, values, vectors);
 }
 
 }  // namespace detail
 
-void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values, Eigen::MatrixXd* vectors,
-                       int dense_max_dofs, LinearSolverKind solver) {
+void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen::VectorXd* values,
+                       Eigen::MatrixXd* vectors, int dense_max_dofs, LinearSolverKind solver) {
   SymmetricSolver S(solver);
   detail::lowest_eigenpairs(Kff, count, values, vectors, dense_max_dofs, S);
 }
@@ -135,8 +135,10 @@ bool label_state(SolveContext& c, const Eigen::VectorXd& u, int count, double to
   lowest_eigenpairs(Kff, count, values, later ? nullptr : vecs, c.dense_eigen_max, c.S_shift);
   const bool stable = is_stable(*values, c.A.max_abs_diagonal(), tolerance);
   if (later && vecs) {
-    if (stable) vecs->resize(n, 0);
-    else lowest_eigenpairs(Kff, count, nullptr, vecs, c.dense_eigen_max, c.S_shift);
+    if (stable)
+      vecs->resize(n, 0);
+    else
+      lowest_eigenpairs(Kff, count, nullptr, vecs, c.dense_eigen_max, c.S_shift);
   }
   c.eigen_seconds += seconds_since(t0) - assembly;
   return stable;
@@ -215,8 +217,8 @@ void label(SolveContext& c, int num_eigenvalues, double stability_tolerance, Pat
     if (by_inertia && vecs) vecs->resize(st.u.size() ? static_cast<int>(c.free().size()) : 0, 0);
   }
   if (!by_inertia) {
-    const bool stable = label_state(c, st.u, num_eigenvalues, stability_tolerance,
-                                    vecs ? Modes::IfUnstable : Modes::None, &vals, vecs);
+    const bool stable =
+        label_state(c, st.u, num_eigenvalues, stability_tolerance, vecs ? Modes::IfUnstable : Modes::None, &vals, vecs);
     st.stable = stable;
     st.lowest_eigenvalues.assign(vals.data(), vals.data() + vals.size());
     if (c.inertia_labels && st.negative_eigenvalues < 0)

@@ -10,9 +10,12 @@ namespace oristudio {
 
 const char* to_string(ScheduleLaw l) {
   switch (l) {
-    case ScheduleLaw::Cubic: return "cubic";
-    case ScheduleLaw::Linear: return "linear";
-    case ScheduleLaw::Geometric: return "geometric";
+    case ScheduleLaw::Cubic:
+      return "cubic";
+    case ScheduleLaw::Linear:
+      return "linear";
+    case ScheduleLaw::Geometric:
+      return "geometric";
   }
   return "?";
 }
@@ -21,9 +24,12 @@ double StageSchedule::value(const ScheduleEntry& e, int k, int M) {
   if (M == 0) return e.final;
   const double t = static_cast<double>(k) / M;
   switch (e.law) {
-    case ScheduleLaw::Cubic: return e.initial + (e.final - e.initial) * t * t * t;  // eq. (26)
-    case ScheduleLaw::Linear: return e.initial + (e.final - e.initial) * t;
-    case ScheduleLaw::Geometric: return e.initial * std::pow(e.final / e.initial, t);
+    case ScheduleLaw::Cubic:
+      return e.initial + (e.final - e.initial) * t * t * t;  // eq. (26)
+    case ScheduleLaw::Linear:
+      return e.initial + (e.final - e.initial) * t;
+    case ScheduleLaw::Geometric:
+      return e.initial * std::pow(e.final / e.initial, t);
   }
   return e.final;
 }
@@ -32,11 +38,12 @@ const OptionSpecList<StageSchedule>& StageSchedule::Declared() {
   static const OptionSpecList<StageSchedule> d = [] {
     OptionSpecList<StageSchedule> o;
     o.integer("count", &StageSchedule::M, "M: stages k = 0 .. M, each an optimization warm-started from the last")
-        .at_least(0).at_most(1000).required();
+        .at_least(0)
+        .at_most(1000)
+        .required();
     o.choice("law", &StageSchedule::law,
-             std::vector<std::pair<std::string, ScheduleLaw>>{{"cubic", ScheduleLaw::Cubic},
-                                                              {"linear", ScheduleLaw::Linear},
-                                                              {"geometric", ScheduleLaw::Geometric}},
+             std::vector<std::pair<std::string, ScheduleLaw>>{
+                 {"cubic", ScheduleLaw::Cubic}, {"linear", ScheduleLaw::Linear}, {"geometric", ScheduleLaw::Geometric}},
              "how scheduled values move from initial to final: cubic (eq. 26-27), linear, geometric; "
              "an entry may name its own")
         .noun("schedule law");
@@ -46,14 +53,19 @@ const OptionSpecList<StageSchedule>& StageSchedule::Declared() {
 }
 
 bool StageSchedule::IsValid(std::string* error) const {
-  auto fail = [&](const std::string& m) { if (error) *error = m; return false; };
+  auto fail = [&](const std::string& m) {
+    if (error) *error = m;
+    return false;
+  };
   if (!Declared().check(*this, error)) return false;
   for (const auto& e : entries) {
-    if (!std::isfinite(e.initial) || !std::isfinite(e.final)) return fail(e.where + ": initial and final must be finite");
+    if (!std::isfinite(e.initial) || !std::isfinite(e.final))
+      return fail(e.where + ": initial and final must be finite");
     if (e.law == ScheduleLaw::Geometric && !(e.initial * e.final > 0))
       return fail(e.where + ": a geometric schedule needs non-zero initial and final values of the same sign");
     const bool material = e.key.rfind("materials.", 0) == 0 && e.key.find('.', 10) != std::string::npos;
-    const bool opt = e.key == "optimizer.xtol_rel" || e.key == "optimizer.ftol_rel" || e.key == "optimizer.optimality_tolerance";
+    const bool opt =
+        e.key == "optimizer.xtol_rel" || e.key == "optimizer.ftol_rel" || e.key == "optimizer.optimality_tolerance";
     if (!material && !opt)
       return fail(e.where + ": cannot schedule '" + e.key +
                   "': use materials.<family>.<parameter> or optimizer.xtol_rel / ftol_rel / optimality_tolerance");
@@ -98,7 +110,10 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
   double size = 0;
   for (int c = 0; c < m.dim; ++c) {
     double lo = 1e300, hi = -1e300;
-    for (int i = 0; i < m.num_nodes(); ++i) { lo = std::min(lo, m.X0[i * m.dim + c]); hi = std::max(hi, m.X0[i * m.dim + c]); }
+    for (int i = 0; i < m.num_nodes(); ++i) {
+      lo = std::min(lo, m.X0[i * m.dim + c]);
+      hi = std::max(hi, m.X0[i * m.dim + c]);
+    }
     size = std::max(size, hi - lo);
   }
   int candidates = 0;
@@ -108,8 +123,8 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
     const double e = st[k].energy.total();
     // The last state counts when the energy still falls into it: the second well may lie just
     // beyond the end of the path, and releasing the load finds it.
-    const bool local_min = interior ? (e <= st[k - 1].energy.total() && e <= st[k + 1].energy.total())
-                                    : (e < st[k - 1].energy.total());
+    const bool local_min =
+        interior ? (e <= st[k - 1].energy.total() && e <= st[k + 1].energy.total()) : (e < st[k - 1].energy.total());
     if (!local_min || st[k].displacement < 1e-6 * nv) continue;
     ++candidates;
     Eigen::VectorXd u = st[k].u;
@@ -117,7 +132,10 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
     no.max_iterations = 200;
     no.residual_tolerance = 1e-10;
     const Summary s = detail::newton(m, free, u, no, true);
-    if (!s.ok()) { why = "releasing the load at state " + std::to_string(k) + " did not converge: " + s.message; continue; }
+    if (!s.ok()) {
+      why = "releasing the load at state " + std::to_string(k) + " did not converge: " + s.message;
+      continue;
+    }
     Eigen::VectorXd vals;
     lowest_eigenpairs(m, free, u, 1, &vals, nullptr);
     const double d = w.dot(u);
@@ -146,8 +164,8 @@ BistabilityVerdict assess_bistability(const SceneInstance& scene, const PathResu
     v.energy = m.energy(u).total();
     v.min_eigenvalue = vals[0];
     std::ostringstream msg;
-    msg << "bistable: a second stable state at displacement " << d << " (energy " << v.energy
-        << ", lowest eigenvalue " << vals[0] << " after releasing the load)";
+    msg << "bistable: a second stable state at displacement " << d << " (energy " << v.energy << ", lowest eigenvalue "
+        << vals[0] << " after releasing the load)";
     v.message = msg.str();
     return v;
   }
@@ -173,9 +191,12 @@ StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, cons
     for (const auto& e : schedule.entries) {
       const double v = StageSchedule::value(e, k, schedule.M);
       r.parameters[e.key] = v;
-      if (e.key == "optimizer.xtol_rel") P.optimizer.xtol_rel = v;
-      else if (e.key == "optimizer.ftol_rel") P.optimizer.ftol_rel = v;
-      else if (e.key == "optimizer.optimality_tolerance") P.optimizer.optimality_tolerance = v;
+      if (e.key == "optimizer.xtol_rel")
+        P.optimizer.xtol_rel = v;
+      else if (e.key == "optimizer.ftol_rel")
+        P.optimizer.ftol_rel = v;
+      else if (e.key == "optimizer.optimality_tolerance")
+        P.optimizer.optimality_tolerance = v;
       else {
         const std::string rest = e.key.substr(10);
         const auto dot = rest.find('.');
@@ -202,7 +223,8 @@ StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, cons
       out.failed_stage = k;
       out.message = "stage " + std::to_string(k) + " of " + std::to_string(schedule.M) + " failed (" + to_string(t) +
                     "): " + r.optimization.message +
-                    (k == 0 ? std::string("; no stage finished") : "; the outputs of stages 0.." + std::to_string(k - 1) + " are kept");
+                    (k == 0 ? std::string("; no stage finished")
+                            : "; the outputs of stages 0.." + std::to_string(k - 1) + " are kept");
       out.stages.push_back(r);
       out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       return out;
@@ -221,7 +243,8 @@ StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, cons
   // but the run did not converge, and says which stages to give more evaluations.
   std::string limited;
   for (const auto& st : out.stages)
-    if (st.optimization.termination == Termination::StepLimit) limited += (limited.empty() ? "" : ", ") + std::to_string(st.stage);
+    if (st.optimization.termination == Termination::StepLimit)
+      limited += (limited.empty() ? "" : ", ") + std::to_string(st.stage);
   out.termination = limited.empty() ? Termination::Converged : Termination::StepLimit;
   std::ostringstream m;
   m << schedule.M + 1 << " stages completed";
@@ -229,7 +252,8 @@ StagedSummary run_stages(SceneBuilder& scene, const DesignProblem& problem, cons
     m << ", but stage(s) " << limited << " stopped on the optimizer's budget before converging "
       << "(raise optimizer.max_evaluations or loosen the tolerances)";
   const auto& last = out.stages.back();
-  m << "; final objective " << last.optimization.objective << (last.bistability.bistable ? ", bistable" : ", not bistable");
+  m << "; final objective " << last.optimization.objective
+    << (last.bistability.bistable ? ", bistable" : ", not bistable");
   out.message = m.str();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;

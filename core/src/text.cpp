@@ -22,7 +22,10 @@ std::string closest_match(const std::string& word, const std::vector<std::string
   for (const auto& c : candidates) {
     if (c == word) continue;  // never the very word that was not found
     const int d = edit_distance(word, c);
-    if (d < bd) { bd = d; best = c; }
+    if (d < bd) {
+      bd = d;
+      best = c;
+    }
   }
   const int limit = std::max<int>(2, static_cast<int>(word.size()) / 3);
   return bd <= limit ? best : "";

@@ -135,13 +135,11 @@ bool admissible(const FacePlane& plane, const std::vector<int>& poly, int a, int
 // N4B5 splitting (MERLIN v1, generalised): split along the shortest admissible diagonal and
 // recurse; for a quad this is the shorter diagonal, ties going to the first candidate, which
 // for a quad is p1-p3 (local vertices 0-2). `poly` holds local indices into `pos`/`plane`.
-void split_polygon(size_t face, const std::vector<Vec3>& pos, const FacePlane& plane,
-                   const std::vector<int>& poly, std::vector<std::array<int, 3>>* tris,
-                   std::vector<std::pair<int, int>>* diagonals) {
+void split_polygon(size_t face, const std::vector<Vec3>& pos, const FacePlane& plane, const std::vector<int>& poly,
+                   std::vector<std::array<int, 3>>* tris, std::vector<std::pair<int, int>>* diagonals) {
   const int n = static_cast<int>(poly.size());
   if (n == 3) {
-    if (plane.collinear(poly[0], poly[1], poly[2]))
-      fail_face(face, "splitting produced a zero-area triangle");
+    if (plane.collinear(poly[0], poly[1], poly[2])) fail_face(face, "splitting produced a zero-area triangle");
     tris->push_back({poly[0], poly[1], poly[2]});
     return;
   }
@@ -158,8 +156,7 @@ void split_polygon(size_t face, const std::vector<Vec3>& pos, const FacePlane& p
       best_a = a;
       best_b = b;
     }
-  if (best_a < 0)
-    fail_face(face, "no admissible diagonal (self-intersecting or degenerate polygon)");
+  if (best_a < 0) fail_face(face, "no admissible diagonal (self-intersecting or degenerate polygon)");
   diagonals->emplace_back(poly[best_a], poly[best_b]);
   std::vector<int> p1(poly.begin() + best_a, poly.begin() + best_b + 1);
   std::vector<int> p2(poly.begin() + best_b, poly.end());
@@ -204,9 +201,7 @@ bool shorter_diagonal_point(const Vec3& p0, const Vec3& p1, const Vec3& p2, cons
 }
 
 // FOLD 'J' (join) marks an edge inside one physical panel, like 'F': a bending hinge.
-bool is_fold_assignment(char c) {
-  return c == 'M' || c == 'V' || c == 'U' || c == 'C';
-}
+bool is_fold_assignment(char c) { return c == 'M' || c == 'V' || c == 'U' || c == 'C'; }
 
 std::pair<int, int> key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
@@ -218,8 +213,7 @@ std::map<std::pair<int, int>, const EdgeSpec*> checked_assignments(const Pattern
     const EdgeSpec& es = pattern.edges[e];
     const std::string name = "triangulate: edge " + std::to_string(e);
     if (es.a < 0 || es.a >= num_nodes || es.b < 0 || es.b >= num_nodes)
-      throw std::invalid_argument(name + ": node id out of range [0, " +
-                                  std::to_string(num_nodes) + ")");
+      throw std::invalid_argument(name + ": node id out of range [0, " + std::to_string(num_nodes) + ")");
     if (es.a == es.b) throw std::invalid_argument(name + ": both ends are node " + std::to_string(es.a));
     if (std::string("MVFBUCJ").find(es.assignment) == std::string::npos)
       throw std::invalid_argument(name + ": unknown assignment '" + std::string(1, es.assignment) +
@@ -228,8 +222,8 @@ std::map<std::pair<int, int>, const EdgeSpec*> checked_assignments(const Pattern
       throw std::invalid_argument(name + ": fold angle " + std::to_string(es.fold_angle_deg) +
                                   " deg is outside (-180, 180)");
     if (!assigned.emplace(key(es.a, es.b), &es).second)
-      throw std::invalid_argument(name + ": nodes " + std::to_string(es.a) + "-" +
-                                  std::to_string(es.b) + " are listed twice");
+      throw std::invalid_argument(name + ": nodes " + std::to_string(es.a) + "-" + std::to_string(es.b) +
+                                  " are listed twice");
   }
   return assigned;
 }
@@ -272,8 +266,7 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentr
     if (n < 3) fail_face(f, "has " + std::to_string(n) + " vertices (needs at least 3)");
     for (int v : face)
       if (v < 0 || v >= num_nodes)
-        fail_face(f, "node id " + std::to_string(v) + " out of range [0, " +
-                         std::to_string(num_nodes) + ")");
+        fail_face(f, "node id " + std::to_string(v) + " out of range [0, " + std::to_string(num_nodes) + ")");
     {
       std::set<int> seen(face.begin(), face.end());
       if (static_cast<int>(seen.size()) != n) fail_face(f, "repeats a vertex");
@@ -286,7 +279,9 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentr
     }
     const Vec3 normal = newell_normal(p);
     if (!(0.5 * normal.norm() > 1e-12 * max_edge * max_edge))
-      fail_face(f, "has zero area (its vertices are collinear, or its sides cross, a bow-tie, so that its signed area cancels)");
+      fail_face(
+          f,
+          "has zero area (its vertices are collinear, or its sides cross, a bow-tie, so that its signed area cancels)");
 
     for (int v = 0; v < n; ++v) note_edge(face[v], face[(v + 1) % n], false);
 
@@ -347,9 +342,8 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentr
 
     if (use.tris.size() == 1) continue;  // boundary of the sheet: bar only
     if (use.tris.size() > 2)
-      throw std::invalid_argument("triangulate: edge " + std::to_string(k.first) + "-" +
-                                  std::to_string(k.second) + " is shared by " +
-                                  std::to_string(use.tris.size()) +
+      throw std::invalid_argument("triangulate: edge " + std::to_string(k.first) + "-" + std::to_string(k.second) +
+                                  " is shared by " + std::to_string(use.tris.size()) +
                                   " triangles (non-manifold edges are not supported)");
     const EdgeSpec* es = nullptr;
     if (!use.internal) {
@@ -367,8 +361,10 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentr
     HingeSpec h;
     h.j = use.tris[0].second ? k.first : k.second;
     h.k = use.tris[0].second ? k.second : k.first;
-    for (int v : t1) if (v != k.first && v != k.second) h.i = v;
-    for (int v : t2) if (v != k.first && v != k.second) h.l = v;
+    for (int v : t1)
+      if (v != k.first && v != k.second) h.i = v;
+    for (int v : t2)
+      if (v != k.first && v != k.second) h.l = v;
     h.family = is_fold_assignment(assignment) ? "fold" : "bend";
     if (es && !std::isnan(es->fold_angle_deg)) h.rest_angle = M_PI - es->fold_angle_deg * M_PI / 180;
     out.hinges.push_back(h);

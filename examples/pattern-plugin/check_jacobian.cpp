@@ -29,8 +29,10 @@ int main(int argc, char** argv) {
       const auto eq = arg.find('=');
       const oristudio::ParamSpec* spec = eq == std::string::npos ? nullptr : plugin.params.find(arg.substr(0, eq));
       if (!spec) throw std::invalid_argument("'" + arg + "' is not name=value of a parameter of " + name);
-      if (spec->type == oristudio::ParamType::Integer) base.set(spec->name, std::stol(arg.substr(eq + 1)));
-      else base.set(spec->name, std::stod(arg.substr(eq + 1)));
+      if (spec->type == oristudio::ParamType::Integer)
+        base.set(spec->name, std::stol(arg.substr(eq + 1)));
+      else
+        base.set(spec->name, std::stod(arg.substr(eq + 1)));
     }
     std::string why;
     if (!base.complete(plugin.params, &why)) throw std::invalid_argument(why);
@@ -49,7 +51,8 @@ int main(int argc, char** argv) {
       up.set(r, v + h);
       down.set(r, v - h);
       const Eigen::MatrixXd fd =
-          (loader.make_pattern(name, up)->generate().nodes - loader.make_pattern(name, down)->generate().nodes) / (2 * h);
+          (loader.make_pattern(name, up)->generate().nodes - loader.make_pattern(name, down)->generate().nodes) /
+          (2 * h);
       const double err = (exact.at(r) - fd).norm() / std::max(1.0, fd.norm());
       std::printf("d(nodes)/d(%s): |exact - central differences| / max(1, |fd|) = %.2e\n", r.c_str(), err);
       ok = ok && err <= 1e-7;

@@ -69,5 +69,5 @@ class Zigzag : public oristudio::PatternGenerator {
 
 }  // namespace
 
-ORISTUDIO_REGISTER_PATTERN(Zigzag, "zigzag",
-                           "Planar zigzag truss: n bars alternating down/up over a span, springs at the interior joints.");
+ORISTUDIO_REGISTER_PATTERN(
+    Zigzag, "zigzag", "Planar zigzag truss: n bars alternating down/up over a span, springs at the interior joints.");

@@ -20,7 +20,8 @@ class CalibratedSpring : public oristudio::SpringLaw {
     p.real("E", std::nullopt, "Young's modulus of the sheet").greater_than(0);
     p.real("nu", 0.3, "Poisson's ratio of the sheet").at_least(0).less_than(0.5);
     p.real("thickness", std::nullopt, "sheet thickness t").greater_than(0);
-    p.real("crease_length_scale", 0.0, "L*, the crease's own length scale (fold role only; 0 = rigid crease zone)").at_least(0);
+    p.real("crease_length_scale", 0.0, "L*, the crease's own length scale (fold role only; 0 = rigid crease zone)")
+        .at_least(0);
     return p;
   }
   explicit CalibratedSpring(const oristudio::ParamSet& p)
@@ -32,7 +33,7 @@ class CalibratedSpring : public oristudio::SpringLaw {
   // K(L) = k(L) L and its derivative.
   void stiffness(double L, double* K, double* dK) const {
     if (!fold_) {
-      *K = D_ * std::cbrt(L / t_);           // D (L/t)^(1/3)
+      *K = D_ * std::cbrt(L / t_);  // D (L/t)^(1/3)
       *dK = *K / (3 * L);
       return;
     }
@@ -40,7 +41,7 @@ class CalibratedSpring : public oristudio::SpringLaw {
     const double b = 1.0 / (0.55 * D_ * std::cbrt(L / t_));
     const double c = 1.0 / (a + b);
     *K = c * L;
-    *dK = c + c * c * b / 3;                 // c + L dc/dL, dc/dL = c^2 b / (3 L)
+    *dK = c + c * c * b / 3;  // c + L dc/dL, dc/dL = c^2 b / (3 L)
   }
 
   oristudio::SpringLawEval evaluate(double th, double th0, double L) const override {
@@ -65,5 +66,6 @@ class CalibratedSpring : public oristudio::SpringLaw {
 
 }  // namespace
 
-ORISTUDIO_REGISTER_SPRING_LAW(CalibratedSpring, "calibrated-spring",
-                              "Linear hinge with stiffness from E, nu, thickness (MERLIN2 'auto', Filipov et al. 2017).");
+ORISTUDIO_REGISTER_SPRING_LAW(
+    CalibratedSpring, "calibrated-spring",
+    "Linear hinge with stiffness from E, nu, thickness (MERLIN2 'auto', Filipov et al. 2017).");

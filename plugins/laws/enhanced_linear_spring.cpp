@@ -22,25 +22,20 @@ class EnhancedLinearSpring : public oristudio::SpringLaw {
  public:
   static oristudio::ParamSpecList Params() {
     oristudio::ParamSpecList p;
-    p.real("k", std::nullopt, "rotational stiffness per unit hinge length (K_f or K_b)")
-        .at_least(0);
-    p.real("theta1", 45.0, "lower end of the linear range, degrees (stiffens below)")
-        .greater_than(0).less_than(360);
-    p.real("theta2", 315.0, "upper end of the linear range, degrees (stiffens above)")
-        .greater_than(0).less_than(360);
+    p.real("k", std::nullopt, "rotational stiffness per unit hinge length (K_f or K_b)").at_least(0);
+    p.real("theta1", 45.0, "lower end of the linear range, degrees (stiffens below)").greater_than(0).less_than(360);
+    p.real("theta2", 315.0, "upper end of the linear range, degrees (stiffens above)").greater_than(0).less_than(360);
     return p;
   }
 
   explicit EnhancedLinearSpring(const oristudio::ParamSet& p)
       : k_(p.real("k")), t1_(p.real("theta1") * M_PI / 180), t2_(p.real("theta2") * M_PI / 180) {
-    if (!(k_ >= 0))
-      throw std::invalid_argument("enhanced-linear-spring: k must be >= 0, got " + std::to_string(k_));
+    if (!(k_ >= 0)) throw std::invalid_argument("enhanced-linear-spring: k must be >= 0, got " + std::to_string(k_));
     if (!(t1_ > 0 && t2_ < 2 * M_PI))
       throw std::invalid_argument("enhanced-linear-spring: theta1 and theta2 must lie in (0, 360) degrees");
     if (!(t1_ < t2_))
       throw std::invalid_argument("enhanced-linear-spring: theta1 (" + std::to_string(p.real("theta1")) +
-                                  " deg) must be smaller than theta2 (" +
-                                  std::to_string(p.real("theta2")) + " deg)");
+                                  " deg) must be smaller than theta2 (" + std::to_string(p.real("theta2")) + " deg)");
     c1_ = M_PI / (2 * t1_);
     c2_ = M_PI / (2 * (2 * M_PI - t2_));
   }
@@ -52,15 +47,13 @@ class EnhancedLinearSpring : public oristudio::SpringLaw {
     if (th < t1_) {
       const double x = c1_ * (th - t1_);
       const double sec = 1 / std::cos(x);
-      phi = 0.5 * (th0 - t1_) * (th0 - t1_) + (th0 - t1_) * (t1_ - th) -
-            std::log(std::abs(std::cos(x))) / (c1_ * c1_);
+      phi = 0.5 * (th0 - t1_) * (th0 - t1_) + (th0 - t1_) * (t1_ - th) - std::log(std::abs(std::cos(x))) / (c1_ * c1_);
       phi_t = (t1_ - th0) + std::tan(x) / c1_;
       phi_tt = sec * sec;
     } else if (th > t2_) {
       const double x = c2_ * (th - t2_);
       const double sec = 1 / std::cos(x);
-      phi = 0.5 * (t2_ - th0) * (t2_ - th0) + (t2_ - th0) * (th - t2_) -
-            std::log(std::abs(std::cos(x))) / (c2_ * c2_);
+      phi = 0.5 * (t2_ - th0) * (t2_ - th0) + (t2_ - th0) * (th - t2_) - std::log(std::abs(std::cos(x))) / (c2_ * c2_);
       phi_t = (t2_ - th0) + std::tan(x) / c2_;
       phi_tt = sec * sec;
     } else {

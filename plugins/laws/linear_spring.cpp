@@ -8,7 +8,8 @@ class LinearSpring : public oristudio::SpringLaw {
  public:
   static oristudio::ParamSpecList Params() {
     oristudio::ParamSpecList p;
-    p.real("k", std::nullopt, "rotational stiffness (per unit hinge length in 3D): U = 1/2 k L (theta - theta0)^2").at_least(0);
+    p.real("k", std::nullopt, "rotational stiffness (per unit hinge length in 3D): U = 1/2 k L (theta - theta0)^2")
+        .at_least(0);
     return p;
   }
   explicit LinearSpring(const oristudio::ParamSet& p) : k_(p.real("k")) {}

@@ -19,8 +19,7 @@ class OgdenBar : public oristudio::BarLaw {
  public:
   static oristudio::ParamSpecList Params() {
     oristudio::ParamSpecList p;
-    p.real("E0", 1e4, "initial (small-strain) modulus C0, same in tension and compression")
-        .greater_than(0);
+    p.real("E0", 1e4, "initial (small-strain) modulus C0, same in tension and compression").greater_than(0);
     p.real("A", 0.1, "cross-section area of every bar of the family").greater_than(0);
     return p;
   }
@@ -40,8 +39,8 @@ class OgdenBar : public oristudio::BarLaw {
     const double lam2 = lam * lam, lam4 = lam2 * lam2;
     const double c = E0_ / 4;  // C0 / (alpha1 - alpha2)
     const double W = c * ((lam4 * lam - 1) / 5 - (lam - 1));
-    const double W1 = c * (lam4 - 1);     // dW/dlambda
-    const double W2 = E0_ * lam2 * lam;   // d2W/dlambda2
+    const double W1 = c * (lam4 - 1);    // dW/dlambda
+    const double W2 = E0_ * lam2 * lam;  // d2W/dlambda2
     oristudio::BarLawEval r;
     r.U = A_ * L * W;
     // dlambda/dl = 1/L, dlambda/dL = -lambda/L.

@@ -32,11 +32,11 @@ class SuperLinearBend : public oristudio::SpringLaw {
   oristudio::SpringLawEval evaluate(double th, double th0, double L) const override {
     const double d = th - th0, a = std::abs(d);
     const double s = d > 0 ? 1.0 : (d < 0 ? -1.0 : 0.0);
-    const double c1 = std::cbrt(a);          // |d|^(1/3)
-    const double c4 = a * c1;                // |d|^(4/3)
+    const double c1 = std::cbrt(a);  // |d|^(1/3)
+    const double c4 = a * c1;        // |d|^(4/3)
     const double kL = k_ * L;
     oristudio::SpringLawEval r;
-    r.U = 3.0 / 7.0 * a * c4 * kL;           // (3/7) |d|^(7/3) k L
+    r.U = 3.0 / 7.0 * a * c4 * kL;  // (3/7) |d|^(7/3) k L
     r.U_t = s * c4 * kL;
     const double exact = 4.0 / 3.0 * c1 * kL;
     r.U_tt = std::max(exact, floor_ * kL);

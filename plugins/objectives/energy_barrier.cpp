@@ -12,7 +12,8 @@ class EnergyBarrier : public oristudio::Objective {
  public:
   static oristudio::ParamSpecList Params() {
     oristudio::ParamSpecList p;
-    p.integer("skip", 1L, "ignore the first `skip` states as peaks (the undeformed state is a trivial valley)").at_least(0);
+    p.integer("skip", 1L, "ignore the first `skip` states as peaks (the undeformed state is a trivial valley)")
+        .at_least(0);
     return p;
   }
   explicit EnergyBarrier(const oristudio::ParamSet& p) : skip_(p.integer("skip")) {}
@@ -23,8 +24,9 @@ class EnergyBarrier : public oristudio::Objective {
     const long n = static_cast<long>(st.size());
     if (skip_ > n - 2) {
       v.status = oristudio::ObjectiveStatus::Error;
-      v.message = "skip = " + std::to_string(skip_) + " leaves no peak and later state on a path of " + std::to_string(n) +
-                  " states (0.." + std::to_string(n - 1) + "): skip must be at most " + std::to_string(std::max(0L, n - 2));
+      v.message = "skip = " + std::to_string(skip_) + " leaves no peak and later state on a path of " +
+                  std::to_string(n) + " states (0.." + std::to_string(n - 1) + "): skip must be at most " +
+                  std::to_string(std::max(0L, n - 2));
       return v;
     }
     std::vector<double> E(st.size()), R(st.size());

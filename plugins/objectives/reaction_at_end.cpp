@@ -48,8 +48,8 @@ class ReactionAtEnd : public oristudio::Objective {
       Eigen::SparseMatrix<double> KuX;
       ctx.model.reference_sensitivities(u, nullptr, &KuX);
       const double f = squared_ ? 2 * R : 1.0;
-      s.dJ_du = f * (K * w);                      // d(w.g)/du = K w (K symmetric)
-      s.dJ_dX0 = f * (KuX.transpose() * w);       // d(w.g)/dX0 at fixed u
+      s.dJ_du = f * (K * w);                 // d(w.g)/du = K w (K symmetric)
+      s.dJ_dX0 = f * (KuX.transpose() * w);  // d(w.g)/dX0 at fixed u
     }
     v.terms.push_back(std::move(s));
     return v;

@@ -142,8 +142,7 @@ std::string display_problem() {
   if (!d || !*d) return "DISPLAY is not set";
   const int n = local_display_number(d);
   if (n >= 0 && !x_socket_answers(n))
-    return std::string("DISPLAY=") + d + " is set but no X server answers on /tmp/.X11-unix/X" +
-           std::to_string(n);
+    return std::string("DISPLAY=") + d + " is set but no X server answers on /tmp/.X11-unix/X" + std::to_string(n);
   return "";
 }
 
@@ -165,8 +164,9 @@ DisplayGuard::DisplayGuard() {
 
   const std::string xvfb = find_on_path("Xvfb");
   if (xvfb.empty()) {
-    message_ = "DISPLAY is not set and Xvfb is not on PATH: install xvfb (scripts/setup-deps.sh) "
-               "or set DISPLAY";
+    message_ =
+        "DISPLAY is not set and Xvfb is not on PATH: install xvfb (scripts/setup-deps.sh) "
+        "or set DISPLAY";
     return;
   }
 
@@ -179,16 +179,15 @@ DisplayGuard::DisplayGuard() {
     if (exists(lock) || exists(sock)) continue;
 
     const std::string disp = ":" + std::to_string(n);
-    const std::string log = "/tmp/oristudio-xvfb-" + std::to_string(::getpid()) + "-" +
-                            std::to_string(n) + ".log";
+    const std::string log = "/tmp/oristudio-xvfb-" + std::to_string(::getpid()) + "-" + std::to_string(n) + ".log";
     // Everything the child needs is prepared before fork(): after it, only async-signal-safe
     // calls are allowed because other threads may hold malloc locks.
     const int log_fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0600);
     const int null_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
     // -noreset: VTK opens and closes a connection per image; without it the server would
     // reinitialise itself every time the last client leaves.
-    const char* argv[] = {xvfb.c_str(), disp.c_str(), "-screen", "0", "1920x1080x24",
-                          "-nolisten", "tcp", "-noreset", nullptr};
+    const char* argv[] = {xvfb.c_str(), disp.c_str(), "-screen",  "0",    "1920x1080x24",
+                          "-nolisten",  "tcp",        "-noreset", nullptr};
     const pid_t parent = ::getpid();
 
     const pid_t pid = ::fork();
@@ -248,8 +247,7 @@ DisplayGuard::DisplayGuard() {
     ::unlink(log.c_str());
     if (!died) {
       if (!stop(pid)) remove_stale_lock(n, pid);
-      message_ = "Xvfb on " + disp + " did not accept connections within 10 s" +
-                 (out.empty() ? "" : ": " + out);
+      message_ = "Xvfb on " + disp + " did not accept connections within 10 s" + (out.empty() ? "" : ": " + out);
       return;
     }
     ++failures;

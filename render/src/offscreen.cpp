@@ -13,15 +13,15 @@
 
 namespace oristudio::render::detail {
 
-vtkSmartPointer<vtkRenderWindow> make_offscreen_window(int width, int height,
-                                                       const std::string& what) {
+vtkSmartPointer<vtkRenderWindow> make_offscreen_window(int width, int height, const std::string& what) {
   // 16384 is the common GL_MAX_RENDERBUFFER_SIZE; beyond it the FBO silently fails.
   if (width < 1 || height < 1 || width > 16384 || height > 16384)
-    throw std::runtime_error(what + ": image size " + std::to_string(width) + " x " +
-                             std::to_string(height) + " is out of range");
+    throw std::runtime_error(what + ": image size " + std::to_string(width) + " x " + std::to_string(height) +
+                             " is out of range");
   auto win = vtkSmartPointer<vtkRenderWindow>::Take(vtkRenderWindow::New());
   if (!win)
-    throw std::runtime_error(what + ": VTK has no render window implementation registered "
+    throw std::runtime_error(what +
+                             ": VTK has no render window implementation registered "
                              "(vtk_module_autoinit missing?)");
   // An X build of VTK calls abort() when it cannot open the display, so refuse first. The class
   // name is compared as a string to stay free of X-specific headers.
@@ -29,8 +29,7 @@ vtkSmartPointer<vtkRenderWindow> make_offscreen_window(int width, int height,
   if (cls.find("XOpenGL") != std::string::npos) {
     const std::string problem = display_problem();
     if (!problem.empty())
-      throw std::runtime_error(what + ": " + problem +
-                               " (wrap rendering in oristudio::render::DisplayGuard)");
+      throw std::runtime_error(what + ": " + problem + " (wrap rendering in oristudio::render::DisplayGuard)");
   }
   win->SetOffScreenRendering(1);
   win->SetSize(width, height);
@@ -49,9 +48,9 @@ void capture_png(vtkRenderWindow* win, const std::string& png) {
   int dims[3];
   grab->GetOutput()->GetDimensions(dims);
   if (dims[0] != want[0] || dims[1] != want[1])
-    throw std::runtime_error("cannot write '" + png + "': rendered " + std::to_string(dims[0]) +
-                             " x " + std::to_string(dims[1]) + " pixels instead of " +
-                             std::to_string(want[0]) + " x " + std::to_string(want[1]));
+    throw std::runtime_error("cannot write '" + png + "': rendered " + std::to_string(dims[0]) + " x " +
+                             std::to_string(dims[1]) + " pixels instead of " + std::to_string(want[0]) + " x " +
+                             std::to_string(want[1]));
 
   vtkNew<vtkPNGWriter> w;
   w->SetInputConnection(grab->GetOutputPort());
@@ -60,9 +59,8 @@ void capture_png(vtkRenderWindow* win, const std::string& png) {
   vtkUnsignedCharArray* bytes = w->GetResult();
   if (!bytes || bytes->GetNumberOfValues() == 0)
     throw std::runtime_error("cannot write '" + png + "': PNG encoding failed");
-  write_file_atomic(
-      png, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
-                       static_cast<size_t>(bytes->GetNumberOfValues())));
+  write_file_atomic(png, std::string(reinterpret_cast<const char*>(bytes->GetPointer(0)),
+                                     static_cast<size_t>(bytes->GetNumberOfValues())));
 }
 
 }  // namespace oristudio::render::detail

@@ -78,7 +78,7 @@ std::pair<int, int> legend_corner(const std::vector<Clean>& data, bool log_y) {
   size_t count[4] = {0, 0, 0, 0};
   auto score = [&](double x, double y) {
     const double u = (x - x0) / (x1 - x0), v = (ty(y) - y0) / (y1 - y0);
-    const bool right = u > 0.6, left = u < 0.4, top = v > 0.65, bottom = v < 0.35;
+    const bool right = u > 0.6, left = u<0.4, top = v> 0.65, bottom = v < 0.35;
     count[0] += right && top;
     count[1] += left && top;
     count[2] += right && bottom;
@@ -123,8 +123,8 @@ namespace detail {
 void check_series(const std::vector<Series>& series, const std::string& what) {
   for (const auto& s : series)
     if (s.x.size() != s.y.size())
-      throw std::runtime_error(what + ": series '" + s.name + "' has " + std::to_string(s.x.size()) +
-                               " x values and " + std::to_string(s.y.size()) + " y values");
+      throw std::runtime_error(what + ": series '" + s.name + "' has " + std::to_string(s.x.size()) + " x values and " +
+                               std::to_string(s.y.size()) + " y values");
   for (const auto& s : series)
     if (marker_style(s.marker) < 0)
       throw std::runtime_error(what + ": series '" + s.name + "' has unknown marker '" + s.marker +
@@ -133,7 +133,6 @@ void check_series(const std::vector<Series>& series, const std::string& what) {
     if (s.style != "line" && s.style != "points" && s.style != "dashed")
       throw std::runtime_error(what + ": series '" + s.name + "' has unknown style '" + s.style +
                                "' (expected line, points or dashed)");
-
 }
 
 void fill_chart(vtkChartXY* chart, const std::vector<Series>& series, const PlotOptions& options) {
@@ -231,13 +230,11 @@ void fill_chart(vtkChartXY* chart, const std::vector<Series>& series, const Plot
     chart->GetLegend()->GetBrush()->SetColor(255, 255, 255);
     chart->GetLegend()->GetBrush()->SetOpacity(220);
   }
-
 }
 
 }  // namespace detail
 
-void render_plot(const std::vector<Series>& series, const PlotOptions& options,
-                 const std::string& png) {
+void render_plot(const std::vector<Series>& series, const PlotOptions& options, const std::string& png) {
   const std::string what = "render_plot('" + png + "')";
   detail::check_series(series, what);
   auto win = detail::make_offscreen_window(options.width, options.height, what);

@@ -78,8 +78,11 @@ vtkSmartPointer<vtkCellArray> line_cells(const std::vector<std::array<int, 2>>& 
 
 // Viridis at five stops: perceptually uniform, readable in greyscale and by the colour-blind.
 vtkSmartPointer<vtkLookupTable> viridis(double lo, double hi) {
-  static const double stops[5][3] = {{0.267, 0.005, 0.329}, {0.229, 0.322, 0.546}, {0.128, 0.567, 0.551},
-                                     {0.369, 0.789, 0.383}, {0.993, 0.906, 0.144}};
+  static const double stops[5][3] = {{0.267, 0.005, 0.329},
+                                     {0.229, 0.322, 0.546},
+                                     {0.128, 0.567, 0.551},
+                                     {0.369, 0.789, 0.383},
+                                     {0.993, 0.906, 0.144}};
   auto lut = vtkSmartPointer<vtkLookupTable>::New();
   const int n = 256;
   lut->SetNumberOfTableValues(n);
@@ -100,12 +103,11 @@ vtkSmartPointer<vtkLookupTable> viridis(double lo, double hi) {
 }
 
 void crease_color(LineKind k, unsigned char* rgb) {
-  static const unsigned char c[5][3] = {
-      {31, 36, 51},    // plain bar: near black-blue, as before
-      {214, 39, 40},   // mountain: red
-      {31, 95, 214},   // valley: blue
-      {150, 150, 150}, // flat / facet: grey
-      {0, 0, 0}};      // boundary: black
+  static const unsigned char c[5][3] = {{31, 36, 51},     // plain bar: near black-blue, as before
+                                        {214, 39, 40},    // mountain: red
+                                        {31, 95, 214},    // valley: blue
+                                        {150, 150, 150},  // flat / facet: grey
+                                        {0, 0, 0}};       // boundary: black
   const auto* s = c[static_cast<int>(k)];
   rgb[0] = s[0], rgb[1] = s[1], rgb[2] = s[2];
 }
@@ -241,7 +243,7 @@ void SequenceRenderer::Impl::build(const Frame& f) {
   grab->ShouldRerenderOff();   // render() renders once itself
   encoder = vtkSmartPointer<vtkPNGWriter>::New();
   encoder->SetInputConnection(grab->GetOutputPort());
-  encoder->WriteToMemoryOn();  // the atomic writer owns the file; VTK would leave partial files
+  encoder->WriteToMemoryOn();       // the atomic writer owns the file; VTK would leave partial files
   encoder->SetCompressionLevel(1);  // 3-4x faster than the default 5, files ~15% larger
 }
 

@@ -20,8 +20,7 @@ std::vector<double> frames_bounds(const std::vector<Frame>& frames) {
   bool any = false;
   for (const auto& f : frames)
     for (Eigen::Index i = 0; i < f.points.rows(); ++i) {
-      const double p[3] = {f.points(i, 0), f.points.cols() > 1 ? f.points(i, 1) : 0.0,
-                           z_of(f.points, i)};
+      const double p[3] = {f.points(i, 0), f.points.cols() > 1 ? f.points(i, 1) : 0.0, z_of(f.points, i)};
       for (int k = 0; k < 3; ++k) {
         if (!std::isfinite(p[k])) continue;  // one diverged node must not hide the rest
         b[2 * k] = std::min(b[2 * k], p[k]);

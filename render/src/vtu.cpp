@@ -43,8 +43,7 @@ vtkNew<vtkUnstructuredGrid> make_grid(const Frame& f) {
   std::vector<vtkIdType> ids;
   for (const auto& poly : f.polygons) {
     ids.assign(poly.begin(), poly.end());
-    grid->InsertNextCell(poly.size() == 3 ? VTK_TRIANGLE : VTK_POLYGON,
-                         static_cast<vtkIdType>(ids.size()), ids.data());
+    grid->InsertNextCell(poly.size() == 3 ? VTK_TRIANGLE : VTK_POLYGON, static_cast<vtkIdType>(ids.size()), ids.data());
   }
 
   for (const auto& [name, m] : f.point_data) {
@@ -63,8 +62,7 @@ vtkNew<vtkUnstructuredGrid> make_grid(const Frame& f) {
   vtkNew<vtkIntArray> kind;
   kind->SetName("cell_kind");
   kind->SetNumberOfTuples(n_cells);
-  for (vtkIdType c = 0; c < n_cells; ++c)
-    kind->SetValue(c, c < static_cast<vtkIdType>(f.lines.size()) ? 0 : 1);
+  for (vtkIdType c = 0; c < n_cells; ++c) kind->SetValue(c, c < static_cast<vtkIdType>(f.lines.size()) ? 0 : 1);
   grid->GetCellData()->AddArray(kind);
 
   // Panels get 0 in a bar field and bars 0 in a panel field, rather than NaN: NaN poisons
@@ -93,11 +91,20 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -146,8 +153,8 @@ std::vector<std::string> write_vtu_series(const std::vector<Frame>& frames, cons
       << "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
   for (size_t i = 0; i < frames.size(); ++i)
-    pvd << "    <DataSet timestep=\"" << frames[i].time << "\" group=\"\" part=\"0\" file=\""
-        << xml_escape(names[i]) << "\"/>\n";
+    pvd << "    <DataSet timestep=\"" << frames[i].time << "\" group=\"\" part=\"0\" file=\"" << xml_escape(names[i])
+        << "\"/>\n";
   pvd << "  </Collection>\n</VTKFile>\n";
   const std::string pvd_path = join(dir, stem + ".pvd");
   write_file_atomic(pvd_path, pvd.str());

@@ -96,7 +96,8 @@ TEST_CASE("displacement path reports stability and energy split", "[path]") {
   // Reaction is dE/d(displacement): check it against the energy profile by the trapezoid rule.
   double work = 0;
   for (size_t k = 1; k < p.states.size(); ++k)
-    work += 0.5 * (p.states[k].reaction + p.states[k - 1].reaction) * (p.states[k].displacement - p.states[k - 1].displacement);
+    work += 0.5 * (p.states[k].reaction + p.states[k - 1].reaction) *
+            (p.states[k].displacement - p.states[k - 1].displacement);
   CHECK(work == Approx(p.states.back().energy.total()).epsilon(2e-2));
 }
 

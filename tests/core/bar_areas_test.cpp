@@ -100,7 +100,7 @@ TEST_CASE("a calibrated panel has the plate's modulus and Poisson's ratio", "[ba
     o.panels = PanelScheme::N5B8;
     const auto [E5, nu5] = stretch(build_model(panel(c), laws(E, 0.01), o), W, H, t, eps);
     INFO("N5B8 W = " << W << ": E " << E5 << ", nu " << nu5);
-    CHECK(E5 == Approx(E).epsilon(1e-5));     // exact up to the geometric nonlinearity (eps)
+    CHECK(E5 == Approx(E).epsilon(1e-5));  // exact up to the geometric nonlinearity (eps)
     CHECK(nu5 == Approx(nu).epsilon(1e-5));
     o.panels = PanelScheme::N4B5;
     const auto [E4, nu4] = stretch(build_model(panel(c), laws(E, 0.01), o), W, H, t, eps);

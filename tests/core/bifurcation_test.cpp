@@ -34,8 +34,12 @@ Model make_column() {
   m.X0.resize(6);
   m.X0 << 0, 0, kL, 0, 2 * kL, 0;
   Family fb, fs;
-  fb.name = "bar"; fb.kind = ElementKind::Bar; fb.bar_law = std::make_shared<test::TestLinearBar>(kBar);
-  fs.name = "spring"; fs.kind = ElementKind::PlanarSpring; fs.bucket = "spring";
+  fb.name = "bar";
+  fb.kind = ElementKind::Bar;
+  fb.bar_law = std::make_shared<test::TestLinearBar>(kBar);
+  fs.name = "spring";
+  fs.kind = ElementKind::PlanarSpring;
+  fs.bucket = "spring";
   fs.spring_law = std::make_shared<test::TestLinearSpring>(kSpr);
   m.families = {fb, fs};
   m.bars = {Bar{{0, 1}, 0, 0}, Bar{{1, 2}, 0, 0}};
@@ -46,8 +50,8 @@ Model make_column() {
 
 BoundaryConditions column_bc() {
   BoundaryConditions bc;
-  bc.fixed = {0, 1, 5};               // node 0 pinned, node 2 on a roller (y held)
-  bc.prescribed = {{4, -kTotal}};     // node 2 moves left by kTotal
+  bc.fixed = {0, 1, 5};            // node 0 pinned, node 2 on a roller (y held)
+  bc.prescribed = {{4, -kTotal}};  // node 2 moves left by kTotal
   return bc;
 }
 

@@ -67,8 +67,8 @@ T theta_generic(const Eigen::Matrix<T, 12, 1>& x) {
   };
   cross(u, e, m);
   cross(e, w, n);
-  using std::sqrt;
   using std::atan2;
+  using std::sqrt;
   const T elen = sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
   const T y = elen * (n[0] * u[0] + n[1] * u[1] + n[2] * u[2]);
   const T xx = m[0] * n[0] + m[1] * n[1] + m[2] * n[2];
@@ -96,8 +96,7 @@ void autodiff_theta(const Vec12& x, double* th, Vec12* g, Mat12* H) {
 }
 
 double kernel(const Vec12& x, Vec12* g, Mat12* H) {
-  return oristudio::dihedral_angle(x.segment<3>(0), x.segment<3>(3), x.segment<3>(6),
-                                   x.segment<3>(9), g, H);
+  return oristudio::dihedral_angle(x.segment<3>(0), x.segment<3>(3), x.segment<3>(6), x.segment<3>(9), g, H);
 }
 
 // Hinge with axis along x from the origin, wing i at +y in the plane z = 0 (so face (j, k, i)
@@ -166,8 +165,8 @@ TEST_CASE("dihedral_angle matches MERLIN FoldKe (table_dihedral.csv)", "[dihedra
 }
 
 TEST_CASE("dihedral_angle sign convention: flat = pi, valley < pi, mountain > pi", "[dihedral]") {
-  const std::vector<double> psis = {1e-7, 1e-3, 0.5, M_PI - 1e-7, M_PI, M_PI + 1e-7,
-                                    4.0, 2 * M_PI - 1e-3, 2 * M_PI - 1e-7};
+  const std::vector<double> psis = {1e-7,           1e-3, 0.5, M_PI - 1e-7, M_PI, M_PI + 1e-7, 4.0, 2 * M_PI - 1e-3,
+                                    2 * M_PI - 1e-7};
   for (double psi : psis) {
     INFO("psi = " << psi);
     // The construction gives theta = psi exactly in exact arithmetic; atan2 keeps it to
@@ -206,8 +205,8 @@ TEST_CASE("dihedral_angle agrees with MERLIN's arccos form and reorderings", "[d
 
 TEST_CASE("dihedral_angle derivatives equal nested AutoDiff", "[dihedral]") {
   SECTION("angles next to 0, pi and 2pi, and across the range") {
-    for (double psi : {1e-7, 1e-6, 1e-3, 1.0, M_PI - 1e-6, M_PI - 1e-7, M_PI, M_PI + 1e-7,
-                       M_PI + 1e-6, 5.0, 2 * M_PI - 1e-6, 2 * M_PI - 1e-7}) {
+    for (double psi : {1e-7, 1e-6, 1e-3, 1.0, M_PI - 1e-6, M_PI - 1e-7, M_PI, M_PI + 1e-7, M_PI + 1e-6, 5.0,
+                       2 * M_PI - 1e-6, 2 * M_PI - 1e-7}) {
       INFO("psi = " << psi);
       check_against_autodiff(hinge_at(psi));
     }
@@ -241,12 +240,10 @@ TEST_CASE("dihedral_angle is invariant under rigid motions", "[dihedral]") {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> U(-1, 1);
   for (int t = 0; t < 50; ++t) {
-    const Vec12 x = t < 5 ? hinge_at(std::vector<double>{1e-6, M_PI - 1e-6, M_PI, M_PI + 1e-6,
-                                                         2 * M_PI - 1e-6}[t])
+    const Vec12 x = t < 5 ? hinge_at(std::vector<double>{1e-6, M_PI - 1e-6, M_PI, M_PI + 1e-6, 2 * M_PI - 1e-6}[t])
                           : random_hinge(rng);
     const Eigen::Matrix3d R =
-        Eigen::AngleAxisd(3 * U(rng), Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized())
-            .toRotationMatrix();
+        Eigen::AngleAxisd(3 * U(rng), Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized()).toRotationMatrix();
     const Vec3 c(5 * U(rng), 5 * U(rng), 5 * U(rng));
     Vec12 y;
     for (int b = 0; b < 4; ++b) y.segment<3>(3 * b) = R * x.segment<3>(3 * b) + c;
@@ -257,8 +254,7 @@ TEST_CASE("dihedral_angle is invariant under rigid motions", "[dihedral]") {
     CHECK(std::abs(std::remainder(tx - ty, 2 * M_PI)) <= 1e-12);
     const Mat12 B = blockdiag(R);
     CHECK((B * gx - gy).cwiseAbs().maxCoeff() <= 1e-11 * std::max(1.0, gx.cwiseAbs().maxCoeff()));
-    CHECK((B * Hx * B.transpose() - Hy).cwiseAbs().maxCoeff() <=
-          1e-11 * std::max(1.0, Hx.cwiseAbs().maxCoeff()));
+    CHECK((B * Hx * B.transpose() - Hy).cwiseAbs().maxCoeff() <= 1e-11 * std::max(1.0, Hx.cwiseAbs().maxCoeff()));
     // A rigid motion does not change theta: J is orthogonal to the 6 rigid modes.
     for (int c3 = 0; c3 < 3; ++c3) {
       double tsum = 0;

@@ -70,7 +70,8 @@ TEST_CASE("linear solvers: the inertia of an indefinite matrix from the pivots, 
   }
 }
 
-TEST_CASE("linear solvers: Auto factorizes indefinite matrices by MUMPS from mumps_min_dofs", "[linear-solver][mumps]") {
+TEST_CASE("linear solvers: Auto factorizes indefinite matrices by MUMPS from mumps_min_dofs",
+          "[linear-solver][mumps]") {
   if (!cholmod_available() || !mumps_available()) return;
   const Eigen::SparseMatrix<double> definite = shifted_laplacian(12, -0.5), indefinite = shifted_laplacian(12, 3.3);
   LinearSolverPolicy policy;
@@ -94,7 +95,8 @@ TEST_CASE("linear solvers: Auto factorizes indefinite matrices by MUMPS from mum
   CHECK(D.negative_pivots() == -1);
 }
 
-TEST_CASE("linear solvers: MUMPS takes 2x2 pivots where the diagonal vanishes (saddle point)", "[linear-solver][mumps]") {
+TEST_CASE("linear solvers: MUMPS takes 2x2 pivots where the diagonal vanishes (saddle point)",
+          "[linear-solver][mumps]") {
   if (!mumps_available()) return;
   // [L B'; B 0] with L positive definite (n x n) and B = I: n positive and n negative eigenvalues.
   const int m = 8, n = m * m;

@@ -74,8 +74,9 @@ TEST_CASE("path methods: the registry lists built-in and registered methods", "[
   CHECK(PathOptions().control == PathControl::Displacement);
   CHECK(PathControl::Load.name == "load");
   // A name is registered once.
-  CHECK_THROWS_AS(register_path_method({"load", PathDrive::Loads, "again", std::make_shared<const PlainContinuation>()}),
-                  std::invalid_argument);
+  CHECK_THROWS_AS(
+      register_path_method({"load", PathDrive::Loads, "again", std::make_shared<const PlainContinuation>()}),
+      std::invalid_argument);
   CHECK_THROWS_AS(register_path_method({"no-method", PathDrive::Loads, "", nullptr}), std::invalid_argument);
 }
 

@@ -35,8 +35,12 @@ Model make_truss() {
   m.X0.resize(10);
   m.X0 << 0, 0, 1.1, 0.7, 2.0, 0.1, 2.9, 0.9, 3.7, -0.2;
   Family fb, fs;
-  fb.name = "bar"; fb.kind = ElementKind::Bar; fb.bar_law = std::make_shared<test::TestLinearBar>(kBar);
-  fs.name = "spring"; fs.kind = ElementKind::PlanarSpring; fs.bucket = "spring";
+  fb.name = "bar";
+  fb.kind = ElementKind::Bar;
+  fb.bar_law = std::make_shared<test::TestLinearBar>(kBar);
+  fs.name = "spring";
+  fs.kind = ElementKind::PlanarSpring;
+  fs.bucket = "spring";
   fs.spring_law = std::make_shared<test::TestLinearSpring>(kSpring);
   m.families = {fb, fs};
   for (int k = 0; k < 4; ++k) m.bars.push_back(Bar{{k, k + 1}, 0, 0});
@@ -126,9 +130,8 @@ TEST_CASE("planar model gradient and Hessian match AutoDiff", "[planar][autodiff
     Eigen::VectorXd ga;
     Eigen::MatrixXd Ha;
     const Eigen::VectorXd X = m.X0;
-    autodiff_hessian([&](const auto& x) {
-      return energy<Outer>(m, x, constant(X, static_cast<int>(X.size())));
-    }, X + u, ga, Ha);
+    autodiff_hessian([&](const auto& x) { return energy<Outer>(m, x, constant(X, static_cast<int>(X.size()))); }, X + u,
+                     ga, Ha);
     CHECK(std::abs(E - energy<double>(m, X + u, X)) <= 1e-12 * std::max(1.0, std::abs(E)));
     CHECK(rel_err(g, ga) < 1e-10);
     CHECK(rel_err(Eigen::MatrixXd(K), Ha) < 1e-10);
@@ -152,11 +155,13 @@ TEST_CASE("X0 sensitivities (dE/dX0 and d2E/du dX0) match AutoDiff", "[planar][a
     z << u, m.X0;
     Eigen::VectorXd ga;
     Eigen::MatrixXd Ha;
-    autodiff_hessian([&](const auto& zz) {
-      using T = typename std::decay_t<decltype(zz)>::Scalar;
-      Eigen::Matrix<T, Eigen::Dynamic, 1> uu = zz.head(n), XX = zz.tail(n);
-      return energy<T>(m, Eigen::Matrix<T, Eigen::Dynamic, 1>(XX + uu), XX);
-    }, z, ga, Ha);
+    autodiff_hessian(
+        [&](const auto& zz) {
+          using T = typename std::decay_t<decltype(zz)>::Scalar;
+          Eigen::Matrix<T, Eigen::Dynamic, 1> uu = zz.head(n), XX = zz.tail(n);
+          return energy<T>(m, Eigen::Matrix<T, Eigen::Dynamic, 1>(XX + uu), XX);
+        },
+        z, ga, Ha);
     CHECK(rel_err(gX, ga.tail(n)) < 1e-10);
     CHECK(rel_err(Eigen::MatrixXd(KuX), Ha.block(0, n, n, n)) < 1e-10);
   }
@@ -188,11 +193,13 @@ TEST_CASE("bar kernel in 3D matches AutoDiff", "[bar][autodiff]") {
   z << xa[0], xa[1], xa[2], xb[0], xb[1], xb[2];
   Eigen::VectorXd ga;
   Eigen::MatrixXd Ha;
-  autodiff_hessian([](const auto& v) {
-    using std::sqrt;
-    auto d0 = v[3] - v[0], d1 = v[4] - v[1], d2 = v[5] - v[2];
-    return sqrt(d0 * d0 + d1 * d1 + d2 * d2);
-  }, z, ga, Ha);
+  autodiff_hessian(
+      [](const auto& v) {
+        using std::sqrt;
+        auto d0 = v[3] - v[0], d1 = v[4] - v[1], d2 = v[5] - v[2];
+        return sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+      },
+      z, ga, Ha);
   CHECK(std::abs(l - (z.tail(3) - z.head(3)).norm()) < 1e-15);
   CHECK(rel_err(g, ga) < 1e-12);
   CHECK(rel_err(H, Ha) < 1e-12);
@@ -246,7 +253,7 @@ TEST_CASE("free rigid-body motions of the supports are counted and named", "[bou
   oristudio::BoundaryConditions b3;
   b3.fixed = {0, 1, 2, 4, 5, 8, 11};  // node 0 pinned, node 1 in y and z, nodes 2 and 3 in z
   CHECK(b3.free_rigid_motions(X3, 3) == 0);
-  b3.fixed = {0, 1, 2, 5, 8, 11};     // node 1 free in y: the rotation about z is left
+  b3.fixed = {0, 1, 2, 5, 8, 11};  // node 1 free in y: the rotation about z is left
   which.clear();
   CHECK(b3.free_rigid_motions(X3, 3, &which) == 1);
   REQUIRE(which.size() == 1);

@@ -17,8 +17,12 @@ inline Model make_arch(const Eigen::VectorXd& X0) {
   m.dim = 2;
   m.X0 = X0;
   Family fb, fs;
-  fb.name = "bar"; fb.kind = ElementKind::Bar; fb.bar_law = std::make_shared<TestLinearBar>(2.0);
-  fs.name = "spring"; fs.kind = ElementKind::PlanarSpring; fs.bucket = "spring";
+  fb.name = "bar";
+  fb.kind = ElementKind::Bar;
+  fb.bar_law = std::make_shared<TestLinearBar>(2.0);
+  fs.name = "spring";
+  fs.kind = ElementKind::PlanarSpring;
+  fs.bucket = "spring";
   fs.spring_law = std::make_shared<TestLinearSpring>(0.05);
   m.families = {fb, fs};
   for (int k = 0; k < 4; ++k) m.bars.push_back(Bar{{k, k + 1}, 0, 0});

@@ -124,8 +124,8 @@ bool segments_cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Ei
 
 // Triangulates one planar polygon (xy coordinates, placed in 3D by the rigid motion R, t) and
 // checks every property an admissible split must have. Returns the diagonals used.
-std::set<std::pair<int, int>> check_polygon_split(const std::vector<Eigen::Vector2d>& q,
-                                                  const Eigen::Matrix3d& R, const Vec3& t) {
+std::set<std::pair<int, int>> check_polygon_split(const std::vector<Eigen::Vector2d>& q, const Eigen::Matrix3d& R,
+                                                  const Vec3& t) {
   const int n = static_cast<int>(q.size());
   Pattern p;
   p.dim = 3;
@@ -180,8 +180,7 @@ TEST_CASE("N4B5 Miura 5x5 reproduces MERLIN's bars one to one", "[triangulate]")
   const auto ref = read_csv("m1_miura5x5_topology_bars.csv");
   REQUIRE(ref.size() == 320);
   std::map<std::pair<int, int>, double> merlin;
-  for (const auto& r : ref)
-    REQUIRE(merlin.emplace(upair(int(r[1]) - 1, int(r[2]) - 1), r[3]).second);
+  for (const auto& r : ref) REQUIRE(merlin.emplace(upair(int(r[1]) - 1, int(r[2]) - 1), r[3]).second);
 
   REQUIRE(tr.bars.size() == 320);
   std::set<std::pair<int, int>> ours;
@@ -204,7 +203,11 @@ TEST_CASE("N4B5 Miura 5x5 reproduces MERLIN's hinges one to one", "[triangulate]
   const auto ref = read_csv("m1_miura5x5_topology_hinges.csv");
   REQUIRE(ref.size() == 280);
 
-  struct Ref { int j, k, i, l; double theta0; int type; };
+  struct Ref {
+    int j, k, i, l;
+    double theta0;
+    int type;
+  };
   std::map<std::pair<std::pair<int, int>, std::pair<int, int>>, Ref> merlin;
   for (const auto& r : ref) {
     const Ref h{int(r[1]) - 1, int(r[2]) - 1, int(r[3]) - 1, int(r[4]) - 1, r[5], int(r[6])};
@@ -284,10 +287,10 @@ TEST_CASE("edge assignments select fold, bend or no hinge", "[triangulate]") {
     e.fold_angle_deg = fold_deg;
     p.edges.push_back(e);
   };
-  set_edge(1, 4, 'M', -60);    // fold with a target angle
-  set_edge(4, 3, 'F', NAN);    // flat crease: bending hinge
-  set_edge(4, 5, 'B', NAN);    // declared cut: bar, no hinge
-  set_edge(0, 1, 'B', NAN);    // a real boundary edge
+  set_edge(1, 4, 'M', -60);  // fold with a target angle
+  set_edge(4, 3, 'F', NAN);  // flat crease: bending hinge
+  set_edge(4, 5, 'B', NAN);  // declared cut: bar, no hinge
+  set_edge(0, 1, 'B', NAN);  // a real boundary edge
   // 4-7 not listed: unassigned, a fold.
   const Triangulation tr = oristudio::triangulate(p, PanelScheme::N4B5);
   std::map<std::pair<int, int>, oristudio::HingeSpec> by_axis;
@@ -311,12 +314,10 @@ TEST_CASE("edge assignments select fold, bend or no hinge", "[triangulate]") {
   e.b = 4;
   e.assignment = 'X';
   bad.edges = {e};
-  CHECK_THAT(message_of([&] { oristudio::triangulate(bad, PanelScheme::N4B5); }),
-             Catch::Contains("edge 0"));
+  CHECK_THAT(message_of([&] { oristudio::triangulate(bad, PanelScheme::N4B5); }), Catch::Contains("edge 0"));
   bad.edges[0].assignment = 'M';
   bad.edges[0].b = 40;
-  CHECK_THAT(message_of([&] { oristudio::triangulate(bad, PanelScheme::N4B5); }),
-             Catch::Contains("edge 0"));
+  CHECK_THAT(message_of([&] { oristudio::triangulate(bad, PanelScheme::N4B5); }), Catch::Contains("edge 0"));
 }
 
 TEST_CASE("N4B5 quads use the shorter diagonal, ties p1-p3", "[triangulate]") {
@@ -377,8 +378,7 @@ TEST_CASE("non-convex polygons are split along admissible diagonals only", "[tri
     }
   }
   SECTION("U-shaped octagon: the globally shortest diagonal closes the U, outside") {
-    const std::vector<Eigen::Vector2d> q = {{0, 0}, {5, 0}, {5, 4}, {3, 4},
-                                            {3, 1}, {2, 1}, {2, 4}, {0, 4}};
+    const std::vector<Eigen::Vector2d> q = {{0, 0}, {5, 0}, {5, 4}, {3, 4}, {3, 1}, {2, 1}, {2, 4}, {0, 4}};
     for (const auto* Rm : {&I, &R}) {
       const auto d = check_polygon_split(q, *Rm, Vec3(0, 0, 0));
       CHECK(d.count({3, 6}) == 0);
@@ -395,8 +395,8 @@ TEST_CASE("N5B8 unit cell: centre nodes, spokes and bending hinges", "[triangula
   const Triangulation t4 = oristudio::triangulate(p, PanelScheme::N4B5);
   const Triangulation t8 = oristudio::triangulate(p, PanelScheme::N5B8);
   CHECK(t4.nodes.rows() == 9);
-  CHECK(t4.bars.size() == 16);       // MERLIN2 N4B5: 12 edges + 4 diagonals
-  CHECK(t4.hinges.size() == 8);      // 4 folds + 4 bends
+  CHECK(t4.bars.size() == 16);   // MERLIN2 N4B5: 12 edges + 4 diagonals
+  CHECK(t4.hinges.size() == 8);  // 4 folds + 4 bends
   CHECK(t4.triangles.size() == 8);
 
   REQUIRE(t8.nodes.rows() == 9 + 4);
@@ -457,11 +457,9 @@ TEST_CASE("N5B8 falls back to N4B5 for non-quads and non-convex quads", "[triang
 TEST_CASE("degenerate faces are rejected naming the face", "[triangulate]") {
   Pattern p = unit_cell_from_reference();
   const std::vector<std::pair<std::string, std::vector<int>>> bad = {
-      {"repeated vertex", {0, 3, 3, 1}},
-      {"two vertices", {0, 3}},
+      {"repeated vertex", {0, 3, 3, 1}}, {"two vertices", {0, 3}},
       {"zero area", {0, 1, 2}},  // collinear after `flat` below
-      {"out of range", {0, 3, 99}},
-      {"negative id", {0, -1, 4}},
+      {"out of range", {0, 3, 99}},      {"negative id", {0, -1, 4}},
   };
   // Make 0, 1, 2 truly collinear for the zero-area case.
   Pattern flat = p;
@@ -480,16 +478,14 @@ TEST_CASE("degenerate faces are rejected naming the face", "[triangulate]") {
   bow.nodes.resize(4, 3);
   bow.nodes << 0, 0, 0, 1, 1, 0, 1, 0, 0.0, 0, 1.2, 0;
   bow.faces = {{0, 1, 2, 3}};
-  CHECK_THAT(message_of([&] { oristudio::triangulate(bow, PanelScheme::N4B5); }),
-             Catch::Contains("face 0"));
+  CHECK_THAT(message_of([&] { oristudio::triangulate(bow, PanelScheme::N4B5); }), Catch::Contains("face 0"));
   // Three faces on one edge.
   Pattern fan;
   fan.dim = 3;
   fan.nodes.resize(5, 3);
   fan.nodes << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1;
   fan.faces = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
-  CHECK_THAT(message_of([&] { oristudio::triangulate(fan, PanelScheme::N4B5); }),
-             Catch::Contains("non-manifold"));
+  CHECK_THAT(message_of([&] { oristudio::triangulate(fan, PanelScheme::N4B5); }), Catch::Contains("non-manifold"));
 }
 
 TEST_CASE("pattern_families", "[triangulate]") {
@@ -502,7 +498,9 @@ TEST_CASE("pattern_families", "[triangulate]") {
   truss.nodes.resize(3, 2);
   truss.bars = {{0, 1, "bar"}, {1, 2, "bar"}, {0, 2, "tie"}};
   oristudio::PlanarSpringSpec s;
-  s.a = 0; s.b = 1; s.c = 2;
+  s.a = 0;
+  s.b = 1;
+  s.c = 2;
   truss.springs = {s};
   CHECK(oristudio::pattern_families(truss) == std::vector<std::string>{"bar", "tie", "spring"});
 }

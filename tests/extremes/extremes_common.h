@@ -66,9 +66,9 @@ struct LoadedWorkflow {
   LoadedWorkflow(const std::string& file, const std::vector<std::string>& sets) {
     w = studio::load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + file, sets, loader);
     for (size_t k = 0; k < w.objective_names.size(); ++k)
-      objectives.push_back({w.objective_names[k].first, w.objective_names[k].second,
-                            std::shared_ptr<const Objective>(
-                                loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
+      objectives.push_back(
+          {w.objective_names[k].first, w.objective_names[k].second,
+           std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
   }
 };
 
@@ -88,8 +88,6 @@ inline bool all_finite(const PathResult& r) {
 }
 
 /// A summary a person can act on: a known termination and, unless converged, a message.
-inline bool clean(const Summary& s) {
-  return s.termination == Termination::Converged || !s.message.empty();
-}
+inline bool clean(const Summary& s) { return s.termination == Termination::Converged || !s.message.empty(); }
 
 }  // namespace oristudio::extremes

@@ -51,8 +51,10 @@ TEST_CASE("extremes: dihedral angle within 1e-6 (and 1e-12) of 0 and 2pi is accu
       const double th = dihedral_angle(Xj, Xk, Xi, tip(b), &g, &H);
       INFO("beta = " << beta << " side " << side << " theta = " << th);
       // Near 0: full relative precision; near 2pi: absolute precision of 2pi.
-      if (side == 0) CHECK(std::abs(th - expected) <= 1e-12 * beta);
-      else CHECK(std::abs(th - expected) <= 4 * 2 * M_PI * 1e-16);
+      if (side == 0)
+        CHECK(std::abs(th - expected) <= 1e-12 * beta);
+      else
+        CHECK(std::abs(th - expected) <= 4 * 2 * M_PI * 1e-16);
       CHECK(g.allFinite());
       CHECK(H.allFinite());
       CHECK((H - H.transpose()).norm() <= 1e-12 * std::max(1.0, H.norm()));
@@ -109,7 +111,10 @@ TEST_CASE("extremes: zero-area wings are rejected at model build with a clear er
   p.nodes << 0, 0, 0, 1, 0, 0, 2, 0, 0, 0.5, -1, 0;
   p.bars = {{0, 1}, {0, 3}, {1, 3}};
   HingeSpec h;
-  h.j = 0; h.k = 1; h.i = 2; h.l = 3;
+  h.j = 0;
+  h.k = 1;
+  h.i = 2;
+  h.l = 3;
   p.hinges = {h};
   p.families = {"bar", "fold"};
   REQUIRE_THROWS_WITH(build_model(p, linear_laws(1, 1), ModelOptions{}), Contains("zero-area wing"));
@@ -135,7 +140,8 @@ TEST_CASE("extremes: zero-length bars are rejected at model build with a clear e
   }
 }
 
-TEST_CASE("extremes: a sliver triangle (aspect 1e-7) builds and solves; aspect 1e-13 is rejected", "[extremes][sliver]") {
+TEST_CASE("extremes: a sliver triangle (aspect 1e-7) builds and solves; aspect 1e-13 is rejected",
+          "[extremes][sliver]") {
   // Two triangles sharing edge 0-1: a regular one (tip 3) and a sliver of height h (tip 2).
   auto pattern = [](double h) {
     Pattern p;
@@ -165,5 +171,6 @@ TEST_CASE("extremes: a sliver triangle (aspect 1e-7) builds and solves; aspect 1
     CHECK(r.states.back().energy.total() <= 0.5 * std::pow(std::asin(0.1), 2) * (1 + 1e-9));
     CHECK(r.states.back().energy.total() > 0);
   }
-  REQUIRE_THROWS_WITH(build_model(pattern(1e-13), linear_laws(1, 1), ModelOptions{}), Contains("face 0") && Contains("zero area"));
+  REQUIRE_THROWS_WITH(build_model(pattern(1e-13), linear_laws(1, 1), ModelOptions{}),
+                      Contains("face 0") && Contains("zero area"));
 }

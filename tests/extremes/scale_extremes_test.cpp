@@ -35,8 +35,8 @@ TEST_CASE("extremes: Miura unit at bar/hinge stiffness ratios 1e-8..1e8", "[extr
   // rho = E0 A / k_fold with A = 0.1, k_fold = 0.1 (bend 1.0): E0 = rho.
   std::map<double, EnergySplit> final_energy;
   for (double rho : {1e-8, 1e-4, 1.0, 1e4, 1e8}) {
-    LoadedWorkflow L("merlin-unitcell.yaml", {"materials.bar.E0=" + num(rho), "analysis.increments=30",
-                                              "analysis.stability=false"});
+    LoadedWorkflow L("merlin-unitcell.yaml",
+                     {"materials.bar.E0=" + num(rho), "analysis.increments=30", "analysis.stability=false"});
     const PathResult r = run_workflow_path(L);
     INFO("rho = " << rho << ": " << to_string(r.summary.termination) << ": " << r.summary.message);
     CHECK(clean(r.summary));
@@ -82,7 +82,8 @@ TEST_CASE("extremes: Miura unit scaled by 1e-6 and 1e6 (energy ~ s, u ~ s, react
       const auto &a = r.states[k], &b = ref.states[k];
       worst_e = std::max(worst_e, std::abs(a.energy.total() / s - b.energy.total()) / b.energy.total());
       worst_u = std::max(worst_u, (a.u / s - b.u).norm() / b.u.norm());
-      worst_r = std::max(worst_r, std::abs(a.reaction - b.reaction) / std::max(std::abs(b.reaction), 1e-3 * std::abs(ref.states.back().reaction)));
+      worst_r = std::max(worst_r, std::abs(a.reaction - b.reaction) /
+                                      std::max(std::abs(b.reaction), 1e-3 * std::abs(ref.states.back().reaction)));
     }
     INFO("worst relative deviation: energy " << worst_e << " u " << worst_u << " reaction " << worst_r);
     CHECK(worst_e <= 1e-8);
@@ -91,7 +92,8 @@ TEST_CASE("extremes: Miura unit scaled by 1e-6 and 1e6 (energy ~ s, u ~ s, react
   }
 }
 
-TEST_CASE("extremes: one-crease scaled by 1e-6 and 1e6 (bar energy ~ s^2, planar springs scale-free)", "[extremes][scale]") {
+TEST_CASE("extremes: one-crease scaled by 1e-6 and 1e6 (bar energy ~ s^2, planar springs scale-free)",
+          "[extremes][scale]") {
   // Linear bars U = 1/2 k (l - L)^2 give U_bar(s x) = s^2 U_bar(x); planar springs measure angles:
   // U_spring is scale-free. So the scaled scene with K_spr -> s^2 K_spr is the unscaled one
   // times s^2: energies ~ s^2 (every bucket), displacements ~ s, reactions ~ s.
@@ -126,7 +128,8 @@ TEST_CASE("extremes: one-crease scaled by 1e-6 and 1e6 (bar energy ~ s^2, planar
   }
 }
 
-TEST_CASE("extremes: prescribed displacement 1e-9 .. size of the structure (one-crease closed form)", "[extremes][displacement]") {
+TEST_CASE("extremes: prescribed displacement 1e-9 .. size of the structure (one-crease closed form)",
+          "[extremes][displacement]") {
   const double l0 = 2, h0 = 1, kb = 1, ks = 0.025, span = 2 * std::sqrt(l0 * l0 - h0 * h0);
   // Linear stiffness at u = 0: d2E/du2 = 2 kb (h0/l0)^2 + 4 ks s^2/l0^4 with s = span/2.
   const double K0 = 2 * kb * std::pow(h0 / l0, 2) + 4 * ks * (l0 * l0 - h0 * h0) / std::pow(l0, 4);
@@ -150,7 +153,8 @@ TEST_CASE("extremes: prescribed displacement 1e-9 .. size of the structure (one-
   }
 }
 
-TEST_CASE("extremes: prescribed displacement 1e-9 and 1e-6 on an asymmetric truss follows the linear solution", "[extremes][displacement]") {
+TEST_CASE("extremes: prescribed displacement 1e-9 and 1e-6 on an asymmetric truss follows the linear solution",
+          "[extremes][displacement]") {
   // 5-node planar truss (planar_model_test.cpp), pinned at nodes 0 and 4, node 2 moved in y.
   Model m;
   m.dim = 2;
@@ -210,7 +214,8 @@ TEST_CASE("extremes: one-crease with K_spr = 0 gives h0* = u/2 for several u", "
   }
 }
 
-TEST_CASE("extremes: one-crease with K_b = 0 (bars of zero stiffness): the zero-energy mechanism", "[extremes][zero-stiffness]") {
+TEST_CASE("extremes: one-crease with K_b = 0 (bars of zero stiffness): the zero-energy mechanism",
+          "[extremes][zero-stiffness]") {
   // With null bars only the spring at the joint is left: by the inscribed-angle theorem the joint
   // can slide on the circle through the supports and itself at constant spring angle, so the
   // stable equilibrium stores no energy (the symmetric state is a saddle). The circle: centre
@@ -226,7 +231,8 @@ TEST_CASE("extremes: one-crease with K_b = 0 (bars of zero stiffness): the zero-
   REQUIRE(all_finite(r));
   REQUIRE(r.summary.ok());
   for (const auto& s : r.states) {
-    INFO("state " << s.step << " d = " << s.displacement << " x = " << s.u[2] << " E = " << s.energy.total() << " stable " << s.stable);
+    INFO("state " << s.step << " d = " << s.displacement << " x = " << s.u[2] << " E = " << s.energy.total()
+                  << " stable " << s.stable);
     const Eigen::VectorXd x = sc.model.X0 + s.u;
     if (x[3] > 1e-9) {
       // Above the supports' line: on the zero-energy arc.

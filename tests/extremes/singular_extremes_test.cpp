@@ -45,7 +45,8 @@ const double delta_c = 1 - std::sqrt(1 - 8 * ks / kb);  // root of delta (1 - de
 
 }  // namespace
 
-TEST_CASE("extremes: two-bar column, straight path through the pitchfork: eigenvalue crosses zero, clean run", "[extremes][bifurcation]") {
+TEST_CASE("extremes: two-bar column, straight path through the pitchfork: eigenvalue crosses zero, clean run",
+          "[extremes][bifurcation]") {
   const Model m = column();
   PathOptions po;
   po.increments = 10;
@@ -69,7 +70,8 @@ TEST_CASE("extremes: two-bar column, straight path through the pitchfork: eigenv
   }
 }
 
-TEST_CASE("extremes: two-bar column with stable tracking leaves the pitchfork on the buckled branch", "[extremes][bifurcation]") {
+TEST_CASE("extremes: two-bar column with stable tracking leaves the pitchfork on the buckled branch",
+          "[extremes][bifurcation]") {
   const Model m = column();
   PathOptions po;
   po.increments = 10;
@@ -91,12 +93,13 @@ TEST_CASE("extremes: two-bar column with stable tracking leaves the pitchfork on
   }
   CHECK(switched);
   const auto& last = r.states.back();
-  CHECK(std::abs(last.u[2]) > 1e-3);                          // buckled sideways
-  CHECK(last.energy.total() < kb * delta * delta / 4);        // below the straight state
+  CHECK(std::abs(last.u[2]) > 1e-3);                    // buckled sideways
+  CHECK(last.energy.total() < kb * delta * delta / 4);  // below the straight state
   CHECK(last.stable);
 }
 
-TEST_CASE("extremes: Newton at a singular tangent (column without spring, a zero-stiffness mechanism)", "[extremes][bifurcation]") {
+TEST_CASE("extremes: Newton at a singular tangent (column without spring, a zero-stiffness mechanism)",
+          "[extremes][bifurcation]") {
   // With ks = 0 the lateral stiffness of node 1 vanishes on the straight unloaded column: the
   // free-dof tangent is exactly singular at the solution.
   const Model m = column(0.0);
@@ -136,10 +139,12 @@ TEST_CASE("extremes: Newton started exactly at the pitchfork of the column", "[e
   CHECK(std::abs(vals[0]) <= 1e-8);  // singular tangent at the pitchfork
 }
 
-TEST_CASE("extremes: three-crease full model through its pitchfork (u ~ 1.45): clean summary, finite path", "[extremes][bifurcation]") {
+TEST_CASE("extremes: three-crease full model through its pitchfork (u ~ 1.45): clean summary, finite path",
+          "[extremes][bifurcation]") {
   for (bool tracking : {false, true}) {
-    LoadedWorkflow L("three-crease-full.yaml", {"displacements.0.value.y=-2.0", "analysis.increments=20",
-                                                std::string("analysis.stable_tracking=") + (tracking ? "true" : "false")});
+    LoadedWorkflow L("three-crease-full.yaml",
+                     {"displacements.0.value.y=-2.0", "analysis.increments=20",
+                      std::string("analysis.stable_tracking=") + (tracking ? "true" : "false")});
     SceneBuilder sb(L.loader, L.w.scene);
     const SceneInstance sc = sb.build();
     const PathResult r = solve_path(sc.model, sc.bc, L.w.path);
@@ -162,7 +167,8 @@ TEST_CASE("extremes: three-crease full model through its pitchfork (u ~ 1.45): c
   }
 }
 
-TEST_CASE("extremes: optimizer steps onto h0 >= l0 are rejected, the step reduced and the run continues", "[extremes][optimizer]") {
+TEST_CASE("extremes: optimizer steps onto h0 >= l0 are rejected, the step reduced and the run continues",
+          "[extremes][optimizer]") {
   // K_spr = 0, u = 3.99: the optimum h0* = u/2 = 1.995 sits just below l0 = 2; the bounds allow
   // h0 up to 2.5, where the pattern refuses to build ("h0 must be smaller than l0").
   LoadedWorkflow L("one-crease.yaml", {"materials.spring.k=0", "displacements.0.value.y=-3.99", "pattern.params.h0=1.9",

@@ -39,13 +39,20 @@ std::string dir(const std::string& c) { return kDir + "/" + c; }
 class EnvGuard {
  public:
   explicit EnvGuard(const char* value = nullptr) {
-    if (const char* old = getenv("ORISTUDIO_PLUGIN_PATH")) { had_ = true; old_ = old; }
-    if (value) setenv("ORISTUDIO_PLUGIN_PATH", value, 1);
-    else unsetenv("ORISTUDIO_PLUGIN_PATH");
+    if (const char* old = getenv("ORISTUDIO_PLUGIN_PATH")) {
+      had_ = true;
+      old_ = old;
+    }
+    if (value)
+      setenv("ORISTUDIO_PLUGIN_PATH", value, 1);
+    else
+      unsetenv("ORISTUDIO_PLUGIN_PATH");
   }
   ~EnvGuard() {
-    if (had_) setenv("ORISTUDIO_PLUGIN_PATH", old_.c_str(), 1);
-    else unsetenv("ORISTUDIO_PLUGIN_PATH");
+    if (had_)
+      setenv("ORISTUDIO_PLUGIN_PATH", old_.c_str(), 1);
+    else
+      unsetenv("ORISTUDIO_PLUGIN_PATH");
   }
 
  private:
@@ -185,7 +192,8 @@ TEST_CASE("two libraries registering the same plugin name: the error names both 
     L.load_all(&errors);
     bool reported = false;
     for (const auto& e : errors)
-      reported |= e.find("test-dup") != std::string::npos && e.find(a) != std::string::npos && e.find(b) != std::string::npos;
+      reported |=
+          e.find("test-dup") != std::string::npos && e.find(a) != std::string::npos && e.find(b) != std::string::npos;
     CHECK(reported);
   }
 }
@@ -208,7 +216,8 @@ TEST_CASE("the same library file name in two folders of the path is reported wit
   L.load_all(&errors);
   bool reported = false;
   for (const auto& e : errors)
-    reported |= e.find("test-same") != std::string::npos && e.find(a) != std::string::npos && e.find(b) != std::string::npos;
+    reported |=
+        e.find("test-same") != std::string::npos && e.find(a) != std::string::npos && e.find(b) != std::string::npos;
   CHECK(reported);
 
   // One folder only: fine.
@@ -282,7 +291,8 @@ TEST_CASE("a library refused for its API version or for having no manifest runs 
   L.load_all(&errors);
   for (const char* f : {"ctor-badver/ori-test-ctor-badver.so", "noentry/ori-test-noentry.so"}) {
     bool reported = false;
-    for (const auto& e : errors) reported |= e.find(dir(f)) != std::string::npos && e.find("not loaded") != std::string::npos;
+    for (const auto& e : errors)
+      reported |= e.find(dir(f)) != std::string::npos && e.find("not loaded") != std::string::npos;
     CHECK(reported);
   }
   CHECK_FALSE(exists(marker("ctor-badver")));
@@ -342,12 +352,15 @@ TEST_CASE("a missing plugin: the search path, `oristudio plugins` and a near nam
   CHECK_THAT(builtin, Contains("did you mean 'linear-bar'"));
 }
 
-TEST_CASE("a library named after no plugin it declares says so from its manifest, suggesting no name (issue 10, item 11)", "[loader]") {
+TEST_CASE(
+    "a library named after no plugin it declares says so from its manifest, suggesting no name (issue 10, item 11)",
+    "[loader]") {
   EnvGuard env;
   PluginLoader L;
   L.prepend_path(dir("misnamed"));
   const std::string m = plugin_error([&] { L.get(PluginKind::BarLaw, "test-misnamed"); });
-  CHECK_THAT(m, Contains(dir("misnamed") + "/ori-test-misnamed.so is named for plugin 'test-misnamed' but does not declare it"));
+  CHECK_THAT(m, Contains(dir("misnamed") +
+                         "/ori-test-misnamed.so is named for plugin 'test-misnamed' but does not declare it"));
   CHECK_THAT(m, Contains("it declares test-other"));
   CHECK_THAT(m, Contains("it was not loaded"));
   CHECK_THAT(m, !Contains("did you mean 'test-misnamed'"));

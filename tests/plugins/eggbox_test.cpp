@@ -14,8 +14,9 @@ using oristudio::test::make_pattern;
 
 TEST_CASE("eggbox: ConfigEggbox's nodes, parallelogram panels, node sets", "[generators][eggbox]") {
   const double theta = 60, a = 2, b = 1.5, gamma = 30;
-  const auto pat = make_pattern("eggbox", {{"x_divs", 2L}, {"y_divs", 1L}, {"theta", theta}, {"a", a}, {"b", b}, {"gamma", gamma}})
-                       ->generate();
+  const auto pat =
+      make_pattern("eggbox", {{"x_divs", 2L}, {"y_divs", 1L}, {"theta", theta}, {"a", a}, {"b", b}, {"gamma", gamma}})
+          ->generate();
   const int numx = 4, numy = 2;
   REQUIRE(pat.num_nodes() == (numx + 1) * (numy + 1));
   REQUIRE(pat.faces.size() == static_cast<size_t>(numx * numy));
@@ -27,7 +28,10 @@ TEST_CASE("eggbox: ConfigEggbox's nodes, parallelogram panels, node sets", "[gen
   for (int col = 1; col <= numx + 1; ++col)
     for (int row = 1; row <= numy + 1; ++row) {
       const int n = (col - 1) * (numy + 1) + row - 1;
-      const double z = (row % 2 == 0 && col % 2 == 1) ? h1 : (row % 2 == 1 && col % 2 == 0) ? h2 : (row % 2 == 0) ? h1 + h2 : 0;
+      const double z = (row % 2 == 0 && col % 2 == 1)   ? h1
+                       : (row % 2 == 1 && col % 2 == 0) ? h2
+                       : (row % 2 == 0)                 ? h1 + h2
+                                                        : 0;
       CHECK(pat.nodes(n, 0) == Approx(s * (col - 1)).margin(1e-14));
       CHECK(pat.nodes(n, 1) == Approx(l * (row - 1)).margin(1e-14));
       CHECK(pat.nodes(n, 2) == Approx(z).margin(1e-14));

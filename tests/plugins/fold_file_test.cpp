@@ -136,9 +136,7 @@ std::map<std::pair<int, int>, double> fold_rest_angles(const oristudio::Model& m
   return out;
 }
 
-double energy_at_rest(const oristudio::Model& m) {
-  return m.energy(Eigen::VectorXd::Zero(m.num_dofs())).total();
-}
+double energy_at_rest(const oristudio::Model& m) { return m.energy(Eigen::VectorXd::Zero(m.num_dofs())).total(); }
 
 std::vector<int> set_of(const Pattern& p, const std::string& name) {
   REQUIRE(p.node_sets.count(name));
@@ -265,8 +263,7 @@ TEST_CASE("fold-file: the flat square twist", "[fold-file]") {
   }
 }
 
-TEST_CASE("fold-file: the folded square twist: rest angles from geometry and fold angles agree",
-          "[fold-file]") {
+TEST_CASE("fold-file: the folded square twist: rest angles from geometry and fold angles agree", "[fold-file]") {
   const Pattern flat = load("square_twist_flat.fold");
   const Pattern geo = load("square_twist_folded.fold");
   const Pattern ang = load("square_twist_folded.fold", {{"rest_angles", std::string("fold-angle")}});
@@ -279,7 +276,7 @@ TEST_CASE("fold-file: the folded square twist: rest angles from geometry and fol
   for (size_t e = 0; e < geo.edges.size(); ++e) {
     CHECK(geo.edges[e].a == flat.edges[e].a);
     CHECK(geo.edges[e].b == flat.edges[e].b);
-    CHECK(std::isnan(geo.edges[e].fold_angle_deg));     // geometry: ignored
+    CHECK(std::isnan(geo.edges[e].fold_angle_deg));  // geometry: ignored
     // fold-angle: passed on for the creases (border edges have no hinge).
     CHECK(std::isnan(ang.edges[e].fold_angle_deg) == (ang.edges[e].assignment == 'B'));
   }
@@ -441,29 +438,25 @@ TEST_CASE("fold-file: every problem names the file, the field and the index", "[
   const std::vector<Case> cases = {
       {"missing_vertices_coords.fold", {"vertices_coords is missing"}, {}},
       {"missing_faces.fold", {"faces_vertices is missing", "panels"}, {}},
-      {"bad_face_index.fold",
-       {"faces_vertices[1][2] = 7 is not a vertex (vertices_coords has 6 entries)"}, {}},
+      {"bad_face_index.fold", {"faces_vertices[1][2] = 7 is not a vertex (vertices_coords has 6 entries)"}, {}},
       {"assignment_length.fold", {"edges_assignment has 6 entries but edges_vertices has 7"}, {}},
       {"bad_assignment.fold", {"edges_assignment[1] = 'X' is not one of M, V, F, B, U, C, J"}, {}},
-      {"lowercase_assignment.fold",
-       {"edges_assignment[1] = 'm' is not one of M, V, F, B, U, C, J", "upper-case"}, {}},
+      {"lowercase_assignment.fold", {"edges_assignment[1] = 'm' is not one of M, V, F, B, U, C, J", "upper-case"}, {}},
       {"bad_coord_count.fold", {"vertices_coords[2] has 1 coordinate (need 2 or 3)"}, {}},
       {"invalid_json.fold", {"not valid JSON at line 4 column "}, {}},
       {"edge_not_in_face.fold", {"edges_vertices[7] = [0, 2] is not an edge of any face"}, {}},
       {"duplicate_vertex_face.fold", {"faces_vertices[0] repeats vertex 1 (at positions 1 and 3)"}, {}},
       {"zero_length_edge.fold", {"faces_vertices[0]: its edge 2-3 has zero length"}, {}},
-      {"fold_angle_sign.fold",
-       {"edges_foldAngle[0] = 30 is positive (a valley) but edges_assignment[0] = 'M'"}, {}},
-      {"interior_border.fold",
-       {"edges_assignment[1] = 'B' but edge 1-2 is shared by faces 0 and 1"}, {}},
+      {"fold_angle_sign.fold", {"edges_foldAngle[0] = 30 is positive (a valley) but edges_assignment[0] = 'M'"}, {}},
+      {"interior_border.fold", {"edges_assignment[1] = 'B' but edge 1-2 is shared by faces 0 and 1"}, {}},
       {"inconsistent_orientation.fold",
        {"faces_vertices[0] and faces_vertices[1] run along edge 1-2 (edges_vertices[0]) in the same direction"},
        {{"rest_angles", std::string("fold-angle")}}},
-      {"degree4_flat.fold", {"rest_angles = fold-angle but the frame has no edges_foldAngle"},
+      {"degree4_flat.fold",
+       {"rest_angles = fold-angle but the frame has no edges_foldAngle"},
        {{"rest_angles", std::string("fold-angle")}}},
       {"z_in_2d.fold", {"vertices_coords[2] has z = 0.25 but frame_attributes says \"2D\""}, {}},
-      {"bad_faces_edges.fold",
-       {"faces_edges[1][2] = 1 is edge 1-2, but side 2 of faces_vertices[1] joins 5-2"}, {}},
+      {"bad_faces_edges.fold", {"faces_edges[1][2] = 1 is edge 1-2, but side 2 of faces_vertices[1] joins 5-2"}, {}},
       {"does_not_exist.fold", {"cannot open"}, {}},
       // Issue 10, item 11: a number too large for a double names its field (no bare
       // "[json.exception.out_of_range.406]"); a bow-tie face is called self-intersecting.
@@ -503,8 +496,7 @@ TEST_CASE("fold-file: JSON errors report line and column", "[fold-file]") {
   CHECK_THAT(msg, Catch::Contains("line 4 column 18"));
 }
 
-TEST_CASE("fold-file: workflows/fold-square-twist.yaml runs end to end (CLI, from the repo root)",
-          "[fold-file][cli]") {
+TEST_CASE("fold-file: workflows/fold-square-twist.yaml runs end to end (CLI, from the repo root)", "[fold-file][cli]") {
   namespace fs = std::filesystem;
   const fs::path cli = ORISTUDIO_CLI;
   if (!fs::exists(cli)) {

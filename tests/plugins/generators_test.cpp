@@ -78,13 +78,15 @@ TEST_CASE("kresling: nodes, faces, node sets and labels", "[generators][kresling
   CHECK(pat.node_sets.at("bottom") == pat.node_sets.at("ring0"));
   CHECK(pat.node_sets.at("top") == pat.node_sets.at("ring3"));
   check_mountain_valley(pat);
-  check_mountain_valley(make_pattern("kresling", {{"n", 5L}, {"storeys", 2L}, {"alternate", true}, {"twist", 40.0}})->generate());
+  check_mountain_valley(
+      make_pattern("kresling", {{"n", 5L}, {"storeys", 2L}, {"alternate", true}, {"twist", 40.0}})->generate());
 }
 
 TEST_CASE("kresling: a storey designed for two heights is compatible at both", "[generators][kresling]") {
   for (long n : {4L, 6L, 9L}) {
     const double R = 1.2, h = 1.4, h2 = 0.6;
-    const auto pat = make_pattern("kresling", {{"n", n}, {"radius", R}, {"height", h}, {"second_height", h2}})->generate();
+    const auto pat =
+        make_pattern("kresling", {{"n", n}, {"radius", R}, {"height", h}, {"second_height", h2}})->generate();
     // The twist follows from the top ring: node n sits at angle phi.
     const double phi = std::atan2(pat.nodes(n, 1), pat.nodes(n, 0));
     const double phi2 = M_PI - 2 * M_PI / n - phi;
@@ -130,7 +132,8 @@ TEST_CASE("yoshimura: diamond tube geometry and labels", "[generators][yoshimura
   CHECK(pat.nodes(8, 2) == Approx(h));
   // Isosceles panels: both diagonals of every triangle have the same length.
   for (const auto& f : pat.faces) {
-    const double a = length(pat.nodes, f[0], f[1]), b = length(pat.nodes, f[1], f[2]), c = length(pat.nodes, f[2], f[0]);
+    const double a = length(pat.nodes, f[0], f[1]), b = length(pat.nodes, f[1], f[2]),
+                 c = length(pat.nodes, f[2], f[0]);
     const double base = 2 * R * std::sin(M_PI / 8);
     const int bases = (std::abs(a - base) < 1e-12) + (std::abs(b - base) < 1e-12) + (std::abs(c - base) < 1e-12);
     CHECK(bases == 1);
@@ -212,9 +215,10 @@ TEST_CASE("square-twist: flat-foldable degree-4 vertices, pleat width, labels", 
 TEST_CASE("generator jacobians equal central differences of generate()", "[generators][jacobian]") {
   check_jacobian("kresling", {{"n", 6L}, {"storeys", 3L}, {"radius", 1.3}, {"height", 1.1}, {"twist", 33.0}},
                  {"radius", "height", "twist"});
-  check_jacobian("kresling", {{"n", 5L}, {"storeys", 2L}, {"alternate", true}, {"radius", 0.9}, {"height", 1.5},
-                              {"second_height", 0.7}},
-                 {"radius", "height", "second_height"});
+  check_jacobian(
+      "kresling",
+      {{"n", 5L}, {"storeys", 2L}, {"alternate", true}, {"radius", 0.9}, {"height", 1.5}, {"second_height", 0.7}},
+      {"radius", "height", "second_height"});
   check_jacobian("yoshimura", {{"n", 7L}, {"storeys", 2L}, {"radius", 1.4}, {"fold", 55.0}}, {"radius", "fold"});
   check_jacobian("waterbomb", {{"m", 2L}, {"n", 3L}, {"a", 1.3}, {"fold", 40.0}}, {"a", "fold"});
   check_jacobian("waterbomb", {{"m", 1L}, {"n", 1L}, {"a", 0.8}, {"fold", 10.0}}, {"a", "fold"});

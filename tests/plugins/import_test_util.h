@@ -18,7 +18,9 @@ namespace oristudio::test {
 
 using Values = std::map<std::string, ParamValue>;
 
-inline std::string data_path(const std::string& rel) { return std::string(ORISTUDIO_SOURCE_DIR) + "/tests/data/" + rel; }
+inline std::string data_path(const std::string& rel) {
+  return std::string(ORISTUDIO_SOURCE_DIR) + "/tests/data/" + rel;
+}
 
 inline const PluginEntry& pattern_entry(const std::string& name) {
   for (const auto& e : detail::local_plugin_registry())

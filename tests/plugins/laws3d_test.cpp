@@ -64,9 +64,7 @@ std::unique_ptr<oristudio::SpringLaw> make_enhanced(double k, double t1, double 
 bool rel_close(double a, double b, double tol) { return std::abs(a - b) <= tol * std::max(1.0, std::abs(b)); }
 
 // Central difference of f at x with step h.
-double cdiff(const std::function<double(double)>& f, double x, double h) {
-  return (f(x + h) - f(x - h)) / (2 * h);
-}
+double cdiff(const std::function<double(double)>& f, double x, double h) { return (f(x + h) - f(x - h)) / (2 * h); }
 
 // FD agreement: relative to the size of the derivative, with an absolute floor for values
 // that vanish (the truncation error is O(h^2) f''' and the rounding O(eps f / h)).
@@ -143,13 +141,12 @@ TEST_CASE("enhanced-linear-spring matches MERLIN's EnhancedLinear.m", "[laws3d][
   CHECK(above > 0);
 }
 
-TEST_CASE("enhanced-linear-spring partial derivatives equal central differences",
-          "[laws3d][enhanced]") {
+TEST_CASE("enhanced-linear-spring partial derivatives equal central differences", "[laws3d][enhanced]") {
   const auto law = make_enhanced(0.37, 45, 315);
   const double t1 = M_PI / 4, t2 = 7 * M_PI / 4;
   // Points in each range (and next to the joints), several rest angles, several lengths.
-  const std::vector<double> thetas = {0.05, 0.3, t1 - 1e-3, t1 + 1e-3, 1.0, M_PI, 4.5,
-                                      t2 - 1e-3, t2 + 1e-3, 5.9, 2 * M_PI - 0.05};
+  const std::vector<double> thetas = {0.05,      0.3,       t1 - 1e-3, t1 + 1e-3,      1.0, M_PI, 4.5,
+                                      t2 - 1e-3, t2 + 1e-3, 5.9,       2 * M_PI - 0.05};
   for (double L : {0.6, 2.0}) {
     for (double th0 : {0.5, 2.0, M_PI, 4.0, 6.0}) {
       for (double th : thetas) {
@@ -163,11 +160,9 @@ TEST_CASE("enhanced-linear-spring partial derivatives equal central differences"
         check_fd("U_tt", ev.U_tt, cdiff([&](double t) { return f(t, th0, L).U_t; }, th, h),
                  std::abs(ev.U_t) + std::abs(ev.U_tt));
         check_fd("U_r", ev.U_r, cdiff([&](double r) { return f(th, r, L).U; }, th0, h), sU);
-        check_fd("U_tr", ev.U_tr, cdiff([&](double r) { return f(th, r, L).U_t; }, th0, h),
-                 std::abs(ev.U_t));
+        check_fd("U_tr", ev.U_tr, cdiff([&](double r) { return f(th, r, L).U_t; }, th0, h), std::abs(ev.U_t));
         check_fd("U_L", ev.U_L, cdiff([&](double l) { return f(th, th0, l).U; }, L, h), sU);
-        check_fd("U_tL", ev.U_tL, cdiff([&](double l) { return f(th, th0, l).U_t; }, L, h),
-                 std::abs(ev.U_t));
+        check_fd("U_tL", ev.U_tL, cdiff([&](double l) { return f(th, th0, l).U_t; }, L, h), std::abs(ev.U_t));
       }
     }
   }

@@ -120,10 +120,8 @@ TEST_CASE("miura and miura-unit agree for one cell", "[miura]") {
 }
 
 TEST_CASE("miura jacobians equal central differences of generate()", "[miura]") {
-  check_jacobian("miura", {{"x_divs", 2L}, {"y_divs", 3L}, {"theta", 55.0}, {"a", 1.7},
-                           {"b", 2.3}, {"gamma", 35.0}});
-  check_jacobian("miura", {{"x_divs", 1L}, {"y_divs", 1L}, {"theta", 70.0}, {"a", 2.0},
-                           {"b", 1.0}, {"gamma", 75.0}});
+  check_jacobian("miura", {{"x_divs", 2L}, {"y_divs", 3L}, {"theta", 55.0}, {"a", 1.7}, {"b", 2.3}, {"gamma", 35.0}});
+  check_jacobian("miura", {{"x_divs", 1L}, {"y_divs", 1L}, {"theta", 70.0}, {"a", 2.0}, {"b", 1.0}, {"gamma", 75.0}});
   check_jacobian("miura-unit", {{"theta", 60.0}, {"a", 2.0}, {"b", 2.0}, {"gamma", 30.0}});
   check_jacobian("miura-unit", {{"theta", 20.0}, {"a", 0.5}, {"b", 3.0}, {"gamma", 5.0}});
 }
@@ -154,8 +152,8 @@ TEST_CASE("miura-unit coordinates override", "[miura]") {
 
 TEST_CASE("miura parameters are declared with their ranges", "[miura]") {
   const auto& e = find_pattern("miura");
-  for (const auto& bad : std::vector<Params>{{{"theta", 90.0}}, {{"gamma", 90.0}}, {{"a", 0.0}},
-                                             {{"x_divs", 0L}}, {{"gamma", -1.0}}}) {
+  for (const auto& bad :
+       std::vector<Params>{{{"theta", 90.0}}, {{"gamma", 90.0}}, {{"a", 0.0}}, {{"x_divs", 0L}}, {{"gamma", -1.0}}}) {
     oristudio::ParamSet p;
     for (const auto& kv : bad) p.set(kv.first, kv.second);
     std::string err;

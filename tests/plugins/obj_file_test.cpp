@@ -19,7 +19,9 @@ using namespace oristudio;
 using namespace oristudio::test;
 using Catch::Matchers::Contains;
 
-Pattern obj(const std::string& file, const Values& extra = {}) { return import_pattern("obj-file", "obj/" + file, extra); }
+Pattern obj(const std::string& file, const Values& extra = {}) {
+  return import_pattern("obj-file", "obj/" + file, extra);
+}
 
 char assignment_of(const Pattern& p, int a, int b) {
   for (const auto& e : p.edges)
@@ -79,7 +81,8 @@ TEST_CASE("obj-file: edge assignments from line groups and from a companion file
   CHECK(assignment_of(p, 0, 1) == 'B');
   CHECK(figure(p, "assigned_edges") == 3);
   bool warned = false;
-  for (const auto& w : p.report.warnings) warned |= w.find("square_groups.obj:25: the lines (l) of group 'notes' are ignored") != std::string::npos;
+  for (const auto& w : p.report.warnings)
+    warned |= w.find("square_groups.obj:25: the lines (l) of group 'notes' are ignored") != std::string::npos;
   CHECK(warned);
   // The companion file overrides the groups.
   const Pattern q = obj("square_groups.obj", {{"assignments", data_path("obj/square_groups.assign")}});
@@ -93,18 +96,21 @@ TEST_CASE("obj-file: every problem names the file, the line and the element", "[
              Contains("bad_index.obj: face 2 (line 5) uses vertex 7, but the file has 3 vertices"));
   CHECK_THAT(import_error("obj-file", "obj/free_vertex.obj"),
              Contains("free_vertex.obj: vertex 4 (line 4) is not used by any face"));
-  CHECK_THAT(import_error("obj-file", "obj/non_manifold.obj"),
-             Contains("non_manifold.obj: the faces: edge 1-2 is shared by face 1 (line 6), face 2 (line 7) and face 3"));
+  CHECK_THAT(
+      import_error("obj-file", "obj/non_manifold.obj"),
+      Contains("non_manifold.obj: the faces: edge 1-2 is shared by face 1 (line 6), face 2 (line 7) and face 3"));
   CHECK_THAT(import_error("obj-file", "obj/square_groups.obj", {{"assignments", data_path("obj/bad_assign.assign")}}),
              Contains("bad_assign.assign:2: 1-9 is not an edge of any face"));
-  CHECK_THAT(import_error("obj-file", "obj/square_groups.obj", {{"assignments", data_path("obj/boundary_inside.assign")}}),
-             Contains("boundary_inside.assign:1: edge 4-5 is 'B' but is shared by face 1 (line 16) and face 3 (line 18)"));
+  CHECK_THAT(
+      import_error("obj-file", "obj/square_groups.obj", {{"assignments", data_path("obj/boundary_inside.assign")}}),
+      Contains("boundary_inside.assign:1: edge 4-5 is 'B' but is shared by face 1 (line 16) and face 3 (line 18)"));
   CHECK_THAT(import_error("obj-file", "obj/missing.obj"), Contains("missing.obj: cannot open"));
   // Ids beyond 32 bits are refused, not wrapped (tinyobjloader's atoi made 4294967299 vertex 3).
   CHECK_THAT(import_error("obj-file", "obj/huge_index.obj"),
              Contains("huge_index.obj: face 1 (line 4) uses vertex 4294967299, but the file has 3 vertices"));
   CHECK_THAT(import_error("obj-file", "obj/huge_line_index.obj"),
-             Contains("huge_line_index.obj: line 7 (group 'mountain'): vertex 4294967300 does not exist (the file has 4 vertices)"));
+             Contains("huge_line_index.obj: line 7 (group 'mountain'): vertex 4294967300 does not exist (the file has "
+                      "4 vertices)"));
   CHECK_THAT(import_error("obj-file", "obj/fractional_index.obj"),
              Contains("fractional_index.obj: face 1 (line 4): '3.5' is not a vertex id"));
 }

@@ -69,8 +69,14 @@ inline void check_mountain_valley(const Pattern& pat) {
     REQUIRE(asg.count(key));
     const double th = hinge_angle(tr, h);
     INFO("crease " << key.first << "-" << key.second << " '" << asg[key] << "' theta " << th);
-    if (asg[key] == 'M') { CHECK(th > M_PI + 1e-6); ++m; }
-    else { CHECK(asg[key] == 'V'); CHECK(th < M_PI - 1e-6); ++v; }
+    if (asg[key] == 'M') {
+      CHECK(th > M_PI + 1e-6);
+      ++m;
+    } else {
+      CHECK(asg[key] == 'V');
+      CHECK(th < M_PI - 1e-6);
+      ++v;
+    }
   }
   CHECK(m > 0);
   CHECK(v > 0);

@@ -26,7 +26,9 @@ using namespace oristudio;
 using namespace oristudio::test;
 using Catch::Matchers::Contains;
 
-Pattern svg(const std::string& file, const Values& extra = {}) { return import_pattern("svg-file", "svg/" + file, extra); }
+Pattern svg(const std::string& file, const Values& extra = {}) {
+  return import_pattern("svg-file", "svg/" + file, extra);
+}
 std::string svg_error(const std::string& file, const Values& extra = {}) {
   return import_error("svg-file", "svg/" + file, extra);
 }
@@ -132,8 +134,8 @@ TEST_CASE("svg-file: transforms of groups and elements compose as SVG says", "[s
   const Pattern p = svg("transforms.svg");
   CHECK(p.num_nodes() == 10);
   CHECK(p.faces.size() == 3);
-  for (auto [x, y] : std::vector<std::pair<double, double>>{{100, 200}, {120, 200}, {120, 220}, {100, 220}, {110, 200},
-                                                            {110, 220}, {500, 500}, {510, 510}})
+  for (auto [x, y] : std::vector<std::pair<double, double>>{
+           {100, 200}, {120, 200}, {120, 220}, {100, 220}, {110, 200}, {110, 220}, {500, 500}, {510, 510}})
     node_at(p, x, y, 1e-9);
   CHECK(edge_between(p, node_at(p, 110, 200), node_at(p, 110, 220)).assignment == 'M');
   // scale: model length per SVG unit.
@@ -148,13 +150,20 @@ TEST_CASE("svg-file: colour syntaxes, style, inheritance and opacities", "[svg-f
     char a;
     double angle;
   };
-  for (const auto& e : std::vector<Expect>{{10, 'M', -144}, {20, 'V', 90}, {30, 'M', -45}, {40, 'V', 108},
-                                           {50, 'U', NAN}, {60, 'V', 54}, {70, 'F', 0}}) {
+  for (const auto& e : std::vector<Expect>{{10, 'M', -144},
+                                           {20, 'V', 90},
+                                           {30, 'M', -45},
+                                           {40, 'V', 108},
+                                           {50, 'U', NAN},
+                                           {60, 'V', 54},
+                                           {70, 'F', 0}}) {
     INFO("crease at x = " << e.x);
     const EdgeSpec& s = edge_between(p, node_at(p, e.x, 0), node_at(p, e.x, 10));
     CHECK(s.assignment == e.a);
-    if (std::isnan(e.angle)) CHECK(std::isnan(s.fold_angle_deg));
-    else CHECK(s.fold_angle_deg == Approx(e.angle));
+    if (std::isnan(e.angle))
+      CHECK(std::isnan(s.fold_angle_deg));
+    else
+      CHECK(s.fold_angle_deg == Approx(e.angle));
   }
   CHECK(figure(p, "dropped_elements") == 2);
   CHECK(any_warning(p, "colours.svg: 1 element(s) with stroke #808080 dropped", "<line id=\"grey\"> (line 18)"));
@@ -212,7 +221,7 @@ TEST_CASE("svg-file: vertices merge and line ends join within merge_tolerance", 
   CHECK(p.faces.size() == 2);
   CHECK(figure(p, "merged_vertices") == 3);
   CHECK(figure(p, "joined_ends") == 2);
-  node_at(p, 2, 100);  // the first end drawn stays
+  node_at(p, 2, 100);    // the first end drawn stays
   node_at(p, 98.5, 50);  // the valley's end stays; the right edge passes through it
   // Without tolerance the outline does not close.
   CHECK_THAT(svg_error("merge.svg", {{"merge_tolerance", 0.0}}), Contains("the boundary is open"));
@@ -238,7 +247,8 @@ TEST_CASE("svg-file: every problem names the file and the element", "[svg-file]"
   CHECK(d.faces.size() == 2);
 
   const Pattern o = svg("overlap.svg");
-  CHECK(any_warning(o, "<line id=\"m\"> (line 6) (mountain) and <line id=\"v\"> (line 7) (valley) overlap", "mountain is kept"));
+  CHECK(any_warning(o, "<line id=\"m\"> (line 6) (mountain) and <line id=\"v\"> (line 7) (valley) overlap",
+                    "mountain is kept"));
   CHECK(any_warning(o, "(boundary) and <line id=\"on-edge\"> (line 8) (valley) overlap"));
   CHECK(edges_by_assignment(o).count('V') == 0);
 
@@ -291,7 +301,8 @@ TEST_CASE("svg-file: SVG -> pattern -> FOLD -> fold-file gives the same graph", 
     // A minimal FOLD writer (the outputs issue will add the studio's own export).
     nlohmann::json j;
     j["file_spec"] = 1.1;
-    for (int v = 0; v < p.num_nodes(); ++v) j["vertices_coords"].push_back({p.nodes(v, 0), p.nodes(v, 1), p.nodes(v, 2)});
+    for (int v = 0; v < p.num_nodes(); ++v)
+      j["vertices_coords"].push_back({p.nodes(v, 0), p.nodes(v, 1), p.nodes(v, 2)});
     j["faces_vertices"] = p.faces;
     for (const auto& e : p.edges) {
       j["edges_vertices"].push_back({e.a, e.b});

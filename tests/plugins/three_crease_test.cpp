@@ -48,9 +48,11 @@ std::map<std::string, FamilyLaw> laws(const Stiffness& s) {
   const auto& spr = find_plugin("linear-spring", PluginKind::SpringLaw);
   FamilyLaw fb;
   fb.law_name = "linear-bar";
-  fb.bar_law = std::shared_ptr<const BarLaw>(reinterpret_cast<BarLawFactory>(bar.factory)(completed(bar, {{"k", s.kb}})));
+  fb.bar_law =
+      std::shared_ptr<const BarLaw>(reinterpret_cast<BarLawFactory>(bar.factory)(completed(bar, {{"k", s.kb}})));
   m["bar"] = fb;
-  for (const auto& [fam, k] : {std::make_pair(std::string("spring1"), s.ks1), std::make_pair(std::string("spring2"), s.ks2)}) {
+  for (const auto& [fam, k] :
+       {std::make_pair(std::string("spring1"), s.ks1), std::make_pair(std::string("spring2"), s.ks2)}) {
     FamilyLaw fs;
     fs.law_name = "linear-spring";
     fs.spring_law =
@@ -73,7 +75,10 @@ Scene make_scene(bool symmetric, const Stiffness& s, double u_total = 22, std::m
   geo["symmetric"] = symmetric;
   sc.pattern = make_pattern(geo)->generate();
   sc.model = build_model(sc.pattern, laws(s), ModelOptions());
-  auto fix_node = [&](int n) { sc.bc.fixed.push_back(2 * n); sc.bc.fixed.push_back(2 * n + 1); };
+  auto fix_node = [&](int n) {
+    sc.bc.fixed.push_back(2 * n);
+    sc.bc.fixed.push_back(2 * n + 1);
+  };
   for (int n : sc.pattern.node_sets.at("supports")) fix_node(n);
   const int j2 = sc.pattern.node_sets.at("joint2").at(0);
   if (symmetric) {
@@ -105,8 +110,8 @@ PaperEnergy paper_energy(const Geometry& g, const Stiffness& s, double a, double
   const double l1p = std::hypot(X1, Y1), l2p = std::hypot(X2 - X1, Y2 - Y1);
   const double th1 = std::atan2(Y1, X1), th2 = std::atan2(Y2 - Y1, X2 - X1);
   PaperEnergy e;
-  e.bar = s.kb * (l1p - g.l1) * (l1p - g.l1) + s.kb * (l2p - g.l2) * (l2p - g.l2);                   // eq. (15)
-  e.spr1 = s.ks1 * std::pow(th1 - g.th10 - th2 + g.th20, 2);                                          // eq. (16)
+  e.bar = s.kb * (l1p - g.l1) * (l1p - g.l1) + s.kb * (l2p - g.l2) * (l2p - g.l2);  // eq. (15)
+  e.spr1 = s.ks1 * std::pow(th1 - g.th10 - th2 + g.th20, 2);                        // eq. (16)
   e.spr2 = 2 * s.ks2 * std::pow(th2 - g.th20, 2);
   return e;
 }
@@ -175,9 +180,9 @@ Eigen::VectorXd fd_eigenvalues(const Model& m, const std::vector<int>& free, con
 
 BifurcationOptions diagram_options() {
   BifurcationOptions o;
-  o.steps = 220;          // du = 0.1
+  o.steps = 220;  // du = 0.1
   o.max_branches = 30;
-  o.max_energy = 15;      // leaves out states with crossed bars / springs turned through their wrap
+  o.max_energy = 15;  // leaves out states with crossed bars / springs turned through their wrap
   return o;
 }
 
@@ -190,7 +195,10 @@ struct Interval {
 Interval primary_unstable(const BifurcationDiagram& d) {
   Interval r;
   for (const auto& p : d.branches[0].points)
-    if (!p.stable) { r.lo = std::min(r.lo, p.displacement); r.hi = std::max(r.hi, p.displacement); }
+    if (!p.stable) {
+      r.lo = std::min(r.lo, p.displacement);
+      r.hi = std::max(r.hi, p.displacement);
+    }
   return r;
 }
 
@@ -251,7 +259,7 @@ TEST_CASE("three-crease: parameters, geometry, node sets and families", "[three-
   {
     const Pattern p = make_pattern({})->generate();
     REQUIRE(p.num_nodes() == 4);
-    CHECK(p.nodes(3, 0) == Approx(g.x2()).margin(1e-14));   // the auxiliary node: on the axis,
+    CHECK(p.nodes(3, 0) == Approx(g.x2()).margin(1e-14));         // the auxiliary node: on the axis,
     CHECK(p.nodes(3, 1) == Approx(g.y2() + g.l2).margin(1e-14));  // l2 above joint 2
     CHECK(p.node_sets.at("supports") == std::vector<int>{0});
     CHECK(p.node_sets.at("auxiliary") == std::vector<int>{3});
@@ -276,10 +284,16 @@ TEST_CASE("three-crease: parameters, geometry, node sets and families", "[three-
 TEST_CASE("three-crease: energies equal the paper's eq. (15)-(16) for symmetric deformations", "[three-crease]") {
   std::mt19937 rng(20240611);
   std::uniform_real_distribution<double> da(-3, 3), du(0, 22);
-  for (const auto& geo : {std::map<std::string, ParamValue>{},
-                          std::map<std::string, ParamValue>{{"theta10", 0.3}, {"theta20", 0.9}, {"l1", 7.0}, {"l2", 9.5}}}) {
+  for (const auto& geo :
+       {std::map<std::string, ParamValue>{},
+        std::map<std::string, ParamValue>{{"theta10", 0.3}, {"theta20", 0.9}, {"l1", 7.0}, {"l2", 9.5}}}) {
     Geometry g;
-    if (!geo.empty()) { g.th10 = 0.3; g.th20 = 0.9; g.l1 = 7.0; g.l2 = 9.5; }
+    if (!geo.empty()) {
+      g.th10 = 0.3;
+      g.th20 = 0.9;
+      g.l1 = 7.0;
+      g.l2 = 9.5;
+    }
     const Stiffness s{1.2162, 0.43, 0.7865};  // distinct values, so a swapped family shows
     const Scene half = make_scene(true, s, 22, geo);
     const Scene full = make_scene(false, s, 22, geo);
@@ -291,12 +305,18 @@ TEST_CASE("three-crease: energies equal the paper's eq. (15)-(16) for symmetric 
       const PaperEnergy ref = paper_energy(g, s, a, b, u);
       const double tol = 1e-12 * std::max(1.0, ref.total());
       Eigen::VectorXd uh = Eigen::VectorXd::Zero(half.model.num_dofs());
-      uh[2] = a; uh[3] = b; uh[5] = -u;
+      uh[2] = a;
+      uh[3] = b;
+      uh[5] = -u;
       const EnergySplit eh = half.model.energy(uh);
       CHECK(eh.bar == Approx(ref.bar).margin(tol));
       CHECK(eh.spring == Approx(ref.spr1 + ref.spr2).margin(tol));
       Eigen::VectorXd uf = Eigen::VectorXd::Zero(full.model.num_dofs());
-      uf[2] = a; uf[3] = b; uf[5] = -u; uf[6] = -a; uf[7] = b;
+      uf[2] = a;
+      uf[3] = b;
+      uf[5] = -u;
+      uf[6] = -a;
+      uf[7] = b;
       const EnergySplit ef = full.model.energy(uf);
       CHECK(ef.bar == Approx(ref.bar).margin(tol));
       CHECK(ef.spring == Approx(ref.spr1 + ref.spr2).margin(tol));
@@ -337,36 +357,36 @@ TEST_CASE("three-crease: the full model is the element-wise sum for asymmetric d
 
 TEST_CASE("three-crease, three-crease-3d: jacobian() equals central differences", "[three-crease]") {
   for (const std::string plugin : {"three-crease", "three-crease-3d"})
-  for (bool sym : {true, false}) {
-    const bool d3 = plugin == "three-crease-3d";
-    std::map<std::string, ParamValue> base = {
-        {"theta10", 0.41}, {"theta20", 0.77}, {"l1", 7.5}, {"l2", 8.7}, {"symmetric", sym}};
-    std::vector<std::string> names = {"theta10", "theta20", "l1", "l2"};
-    if (d3) {
-      base["width"] = 0.3;
-      names.push_back("width");
+    for (bool sym : {true, false}) {
+      const bool d3 = plugin == "three-crease-3d";
+      std::map<std::string, ParamValue> base = {
+          {"theta10", 0.41}, {"theta20", 0.77}, {"l1", 7.5}, {"l2", 8.7}, {"symmetric", sym}};
+      std::vector<std::string> names = {"theta10", "theta20", "l1", "l2"};
+      if (d3) {
+        base["width"] = 0.3;
+        names.push_back("width");
+      }
+      const auto gen = make_pattern(base, plugin);
+      PatternJacobian J;
+      REQUIRE(gen->jacobian(names, &J));
+      const int n = gen->generate().num_nodes();
+      for (const auto& q : names) {
+        INFO(plugin << " symmetric " << sym << " d/d" << q);
+        REQUIRE(J.count(q));
+        REQUIRE(J[q].rows() == n);
+        REQUIRE(J[q].cols() == (d3 ? 3 : 2));
+        const double h = 1e-6;
+        auto p = base;
+        p[q] = std::get<double>(base.at(q)) + h;
+        const Eigen::MatrixXd Xp = make_pattern(p, plugin)->generate().nodes;
+        p[q] = std::get<double>(base.at(q)) - h;
+        const Eigen::MatrixXd Xm = make_pattern(p, plugin)->generate().nodes;
+        const Eigen::MatrixXd fd = (Xp - Xm) / (2 * h);
+        CHECK((J[q] - fd).cwiseAbs().maxCoeff() <= 1e-7 * std::max(1.0, fd.cwiseAbs().maxCoeff()));
+      }
+      PatternJacobian none;
+      CHECK_FALSE(gen->jacobian({"symmetric"}, &none));
     }
-    const auto gen = make_pattern(base, plugin);
-    PatternJacobian J;
-    REQUIRE(gen->jacobian(names, &J));
-    const int n = gen->generate().num_nodes();
-    for (const auto& q : names) {
-      INFO(plugin << " symmetric " << sym << " d/d" << q);
-      REQUIRE(J.count(q));
-      REQUIRE(J[q].rows() == n);
-      REQUIRE(J[q].cols() == (d3 ? 3 : 2));
-      const double h = 1e-6;
-      auto p = base;
-      p[q] = std::get<double>(base.at(q)) + h;
-      const Eigen::MatrixXd Xp = make_pattern(p, plugin)->generate().nodes;
-      p[q] = std::get<double>(base.at(q)) - h;
-      const Eigen::MatrixXd Xm = make_pattern(p, plugin)->generate().nodes;
-      const Eigen::MatrixXd fd = (Xp - Xm) / (2 * h);
-      CHECK((J[q] - fd).cwiseAbs().maxCoeff() <= 1e-7 * std::max(1.0, fd.cwiseAbs().maxCoeff()));
-    }
-    PatternJacobian none;
-    CHECK_FALSE(gen->jacobian({"symmetric"}, &none));
-  }
 }
 
 TEST_CASE("three-crease: bifurcation diagram, K_b = 1.2162, K_spr2 = 0.7865 (Fig. 7a), full model",
@@ -471,8 +491,7 @@ TEST_CASE("three-crease: bifurcation diagram of the half (symmetric) model", "[t
   const BifurcationDiagram& full = diagram_fig7a_full();
   for (size_t k = 0; k < d.branches[0].points.size(); ++k) {
     CHECK(d.branches[0].points[k].stable);
-    CHECK(d.branches[0].points[k].energy.total() ==
-          Approx(full.branches[0].points[k].energy.total()).margin(1e-9));
+    CHECK(d.branches[0].points[k].energy.total() == Approx(full.branches[0].points[k].energy.total()).margin(1e-9));
   }
   // The fold pair: one stable, one unstable (the latter with more energy), both above branch 0.
   REQUIRE(d.branches.size() == 3);
@@ -511,7 +530,7 @@ TEST_CASE("three-crease: K_spr2 and K_b versus the branches (the paper's Fig. 7 
   INFO("isolated unstable branches: (a) " << ia.lo << ".." << ia.hi << " (b) " << ib.lo << ".." << ib.hi << " (c) "
                                           << ic.lo << ".." << ic.hi);
   INFO("branch 0 unstable: (a) " << pa.lo << ".." << pa.hi << " (b) " << pb.lo << ".." << pb.hi << " (c) " << pc.lo
-                                  << ".." << pc.hi);
+                                 << ".." << pc.hi);
   // Same number of unstable branches in the three cases (below max_energy): the claim that
   // branches vanish does not hold in this range; what changes is their length.
   CHECK(unstable_isolated(da).size() == 2);

@@ -14,8 +14,7 @@ using rtest::folded_sheet;
 TEST_CASE("writes into a missing folder throw and create nothing", "[render][atomic]") {
   rtest::ScratchDir dir;
   const std::string missing = dir / "no/such/folder";
-  CHECK_THROWS_WITH(write_vtu_series({folded_sheet(1, 0)}, missing, "s"),
-                    Catch::Contains(missing + "/s_0000.vtu"));
+  CHECK_THROWS_WITH(write_vtu_series({folded_sheet(1, 0)}, missing, "s"), Catch::Contains(missing + "/s_0000.vtu"));
   CHECK(dir.files().empty());
 }
 

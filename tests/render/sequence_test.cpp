@@ -17,10 +17,10 @@ std::vector<LineKind> kinds_of(const Frame& flat, int n) {
     const Eigen::RowVector3d a = flat.points.row(l[0]), b = flat.points.row(l[1]);
     const bool vertical = a.x() == b.x() && a.y() != b.y();
     const bool border = (vertical && (a.x() == 0 || a.x() == n)) || (a.y() == b.y() && (a.y() == 0 || a.y() == n));
-    k.push_back(border                                ? LineKind::Boundary
-                : vertical && a.x() == n / 2.0        ? LineKind::Valley
-                : vertical                            ? LineKind::Mountain
-                                                      : LineKind::Flat);
+    k.push_back(border                         ? LineKind::Boundary
+                : vertical && a.x() == n / 2.0 ? LineKind::Valley
+                : vertical                     ? LineKind::Mountain
+                                               : LineKind::Flat);
   }
   return k;
 }
@@ -56,7 +56,8 @@ TEST_CASE("a sequence renders its frames in one session, with crease colours", "
   o.crease_colors = true;
   o.view = "top";  // unlit, so the crease colours are exact
   SequenceRenderer seq(frames[0], o);
-  for (int k = 0; k < 3; ++k) seq.render(frames[k], dir / ("f" + std::to_string(k) + ".png"), "frame " + std::to_string(k));
+  for (int k = 0; k < 3; ++k)
+    seq.render(frames[k], dir / ("f" + std::to_string(k) + ".png"), "frame " + std::to_string(k));
   CHECK(seq.timing().frames == 3);
   CHECK(seq.timing().gl > 0);
   CHECK(seq.timing().encode > 0);
@@ -66,12 +67,12 @@ TEST_CASE("a sequence renders its frames in one session, with crease colours", "
   const auto s0 = rtest::png_stats(dir / "f0.png"), s2 = rtest::png_stats(dir / "f2.png");
   CHECK(s0.width == 400);
   CHECK(s0.height == 300);
-  CHECK(count_color(s0, 214, 39, 40, 30) > 300);   // mountain red
-  CHECK(count_color(s0, 31, 95, 214, 30) > 100);   // valley blue
-  CHECK(count_color(s0, 150, 150, 150, 20) > 300); // flat grey
-  CHECK(count_color(s0, 0, 0, 0, 25) > 300);       // boundary black (and the title)
-  CHECK(s0.bluish > 20000);                        // the panels
-  CHECK(s0.rgb != s2.rgb);                         // the points moved
+  CHECK(count_color(s0, 214, 39, 40, 30) > 300);    // mountain red
+  CHECK(count_color(s0, 31, 95, 214, 30) > 100);    // valley blue
+  CHECK(count_color(s0, 150, 150, 150, 20) > 300);  // flat grey
+  CHECK(count_color(s0, 0, 0, 0, 25) > 300);        // boundary black (and the title)
+  CHECK(s0.bluish > 20000);                         // the panels
+  CHECK(s0.rgb != s2.rgb);                          // the points moved
   // Folded by 1 rad, the right half is foreshortened in the top view: fewer panel pixels.
   CHECK(s2.bluish < 0.9 * s0.bluish);
 
@@ -80,7 +81,8 @@ TEST_CASE("a sequence renders its frames in one session, with crease colours", "
   CHECK_FALSE(rtest::file_exists(dir / "bad.png"));
 }
 
-TEST_CASE("colour maps have a fixed range and a colour bar, and the ghost, back faces and views", "[render][sequence]") {
+TEST_CASE("colour maps have a fixed range and a colour bar, and the ghost, back faces and views",
+          "[render][sequence]") {
   DisplayGuard guard;
   INFO(guard.message());
   REQUIRE(guard.available());

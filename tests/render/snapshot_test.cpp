@@ -47,9 +47,9 @@ TEST_CASE("render_snapshot draws a planar frame", "[render][snapshot]") {
   CHECK(s.height == 480);
   CHECK(s.non_background > 0.2 * 640 * 480);  // panels fill a good part of the view
   CHECK(s.distinct > 10);
-  CHECK(s.dark > 2000);    // bars
-  CHECK(s.bluish > 20000); // panels
-  CHECK(s.reddish > 100);  // nodes
+  CHECK(s.dark > 2000);         // bars
+  CHECK(s.bluish > 20000);      // panels
+  CHECK(s.reddish > 100);       // nodes
   CHECK(s.top_left_dark > 30);  // the title
 }
 
@@ -127,14 +127,12 @@ TEST_CASE("rendering without any display throws instead of aborting", "[render][
   }
   rtest::EnvOverride no_display("DISPLAY", nullptr);
   rtest::ScratchDir dir;
-  CHECK_THROWS_WITH(render_snapshot(folded_sheet(1, 0), {}, dir / "a.png"),
-                    Catch::Contains("DisplayGuard"));
+  CHECK_THROWS_WITH(render_snapshot(folded_sheet(1, 0), {}, dir / "a.png"), Catch::Contains("DisplayGuard"));
   CHECK_THROWS_WITH(render_plot({}, {}, dir / "b.png"), Catch::Contains("DISPLAY"));
   {
     // A DISPLAY naming a dead local server is just as fatal for VTK.
     rtest::EnvOverride dead("DISPLAY", ":189");
-    CHECK_THROWS_WITH(render_snapshot(folded_sheet(1, 0), {}, dir / "a.png"),
-                      Catch::Contains("no X server answers"));
+    CHECK_THROWS_WITH(render_snapshot(folded_sheet(1, 0), {}, dir / "a.png"), Catch::Contains("no X server answers"));
   }
   CHECK(dir.files().empty());
 }

@@ -106,19 +106,18 @@ inline bool file_exists(const std::string& p) {
 /// What a PNG looks like, in numbers a test can assert on.
 struct PngStats {
   int width = 0, height = 0;
-  size_t non_background = 0;  ///< pixels differing from white by more than a little
-  size_t distinct = 0;        ///< distinct RGB values
-  size_t dark = 0;            ///< near-black pixels (bars, text, axes)
-  size_t bluish = 0;          ///< light-blue pixels (panels)
-  size_t reddish = 0;         ///< red pixels (nodes)
-  size_t top_left_dark = 0;   ///< dark pixels in the top-left 35% x 10% (the title)
+  size_t non_background = 0;       ///< pixels differing from white by more than a little
+  size_t distinct = 0;             ///< distinct RGB values
+  size_t dark = 0;                 ///< near-black pixels (bars, text, axes)
+  size_t bluish = 0;               ///< light-blue pixels (panels)
+  size_t reddish = 0;              ///< red pixels (nodes)
+  size_t top_left_dark = 0;        ///< dark pixels in the top-left 35% x 10% (the title)
   std::vector<unsigned char> rgb;  ///< row-major from the top, 3 bytes per pixel
 
   bool has_color(int r, int g, int b, int tol, size_t at_least) const {
     size_t k = 0;
     for (size_t i = 0; i + 2 < rgb.size(); i += 3)
-      k += std::abs(rgb[i] - r) <= tol && std::abs(rgb[i + 1] - g) <= tol &&
-           std::abs(rgb[i + 2] - b) <= tol;
+      k += std::abs(rgb[i] - r) <= tol && std::abs(rgb[i + 1] - g) <= tol && std::abs(rgb[i + 2] - b) <= tol;
     return k >= at_least;
   }
 };
@@ -143,8 +142,7 @@ inline PngStats png_stats(const std::string& path) {
       const int r_ = p[0], g = nc >= 3 ? p[1] : p[0], b = nc >= 3 ? p[2] : p[0];
       const int row_from_top = s.height - 1 - y;  // VTK images start at the bottom
       auto* q = &s.rgb[(static_cast<size_t>(row_from_top) * s.width + x) * 3];
-      q[0] = static_cast<unsigned char>(r_), q[1] = static_cast<unsigned char>(g),
-      q[2] = static_cast<unsigned char>(b);
+      q[0] = static_cast<unsigned char>(r_), q[1] = static_cast<unsigned char>(g), q[2] = static_cast<unsigned char>(b);
       colors.insert(static_cast<uint32_t>(r_ << 16 | g << 8 | b));
       if (r_ < 245 || g < 245 || b < 245) ++s.non_background;
       const bool dark = r_ < 90 && g < 90 && b < 90;

@@ -65,8 +65,7 @@ TEST_CASE("write_vtu_series round-trips three frames through VTK's reader", "[re
     for (size_t b = 0; b < f.lines.size(); ++b)
       CHECK(strain->GetComponent(static_cast<vtkIdType>(b), 0) ==
             Approx(f.line_data.at("strain")(static_cast<Eigen::Index>(b))));
-    for (size_t c = f.lines.size(); c < n_cells; ++c)
-      CHECK(strain->GetComponent(static_cast<vtkIdType>(c), 0) == 0.0);
+    for (size_t c = f.lines.size(); c < n_cells; ++c) CHECK(strain->GetComponent(static_cast<vtkIdType>(c), 0) == 0.0);
   }
 
   // Debian's VTK has no vtkPVDReader (it is ParaView's), so parse the collection as XML.
@@ -92,8 +91,7 @@ TEST_CASE("write_vtu_series round-trips three frames through VTK's reader", "[re
   }
 }
 
-TEST_CASE("write_vtu_series handles bare bars, 2-column points and a trailing slash",
-          "[render][vtu]") {
+TEST_CASE("write_vtu_series handles bare bars, 2-column points and a trailing slash", "[render][vtu]") {
   rtest::ScratchDir dir;
   Frame f;
   f.points.resize(3, 2);
@@ -116,8 +114,10 @@ TEST_CASE("write_vtu_series handles bare bars, 2-column points and a trailing sl
   parser->SetFileName(written[1].c_str());
   REQUIRE(parser->Parse() == 1);
   double t = 0;
-  parser->GetRootElement()->FindNestedElementWithName("Collection")->GetNestedElement(0)->GetScalarAttribute(
-      "timestep", t);
+  parser->GetRootElement()
+      ->FindNestedElementWithName("Collection")
+      ->GetNestedElement(0)
+      ->GetScalarAttribute("timestep", t);
   CHECK(t == f.time);
 }
 

@@ -44,7 +44,8 @@ TEST_CASE("calibration: merlin2-auto in one line sets MERLIN2's model and binds 
   CHECK(o.calibrator->name() == "merlin2-auto");
   std::map<std::string, std::string> laws;
   for (const auto& m : w.scene.materials) laws[m.family] = m.law;
-  CHECK(laws == std::map<std::string, std::string>{{"bar", "ogden-bar"}, {"fold", "enhanced-linear-spring"}, {"bend", "superlinear-bend"}});
+  CHECK(laws == std::map<std::string, std::string>{
+                    {"bar", "ogden-bar"}, {"fold", "enhanced-linear-spring"}, {"bend", "superlinear-bend"}});
   // summary.json's settings come from the declarations: the preset's values are those in force.
   const auto s = workflow_settings(w, "");
   CHECK(s.at("model.calibration") == "merlin2-auto");
@@ -60,7 +61,8 @@ TEST_CASE("calibration: merlin2-auto in one line sets MERLIN2's model and binds 
 
 TEST_CASE("calibration: an explicit model key wins over the preset's", "[calibration][loader]") {
   PluginLoader loader;
-  const Workflow w = load_workflow(kUnitCell, {"model.tangent_shift=0", "model.bend_rest=angle", "model.bend_rest_angle=170"}, loader);
+  const Workflow w =
+      load_workflow(kUnitCell, {"model.tangent_shift=0", "model.bend_rest=angle", "model.bend_rest_angle=170"}, loader);
   CHECK(w.scene.model_options.tangent_shift == 0);
   CHECK(w.scene.model_options.bend_rest == BendRest::Angle);
   const SceneInstance inst = SceneBuilder(loader, w.scene).build();
@@ -84,7 +86,8 @@ TEST_CASE("calibration: what is missing or has no effect is refused naming its k
   SECTION("a calibration without E or thickness") {
     const auto m = refusals(kUnitCell, {"model.E=~"});
     REQUIRE(m.size() == 1);
-    CHECK_THAT(m[0], Catch::EndsWith(": model.calibration: merlin2-auto: needs model.E, the sheet's Young's modulus (> 0)"));
+    CHECK_THAT(m[0],
+               Catch::EndsWith(": model.calibration: merlin2-auto: needs model.E, the sheet's Young's modulus (> 0)"));
     const auto t = refusals(kUnitCell, {"model.thickness=~"});
     REQUIRE(t.size() == 1);
     CHECK_THAT(t[0], Catch::Contains("needs model.thickness"));
@@ -102,16 +105,19 @@ TEST_CASE("calibration: what is missing or has no effect is refused naming its k
   SECTION("an unknown preset, with its choices") {
     const auto m = refusals(kUnitCell, {"model.calibration=merlin2"});
     REQUIRE(m.size() == 1);
-    CHECK_THAT(m[0], Catch::Contains("model.calibration") && Catch::Contains("merlin2-auto") && Catch::Contains("minimum-norm"));
+    CHECK_THAT(m[0], Catch::Contains("model.calibration") && Catch::Contains("merlin2-auto") &&
+                         Catch::Contains("minimum-norm"));
   }
   SECTION("MERLIN2's step count under load control") {
-    const auto m = refusals(kUnitCell, {"analysis.merlin2_steps=true", "analysis.control=load", "loads=[{nodes: centre, force: {z: -1}}]"});
+    const auto m = refusals(
+        kUnitCell, {"analysis.merlin2_steps=true", "analysis.control=load", "loads=[{nodes: centre, force: {z: -1}}]"});
     REQUIRE_FALSE(m.empty());
     CHECK_THAT(m[0], Catch::Contains("analysis.merlin2_steps: MERLIN2's step count is that of displacement control"));
   }
 }
 
-TEST_CASE("calibration: analysis.merlin2_steps takes MERLIN2's n + 1 steps where its sum stays below 1", "[calibration][loader]") {
+TEST_CASE("calibration: analysis.merlin2_steps takes MERLIN2's n + 1 steps where its sum stays below 1",
+          "[calibration][loader]") {
   CHECK(merlin2_displacement_steps(150) == 150);
   CHECK(merlin2_displacement_steps(80) == 81);
   PluginLoader loader;

@@ -129,8 +129,7 @@ TEST_CASE("checkpoint: the fingerprint is the bytes of the inputs and the edits 
   CHECK(run_fingerprint({a, c}, {}) != before);
 }
 
-TEST_CASE("checkpoint: a run's inputs are the program, the workflow, its plugins and the files they read",
-          "[resume]") {
+TEST_CASE("checkpoint: a run's inputs are the program, the workflow, its plugins and the files they read", "[resume]") {
   PluginLoader loader;
   const std::string file = std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/fold-square-twist.yaml";
   const Workflow w = load_workflow(file, {}, loader);

@@ -46,12 +46,11 @@ struct CliResult {
   std::string out, err;
 };
 
-
 // Runs `oristudio ARGS` in `cwd` without any ORISTUDIO_PLUGIN_PATH of the caller.
 inline CliResult cli(const std::string& args, const fs::path& cwd) {
   const fs::path o = cwd / "cli.stdout", e = cwd / "cli.stderr";
-  const std::string cmd = "cd " + quote(cwd.string()) + " && env -u ORISTUDIO_PLUGIN_PATH " + quote(ORISTUDIO_CLI) + " " +
-                          args + " > " + quote(o.string()) + " 2> " + quote(e.string());
+  const std::string cmd = "cd " + quote(cwd.string()) + " && env -u ORISTUDIO_PLUGIN_PATH " + quote(ORISTUDIO_CLI) +
+                          " " + args + " > " + quote(o.string()) + " 2> " + quote(e.string());
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.rc = (status != -1 && WIFEXITED(status)) ? WEXITSTATUS(status) : -1;
@@ -83,7 +82,10 @@ inline std::string without_design(const std::string& text) {
   std::string line, out;
   bool in_design = false;
   while (std::getline(in, line)) {
-    if (line.rfind("design:", 0) == 0) { in_design = true; continue; }
+    if (line.rfind("design:", 0) == 0) {
+      in_design = true;
+      continue;
+    }
     if (in_design && !line.empty() && line[0] != ' ' && line[0] != '#') in_design = false;
     if (!in_design) out += line + "\n";
   }

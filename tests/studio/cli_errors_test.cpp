@@ -61,7 +61,8 @@ TEST_CASE("cli: wrong type of a plugin parameter", "[cli][errors]") {
 TEST_CASE("cli: calibrated bar areas cannot be combined with a shape design", "[cli][errors]") {
   const std::string text = derive("\nmaterials:", "\nmodel: {bar_areas: {thickness: 0.1}}\nmaterials:");
   const BadRun r = run_bad("bar-areas-design", text);
-  expect_message(r, locate(text, "{thickness"), "model.bar_areas", {"follow the panel geometry", "give the bar law's area"});
+  expect_message(r, locate(text, "{thickness"), "model.bar_areas",
+                 {"follow the panel geometry", "give the bar law's area"});
 }
 
 TEST_CASE("cli: a repeated key is an error, not silently dropped", "[cli][errors]") {
@@ -181,7 +182,8 @@ TEST_CASE("cli: unknown plugins", "[cli][errors]") {
   SECTION("objective") {
     const std::string text = derive("objective: stored-energy", "objective: stored-energie");
     const BadRun r = run_bad("unknown-objective", text);
-    expect_message(r, locate(text, "stored-energie"), "objective", {"'stored-energie'", "did you mean 'stored-energy'"});
+    expect_message(r, locate(text, "stored-energie"), "objective",
+                   {"'stored-energie'", "did you mean 'stored-energy'"});
   }
 }
 
@@ -297,17 +299,20 @@ TEST_CASE("cli: --unset removes a key, and --set key=~ does the same", "[cli]") 
   const fs::path file = dir / "miura.yaml";
   spit(file, slurp(fs::path(ORISTUDIO_SOURCE_DIR) / "workflows" / "miura-unit-staged.yaml"));
   SECTION("an optimization without its optimization is an analysis of the initial design") {
-    const CliResult v = cli("validate " + quote(file.string()) + " --unset design --unset constraints --unset stages", dir);
+    const CliResult v =
+        cli("validate " + quote(file.string()) + " --unset design --unset constraints --unset stages", dir);
     INFO("stderr:\n" << v.err);
     CHECK(v.rc == 0);
     CHECK_THAT(v.out, Contains("analysis only"));
-    const CliResult n = cli("validate " + quote(file.string()) + " --set 'design=~' --set constraints=null --set 'stages=~'", dir);
+    const CliResult n =
+        cli("validate " + quote(file.string()) + " --set 'design=~' --set constraints=null --set 'stages=~'", dir);
     CHECK(n.rc == 0);
     CHECK_THAT(n.out, Contains("analysis only"));
     const fs::path out = dir / "out-analysis";
-    const CliResult r = cli("run " + quote(file.string()) + " -q -o " + quote(out.string()) +
-                                " --unset design --unset constraints --unset stages --set output.png=false --set output.vtu=false",
-                            dir);
+    const CliResult r =
+        cli("run " + quote(file.string()) + " -q -o " + quote(out.string()) +
+                " --unset design --unset constraints --unset stages --set output.png=false --set output.vtu=false",
+            dir);
     INFO("stderr:\n" << r.err);
     CHECK(r.rc == 0);
     CHECK(fs::exists(out / "profile_initial.csv"));
@@ -318,10 +323,12 @@ TEST_CASE("cli: --unset removes a key, and --set key=~ does the same", "[cli]") 
     CHECK_THAT(summary, !Contains("\"optimizer\""));
   }
   SECTION("edits apply in command-line order") {
-    const CliResult a = cli("validate " + quote(file.string()) + " --set optimizer.algorithm=LD_BOGUS --unset optimizer", dir);
+    const CliResult a =
+        cli("validate " + quote(file.string()) + " --set optimizer.algorithm=LD_BOGUS --unset optimizer", dir);
     INFO("stderr:\n" << a.err);
     CHECK(a.rc == 0);
-    const CliResult b = cli("validate " + quote(file.string()) + " --unset optimizer --set optimizer.algorithm=LD_BOGUS", dir);
+    const CliResult b =
+        cli("validate " + quote(file.string()) + " --unset optimizer --set optimizer.algorithm=LD_BOGUS", dir);
     CHECK(b.rc == 2);
     CHECK_THAT(b.err, Contains("(--set): optimizer.algorithm: unknown NLopt algorithm 'LD_BOGUS'"));
   }
@@ -348,7 +355,9 @@ TEST_CASE("cli: --unset of a required or a missing key is bad input", "[cli][err
   SECTION("a key that is not there") {
     const BadRun r = run_bad("unset-typo", text, "--unset desing");
     INFO("stderr:\n" << r.err);
-    CHECK_FALSE(line_starting(r.err, r.file.string() + ":(--set): desing: no key 'desing' to remove (did you mean 'design'?)").empty());
+    CHECK_FALSE(
+        line_starting(r.err, r.file.string() + ":(--set): desing: no key 'desing' to remove (did you mean 'design'?)")
+            .empty());
   }
   SECTION("an index out of range") {
     const BadRun r = run_bad("unset-index", text, "--unset supports.7");
@@ -374,7 +383,8 @@ TEST_CASE("cli: an analysis whose objective is undefined at its design ends infe
   const fs::path dir = scratch("barrier-undefined");
   const fs::path file = dir / "undefined.yaml";
   spit(file, without_design(derive("objective: stored-energy", "objective: energy-barrier")));
-  const CliResult r = cli("run " + quote(file.string()) + " -o out -q --set output.png=false --set output.plots=false", dir);
+  const CliResult r =
+      cli("run " + quote(file.string()) + " -o out -q --set output.png=false --set output.plots=false", dir);
   INFO("stderr:\n" << r.err);
   CHECK(r.rc == 3);
   const std::string summary = slurp(dir / "out" / "summary.json");
@@ -391,7 +401,7 @@ TEST_CASE("cli: a refused workflow leaves an existing output folder byte for byt
   spit(out / "sub" / "summary.json", "{\"status\": \"old\"}\n");
   const auto t0 = fs::last_write_time(out / "marker.txt");
   for (const std::string& bad : {derive("\nmaterials:", "\nmaterails:"), derive("nodes: joint", "nodes: jiont"),
-                                  derive("fix: [x, y]", "fix: [x, y")}) {
+                                 derive("fix: [x, y]", "fix: [x, y")}) {
     const fs::path file = dir / "bad.yaml";
     spit(file, bad);
     const CliResult r = cli("run " + quote(file.string()) + " -o " + quote(out.string()), dir);
@@ -417,7 +427,8 @@ TEST_CASE("cli: validate a good workflow", "[cli]") {
   CHECK_THAT(r.out, Contains("valid"));
   CHECK_FALSE(fs::exists(dir / "out"));  // validate writes nothing
   // --set with a good value is accepted.
-  const CliResult s = cli("validate " + quote(file.string()) + " --set analysis.increments=10 --set materials.bar.k=2", dir);
+  const CliResult s =
+      cli("validate " + quote(file.string()) + " --set analysis.increments=10 --set materials.bar.k=2", dir);
   INFO("stderr:\n" << s.err);
   CHECK(s.rc == 0);
 }
@@ -453,7 +464,8 @@ TEST_CASE("cli: plugins lists the built-in plugins with their parameters and doc
   for (const std::string n : {"one-crease", "linear-bar", "linear-spring", "stored-energy"}) {
     bool documented = false;
     for (size_t k = 0; k + 1 < lines.size(); ++k)
-      if (lines[k].rfind("  " + n + "  (", 0) == 0) documented = lines[k + 1].size() > 8 && lines[k + 1].rfind("    ", 0) == 0 && lines[k + 1][4] != '-';
+      if (lines[k].rfind("  " + n + "  (", 0) == 0)
+        documented = lines[k + 1].size() > 8 && lines[k + 1].rfind("    ", 0) == 0 && lines[k + 1][4] != '-';
     CHECK(documented);
   }
 }
@@ -483,8 +495,8 @@ TEST_CASE("cli: on a terminal a run shows the optimizer's iteration and the path
   const fs::path dir = scratch("progress-tty");
   const fs::path file = dir / "good.yaml";
   spit(file, base_workflow());
-  const std::string run = quote(ORISTUDIO_CLI) + " run " + quote(file.string()) + " -o " + quote((dir / "out").string()) +
-                          " --set output.png=false --set output.vtu=false";
+  const std::string run = quote(ORISTUDIO_CLI) + " run " + quote(file.string()) + " -o " +
+                          quote((dir / "out").string()) + " --set output.png=false --set output.vtu=false";
   // script(1) runs the command on a pseudo-terminal; its output is what a person would see.
   const std::string cmd = "cd " + quote(dir.string()) + " && env -u ORISTUDIO_PLUGIN_PATH script -qec " + quote(run) +
                           " /dev/null > " + quote((dir / "tty.log").string()) + " 2>&1";
@@ -498,12 +510,14 @@ TEST_CASE("cli: on a terminal a run shows the optimizer's iteration and the path
   CHECK_THAT(tty, Contains("% of the path"));
   // Without a terminal (a log file) the increment ticker stays out of the log.
   const CliResult plain = cli("run " + quote(file.string()) + " -o " + quote((dir / "out2").string()) +
-                              " --set output.png=false --set output.vtu=false", dir);
+                                  " --set output.png=false --set output.vtu=false",
+                              dir);
   CHECK(plain.rc == 0);
   CHECK_THAT(plain.err, !Contains("% of the path"));
 }
 
-TEST_CASE("cli: a diverging stage ends the run with the stage and the reason, keeping earlier stages", "[cli][stages]") {
+TEST_CASE("cli: a diverging stage ends the run with the stage and the reason, keeping earlier stages",
+          "[cli][stages]") {
   // The three-crease staged run with spring 1 made of a law that breaks above k = 0.9, and a
   // schedule that moves its k 0.8 -> 1.0 over 4 stages: stages 0..2 (k = 0.8, 0.85, 0.9)
   // finish, stage 3 (k = 0.95) cannot be analysed.
@@ -528,9 +542,9 @@ TEST_CASE("cli: a diverging stage ends the run with the stage and the reason, ke
   INFO("stderr:\n" << r.err);
   CHECK(r.rc == 3);  // kExitSolver
   CHECK_THAT(r.err, Contains("stage 3 of 4 failed"));
-  CHECK_THAT(r.err, Contains("spring 0"));               // the element ...
-  CHECK_THAT(r.err, Contains("test-fragile-spring"));    // ... and its law
-  CHECK_THAT(r.err, Contains("increment 1"));            // ... and the increment
+  CHECK_THAT(r.err, Contains("spring 0"));             // the element ...
+  CHECK_THAT(r.err, Contains("test-fragile-spring"));  // ... and its law
+  CHECK_THAT(r.err, Contains("increment 1"));          // ... and the increment
   // The finished stages' outputs are there, complete; nothing of the failed one.
   for (const char* s : {"stage_00", "stage_01", "stage_02"}) {
     CHECK(fs::exists(out / s / "profile_optimal.csv"));
@@ -556,10 +570,12 @@ TEST_CASE("cli: a stage that ends outside its constraint's tolerance is infeasib
   spit(file, slurp(fs::path(ORISTUDIO_SOURCE_DIR) / "workflows" / "miura-unit-staged.yaml"));
   const std::string sets =
       " --set design.2.initial=11.0 --set constraints.0.tolerance=0.01 --set optimizer.max_evaluations=1"
-      " --set optimizer.optimality_tolerance=1000 --set output.png=false --set output.vtu=false --set output.plots=false";
+      " --set optimizer.optimality_tolerance=1000 --set output.png=false --set output.vtu=false --set "
+      "output.plots=false";
   SECTION("staged: the run stops at stage 0") {
     const fs::path out = dir / "staged";
-    const CliResult r = cli("run " + quote(file.string()) + " -q -o " + quote(out.string()) + sets + " --set stages.count=1", dir);
+    const CliResult r =
+        cli("run " + quote(file.string()) + " -q -o " + quote(out.string()) + sets + " --set stages.count=1", dir);
     INFO("stderr:\n" << r.err);
     CHECK(r.rc == 3);  // kExitSolver
     CHECK_THAT(r.err, Contains("stage 0 of 1 failed (infeasible)") && Contains("developability@4") &&
@@ -573,7 +589,8 @@ TEST_CASE("cli: a stage that ends outside its constraint's tolerance is infeasib
   }
   SECTION("one optimization") {
     const fs::path out = dir / "single";
-    const CliResult r = cli("run " + quote(file.string()) + " -q -o " + quote(out.string()) + sets + " --unset stages", dir);
+    const CliResult r =
+        cli("run " + quote(file.string()) + " -q -o " + quote(out.string()) + sets + " --unset stages", dir);
     INFO("stderr:\n" << r.err);
     CHECK(r.rc == 3);
     CHECK_THAT(r.err, Contains("violates constraint developability@4"));
@@ -600,18 +617,22 @@ TEST_CASE("cli: a FOLD file path is relative to the workflow, so a workflow runs
 
 TEST_CASE("cli: a pattern of triangular panels needs no bend material; N5B8 on it is a warning", "[cli][families]") {
   // Two triangles folding about their diagonal (tests/data/fold/triangle_sheet.fold).
-  const std::string fold = (fs::path(ORISTUDIO_SOURCE_DIR) / "tests" / "data" / "fold" / "triangle_sheet.fold").string();
-  const std::string text = "name: triangles\n"
-                           "pattern: {name: fold-file, params: {file: " + fold + "}}\n"
-                           "materials:\n"
-                           "  bar:  {law: linear-bar, k: 100.0}\n"
-                           "  fold: {law: linear-spring, k: 0.1}\n"
-                           "supports:\n"
-                           "  - {nodes: [0, 1, 3], fix: [x, y, z]}\n"
-                           "displacements:\n"
-                           "  - {nodes: [2], value: {z: 0.3}}\n"
-                           "analysis: {increments: 5}\n"
-                           "output: {png: false, plots: false, vtu: false}\n";
+  const std::string fold =
+      (fs::path(ORISTUDIO_SOURCE_DIR) / "tests" / "data" / "fold" / "triangle_sheet.fold").string();
+  const std::string text =
+      "name: triangles\n"
+      "pattern: {name: fold-file, params: {file: " +
+      fold +
+      "}}\n"
+      "materials:\n"
+      "  bar:  {law: linear-bar, k: 100.0}\n"
+      "  fold: {law: linear-spring, k: 0.1}\n"
+      "supports:\n"
+      "  - {nodes: [0, 1, 3], fix: [x, y, z]}\n"
+      "displacements:\n"
+      "  - {nodes: [2], value: {z: 0.3}}\n"
+      "analysis: {increments: 5}\n"
+      "output: {png: false, plots: false, vtu: false}\n";
   const fs::path dir = scratch("triangles");
   const fs::path file = dir / "triangles.yaml";
   spit(file, text);
@@ -628,8 +649,7 @@ TEST_CASE("cli: a pattern of triangular panels needs no bend material; N5B8 on i
   SECTION("a bend material is refused, saying why there is no bend family") {
     const std::string bend = derive(text, "  fold: {law", "  bend: {law: linear-spring, k: 1.0}\n  fold: {law");
     const BadRun r = run_bad("triangles-bend", bend);
-    expect_message(r, locate(bend, "bend: {law"), "materials.bend",
-                   {"no element family 'bend'", "no bending hinges"});
+    expect_message(r, locate(bend, "bend: {law"), "materials.bend", {"no element family 'bend'", "no bending hinges"});
   }
   SECTION("N5B8 validates with a warning that it changes nothing") {
     spit(file, text + "model: {panels: N5B8}\n");

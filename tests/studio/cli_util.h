@@ -122,8 +122,8 @@ inline std::vector<fs::path> run_folders(const fs::path& target) {
 }
 
 // Edits that leave out the slow outputs (PNG frames, VTU, plots), and quiet.
-inline const std::vector<std::string> kQuick = {"--set", "output.png=false", "--set", "output.vtu=false", "--set",
-                                                "output.plots=false", "-q"};
+inline const std::vector<std::string> kQuick = {"--set", "output.png=false",   "--set", "output.vtu=false",
+                                                "--set", "output.plots=false", "-q"};
 
 // `a` followed by `more`.
 inline std::vector<std::string> args(std::vector<std::string> a, const std::vector<std::string>& more = kQuick) {

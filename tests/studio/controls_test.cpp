@@ -38,8 +38,8 @@ Profile read_profile(const fs::path& p) {
   return r;
 }
 
-const std::vector<std::string> kCsvOnly = {"--set", "output.png=false", "--set", "output.vtu=false", "--set",
-                                           "output.plots=false", "-q"};
+const std::vector<std::string> kCsvOnly = {"--set", "output.png=false",   "--set", "output.vtu=false",
+                                           "--set", "output.plots=false", "-q"};
 
 std::vector<std::string> with(std::vector<std::string> a) {
   a.insert(a.end(), kCsvOnly.begin(), kCsvOnly.end());

@@ -42,8 +42,7 @@ Located critical_points(int increments, bool refine) {
 
 }  // namespace
 
-TEST_CASE("critical points are located inside their increment, independent of the increments",
-          "[critical-point]") {
+TEST_CASE("critical points are located inside their increment, independent of the increments", "[critical-point]") {
   const Located fine = critical_points(220, true);
   const Located coarse = critical_points(55, true);
   const Located linear = critical_points(55, false);
@@ -114,7 +113,7 @@ TEST_CASE("load control: the located limit points are the extremes of the load f
   CHECK(cps[0].load_factor >= std::max(a0, b0) - 1e-12);
   CHECK(cps[0].load_factor <= std::max(a0, b0) + 1e-4);
   CHECK(cps[0].load_factor == Approx(2.3118).epsilon(1e-4));  // MERLIN's lambda_max
-  const auto [a1, b1] = bracket(cps[1]);  // lower limit point: a local minimum
+  const auto [a1, b1] = bracket(cps[1]);                      // lower limit point: a local minimum
   CHECK(cps[1].load_factor <= std::min(a1, b1) + 1e-12);
   CHECK(cps[1].load_factor >= std::min(a1, b1) - 1e-2);
 }

@@ -78,15 +78,27 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 
 }  // namespace
 
-TEST_CASE("adjoint vs FD: Miura unit, node coordinates and a pattern parameter, every objective", "[adjoint][fd][miura]") {
+TEST_CASE("adjoint vs FD: Miura unit, node coordinates and a pattern parameter, every objective",
+          "[adjoint][fd][miura]") {
   for (const char* obj : {"stored-energy", "reaction-at-end"}) {
     Setup s("merlin-unitcell.yaml", with(kTight, {"analysis.increments=15", "displacements.0.value.z=-0.4"}));
     s.objective(obj);
     std::vector<DesignVariable> vars(4);
-    vars[0].name = "cx"; vars[0].coordinates = {{4, 0, 1.0}}; vars[0].lower = -10; vars[0].upper = 10;
-    vars[1].name = "cy"; vars[1].coordinates = {{4, 1, 1.0}}; vars[1].lower = -10; vars[1].upper = 10;
-    vars[2].name = "cz"; vars[2].coordinates = {{4, 2, 1.0}}; vars[2].lower = -10; vars[2].upper = 10;
-    vars[3].name = "gamma"; vars[3].lower = 1; vars[3].upper = 80;
+    vars[0].name = "cx";
+    vars[0].coordinates = {{4, 0, 1.0}};
+    vars[0].lower = -10;
+    vars[0].upper = 10;
+    vars[1].name = "cy";
+    vars[1].coordinates = {{4, 1, 1.0}};
+    vars[1].lower = -10;
+    vars[1].upper = 10;
+    vars[2].name = "cz";
+    vars[2].coordinates = {{4, 2, 1.0}};
+    vars[2].lower = -10;
+    vars[2].upper = 10;
+    vars[3].name = "gamma";
+    vars[3].lower = 1;
+    vars[3].upper = 80;
     // Node 4 slightly off its Miura position so no derivative vanishes by symmetry.
     Eigen::Vector4d p(1.85, 1.75, 0.95, 30.0);
     check_gradient(s, vars, p, 1e-6);
@@ -94,14 +106,21 @@ TEST_CASE("adjoint vs FD: Miura unit, node coordinates and a pattern parameter, 
 }
 
 TEST_CASE("adjoint vs FD: 2x2 Miura, pattern parameters with the exact pattern Jacobian", "[adjoint][fd][miura]") {
-  Setup s("merlin-unitcell.yaml", with(kTight, {"pattern.name=miura", "pattern.params.x_divs=2", "pattern.params.y_divs=2",
-                                                "supports.0.nodes=[0]", "supports.1.nodes=[20]", "supports.2.nodes=[4, 24]",
-                                                "analysis.increments=10", "displacements.0.value.z=-0.3"}));
+  Setup s("merlin-unitcell.yaml",
+          with(kTight, {"pattern.name=miura", "pattern.params.x_divs=2", "pattern.params.y_divs=2",
+                        "supports.0.nodes=[0]", "supports.1.nodes=[20]", "supports.2.nodes=[4, 24]",
+                        "analysis.increments=10", "displacements.0.value.z=-0.3"}));
   s.objective("stored-energy");
   std::vector<DesignVariable> vars(3);
-  vars[0].name = "theta"; vars[0].lower = 30; vars[0].upper = 80;
-  vars[1].name = "gamma"; vars[1].lower = 5; vars[1].upper = 60;
-  vars[2].name = "a"; vars[2].lower = 1; vars[2].upper = 3;
+  vars[0].name = "theta";
+  vars[0].lower = 30;
+  vars[0].upper = 80;
+  vars[1].name = "gamma";
+  vars[1].lower = 5;
+  vars[1].upper = 60;
+  vars[2].name = "a";
+  vars[2].lower = 1;
+  vars[2].upper = 3;
   check_gradient(s, vars, Eigen::Vector3d(58.0, 31.0, 2.1), 1e-6);
 }
 
@@ -114,7 +133,8 @@ TEST_CASE("adjoint vs FD: one-crease, every objective plugin incl. the energy ba
   }
 }
 
-TEST_CASE("adjoint vs FD: the energy barrier with an interior valley and with the valley at the end", "[adjoint][fd][barrier]") {
+TEST_CASE("adjoint vs FD: the energy barrier with an interior valley and with the valley at the end",
+          "[adjoint][fd][barrier]") {
   // workflows/one-crease-barrier.yaml: h0 = 0.75 has its second stable state inside the stroke
   // (state 53 of 60), h0 = 0.82 at its end (the reaction turned in the last increment).
   for (double h0 : {0.75, 0.82}) {
@@ -157,8 +177,10 @@ TEST_CASE("three-crease stage parameters follow eq. (26) and the paper's list", 
     CHECK(StageSchedule::value(ks, k, 10) == Approx(0.8 - 0.5 * k * k * k / 1000.0).epsilon(1e-15));
     // The paper prints set (3) as K_b = 1.2046; eq. (26) gives 1.2048 (a misprint: every other
     // entry of both lists agrees to the 4 printed decimals).
-    if (k == 2) CHECK(std::abs(StageSchedule::value(kb, k, 10) - paper_kb[k]) == Approx(2e-4).margin(1e-9));
-    else CHECK(std::abs(StageSchedule::value(kb, k, 10) - paper_kb[k]) <= 5e-5);
+    if (k == 2)
+      CHECK(std::abs(StageSchedule::value(kb, k, 10) - paper_kb[k]) == Approx(2e-4).margin(1e-9));
+    else
+      CHECK(std::abs(StageSchedule::value(kb, k, 10) - paper_kb[k]) <= 5e-5);
     CHECK(std::abs(StageSchedule::value(ks, k, 10) - paper_ks[k]) <= 5e-5);
   }
   ScheduleEntry tol{"optimizer.xtol_rel", 1e-3, 1e-10, ScheduleLaw::Cubic, ""};
@@ -200,14 +222,22 @@ TEST_CASE("developability holds to 1e-8 at a constrained optimum", "[constraints
   CHECK(os.objective < os.initial_objective);
 }
 
-TEST_CASE("constraint gradients (developability, its band, Kawasaki, reach) match finite differences", "[constraints][fd]") {
+TEST_CASE("constraint gradients (developability, its band, Kawasaki, reach) match finite differences",
+          "[constraints][fd]") {
   Setup s("merlin-unitcell.yaml", {});
   SceneBuilder sb(s.loader, s.w.scene);
   std::vector<DesignVariable> vars(3);
-  for (int c = 0; c < 3; ++c) { vars[c].name = "c" + std::to_string(c); vars[c].coordinates = {{4, c, 1.0}}; vars[c].lower = -9; vars[c].upper = 9; }
+  for (int c = 0; c < 3; ++c) {
+    vars[c].name = "c" + std::to_string(c);
+    vars[c].coordinates = {{4, c, 1.0}};
+    vars[c].lower = -9;
+    vars[c].upper = 9;
+  }
   ConstraintSpec a, b;
-  a.kind = ConstraintKind::Developability; a.vertex = 4;
-  b.kind = ConstraintKind::Kawasaki; b.vertex = 4;
+  a.kind = ConstraintKind::Developability;
+  a.vertex = 4;
+  b.kind = ConstraintKind::Kawasaki;
+  b.vertex = 4;
   // Developability as a band |h| <= 0.01: its two sides, h - 0.01 and -h - 0.01.
   ConstraintSpec up = a, down = a;
   up.band = down.band = 0.01;
@@ -221,7 +251,8 @@ TEST_CASE("constraint gradients (developability, its band, Kawasaki, reach) matc
     Eigen::Vector3d pp = p, pm = p;
     pp[i] += 1e-6;
     pm[i] -= 1e-6;
-    const Eigen::VectorXd fd = (evaluate_constraints(sb, vars, cs, pp, nullptr) - evaluate_constraints(sb, vars, cs, pm, nullptr)) / 2e-6;
+    const Eigen::VectorXd fd =
+        (evaluate_constraints(sb, vars, cs, pp, nullptr) - evaluate_constraints(sb, vars, cs, pm, nullptr)) / 2e-6;
     CHECK((J.col(i) - fd).norm() <= 1e-7 * std::max(1.0, fd.norm()));
   }
   CHECK(c0[2] == Approx(c0[0] - 0.01).epsilon(1e-14));
@@ -229,7 +260,8 @@ TEST_CASE("constraint gradients (developability, its band, Kawasaki, reach) matc
   CHECK_FALSE(up.equality());
   CHECK(a.equality());
   // The Miura vertex is developable and flat-foldable as generated.
-  const Eigen::Vector3d miura(sb.build().pattern.nodes(4, 0), sb.build().pattern.nodes(4, 1), sb.build().pattern.nodes(4, 2));
+  const Eigen::Vector3d miura(sb.build().pattern.nodes(4, 0), sb.build().pattern.nodes(4, 1),
+                              sb.build().pattern.nodes(4, 2));
   const Eigen::VectorXd cm = evaluate_constraints(sb, vars, cs, miura, nullptr);
   CHECK(std::abs(cm[0]) < 1e-12);
   CHECK(std::abs(cm[1]) < 1e-12);
@@ -277,7 +309,8 @@ struct MiuraStart {
 
 }  // namespace
 
-TEST_CASE("a design that violates a constraint beyond its tolerance is infeasible, never converged", "[constraints][miura][errors]") {
+TEST_CASE("a design that violates a constraint beyond its tolerance is infeasible, never converged",
+          "[constraints][miura][errors]") {
   // The tolerance is a third of the start's residual: violated, but inside the 10x of the
   // tolerance that used to count as feasible.
   MiuraStart m;
@@ -287,9 +320,7 @@ TEST_CASE("a design that violates a constraint beyond its tolerance is infeasibl
   SECTION("the first-order optimality test does not stop at an infeasible design") {
     P.optimizer.optimality_tolerance = 1e3;  // any gradient passes it
   }
-  SECTION("nor does an exhausted budget") {
-    P.optimizer.optimality_tolerance = 0;
-  }
+  SECTION("nor does an exhausted budget") { P.optimizer.optimality_tolerance = 0; }
   const OptimizationSummary os = optimize_design(m.sb, P);
   INFO(os.message);
   REQUIRE(os.constraint_residuals.size() == 1);
@@ -298,8 +329,9 @@ TEST_CASE("a design that violates a constraint beyond its tolerance is infeasibl
   CHECK(os.nlopt_result != "OPTIMALITY_REACHED");
   // The message names the constraint (and where the workflow declares it), its residual and
   // tolerance, and what to try.
-  for (const std::string part : {"developability@4", "miura-unit-staged.yaml:", "constraints[0]", "residual 0.0799",
-                                 "tolerance 0.0266", "optimizer.xtol_rel", "optimizer.algorithm", "optimizer.max_evaluations"})
+  for (const std::string part :
+       {"developability@4", "miura-unit-staged.yaml:", "constraints[0]", "residual 0.0799", "tolerance 0.0266",
+        "optimizer.xtol_rel", "optimizer.algorithm", "optimizer.max_evaluations"})
     CHECK_THAT(os.message, Catch::Matchers::Contains(part));
   // A staged run stops at that stage: none finished.
   int finished = 0;

@@ -72,7 +72,8 @@ TEST_CASE("sweep: each case is a full run, the table agrees with single runs, a 
   const std::string table = slurp(out / "ensemble.csv");
   const auto rows = lines(table);
   REQUIRE(rows.size() == 7);  // header + 3 x 2 cases
-  CHECK(rows[0].rfind("case,pattern.params.h0,materials.spring.k,status,exit_code,objective,bistable,barrier,", 0) == 0);
+  CHECK(rows[0].rfind("case,pattern.params.h0,materials.spring.k,status,exit_code,objective,bistable,barrier,", 0) ==
+        0);
   const json s = json::parse(slurp(out / "summary.json"));
   CHECK(s["kind"] == "sweep");
   CHECK(s["cases"]["total"] == 6);
@@ -95,8 +96,8 @@ TEST_CASE("sweep: each case is a full run, the table agrees with single runs, a 
   // Every case that ran has its own complete run folder; case 3 equals a single run of its values.
   for (int k = 0; k < 4; ++k) CHECK(fs::exists(out / "cases" / ("000" + std::to_string(k)) / "summary.json"));
   const std::string h0 = cell(table, 4, "pattern.params.h0"), k = cell(table, 4, "materials.spring.k");
-  REQUIRE(run(args({"run", "map.yaml", "-o", "single", "--set", "ensemble=~", "--set", "pattern.params.h0=" + h0, "--set",
-                    "materials.spring.k=" + k}),
+  REQUIRE(run(args({"run", "map.yaml", "-o", "single", "--set", "ensemble=~", "--set", "pattern.params.h0=" + h0,
+                    "--set", "materials.spring.k=" + k}),
               dir) == 0);
   const json one = json::parse(slurp(dir / "single/summary.json"));
   CHECK(text17(one["energy_barrier"].get<double>()) == cell(table, 4, "barrier"));
@@ -136,11 +137,13 @@ TEST_CASE("sweep: bad ensemble blocks are bad input with their location; nothing
   spit(dir / "map.yaml", kMap);
   SECTION("a swept key that is not a workflow key") {
     CHECK(run({"sweep", "map.yaml", "--set", "ensemble.parameters.0.key=pattern.params.nope"}, dir) == 2);
-    CHECK_THAT(slurp(dir / "child.stderr"), Contains("pattern.params") && Contains("nope") && Contains("no case of the ensemble"));
+    CHECK_THAT(slurp(dir / "child.stderr"),
+               Contains("pattern.params") && Contains("nope") && Contains("no case of the ensemble"));
   }
   SECTION("a sample over a list") {
     CHECK(run({"sweep", "map.yaml", "--set", "ensemble.sample=lhs"}, dir) == 2);
-    CHECK_THAT(slurp(dir / "child.stderr"), Contains("map.yaml:11:7: ensemble.parameters[0]: a sample (lhs) needs a range"));
+    CHECK_THAT(slurp(dir / "child.stderr"),
+               Contains("map.yaml:11:7: ensemble.parameters[0]: a sample (lhs) needs a range"));
   }
   SECTION("an unknown key of the block") {
     CHECK(run({"sweep", "map.yaml", "--set", "ensemble.sead=3"}, dir) == 2);
@@ -201,9 +204,10 @@ TEST_CASE("sweep: imperfect copies near the bistability boundary give P(bistable
   // A copy is reproducible from its seed alone, by a single run.
   size_t r = 1;
   while (cell(table, r, "bistable") != "1") ++r;
-  REQUIRE(run(args({"run", "imp.yaml", "-o", "single", "--set", "ensemble=~", "--set", "materials.spring.k=0.031", "--set",
-                    "imperfection.amplitude=0.01", "--set", "imperfection.seed=" + cell(table, r, "imperfection.seed")}),
-              dir) == 0);
+  REQUIRE(
+      run(args({"run", "imp.yaml", "-o", "single", "--set", "ensemble=~", "--set", "materials.spring.k=0.031", "--set",
+                "imperfection.amplitude=0.01", "--set", "imperfection.seed=" + cell(table, r, "imperfection.seed")}),
+          dir) == 0);
   const json one = json::parse(slurp(dir / "single/summary.json"));
   CHECK(one["bistable"] == true);
   CHECK(text17(one["energy_barrier"].get<double>()) == cell(table, r, "barrier"));
@@ -247,9 +251,10 @@ TEST_CASE("sweep: the Kresling map's corners: no storey, and cells equal to sing
   for (size_t r = 2; r <= 4; ++r) {
     INFO("row " << r);
     CHECK(cell(table, r, "status") == "converged");
-    REQUIRE(run(args({"run", workflow("kresling-bistability-map.yaml").string(), "-o", "one" + std::to_string(r), "--set",
-                      "ensemble=~", "--set", "pattern.params.second_height=" + cell(table, r, "pattern.params.second_height"),
-                      "--set", "pattern.params.radius=" + cell(table, r, "pattern.params.radius")}),
+    REQUIRE(run(args({"run", workflow("kresling-bistability-map.yaml").string(), "-o", "one" + std::to_string(r),
+                      "--set", "ensemble=~", "--set",
+                      "pattern.params.second_height=" + cell(table, r, "pattern.params.second_height"), "--set",
+                      "pattern.params.radius=" + cell(table, r, "pattern.params.radius")}),
                 dir) == 0);
     const json one = json::parse(slurp(dir / ("one" + std::to_string(r)) / "summary.json"));
     CHECK((one["bistable"].get<bool>() ? "1" : "0") == cell(table, r, "bistable"));

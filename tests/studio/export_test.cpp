@@ -105,8 +105,8 @@ const fs::path& folding_run() {
     const fs::path dir = scratch("exports");
     const fs::path o = dir / "out";
     const int rc = run(args({"run", workflow("merlin-folding.yaml").string(), "-o", o.string(), "--set",
-                             "output.fold={every: 5}", "--set", "output.obj=true", "--set", "output.stl=true",
-                             "--set", "output.mesh={states: ends, thickness: 0.05}"}),
+                             "output.fold={every: 5}", "--set", "output.obj=true", "--set", "output.stl=true", "--set",
+                             "output.mesh={states: ends, thickness: 0.05}"}),
                        dir);
     REQUIRE(rc == 0);
     return o;
@@ -119,8 +119,9 @@ const fs::path& folding_run() {
 TEST_CASE("exports are listed in summary.json and named by design and increment", "[exports]") {
   const json s = json::parse(slurp(folding_run() / "summary.json"));
   std::vector<std::string> files = s["files"];
-  for (const char* f : {"export_initial/initial.fold", "export_initial/initial_0000.obj", "export_initial/initial_0020.obj",
-                        "export_initial/initial_0000.stl", "export_initial/initial_0020.stl"}) {
+  for (const char* f :
+       {"export_initial/initial.fold", "export_initial/initial_0000.obj", "export_initial/initial_0020.obj",
+        "export_initial/initial_0000.stl", "export_initial/initial_0020.stl"}) {
     INFO(f);
     CHECK(std::find(files.begin(), files.end(), f) != files.end());
     CHECK(fs::exists(folding_run() / f));
@@ -168,8 +169,9 @@ TEST_CASE("the FOLD file's folded frames read back with fold angles that are the
     // The importer's fold-angle rest angles (theta0 = pi - foldAngle on its own hinges) are the
     // dihedral angles of the frame's coordinates: the sign convention is the core's.
     const Pattern p = import(loader, "fold-file", file, {{"frame", frame}, {"rest_angles", std::string("fold-angle")}});
-    CHECK((p.nodes.row(120).transpose() - Eigen::Vector3d(f["vertices_coords"][120][0], f["vertices_coords"][120][1],
-                                                          f["vertices_coords"][120][2])).norm() == 0);
+    CHECK((p.nodes.row(120).transpose() -
+           Eigen::Vector3d(f["vertices_coords"][120][0], f["vertices_coords"][120][1], f["vertices_coords"][120][2]))
+              .norm() == 0);
     const Triangulation t = triangulate(p, PanelScheme::N4B5);
     std::map<std::pair<int, int>, char> asg;
     for (const auto& e : original.edges) asg[{std::min(e.a, e.b), std::max(e.a, e.b)}] = e.assignment;
@@ -294,10 +296,10 @@ TEST_CASE("fold angles follow FOLD's sign: a valley folds towards the normal sid
 TEST_CASE("a staged run exports each stage's optimum as the stage ends", "[exports]") {
   const fs::path dir = scratch("exports_staged");
   const fs::path o = dir / "out";
-  const int rc = run(args({"run", workflow("miura-unit-staged.yaml").string(), "-o", o.string(), "--set",
-                           "stages.count=1", "--set", "analysis.increments=20",
-                           "--set", "output.fold=true", "--set", "output.stl=true"}),
-                     dir);
+  const int rc =
+      run(args({"run", workflow("miura-unit-staged.yaml").string(), "-o", o.string(), "--set", "stages.count=1",
+                "--set", "analysis.increments=20", "--set", "output.fold=true", "--set", "output.stl=true"}),
+          dir);
   REQUIRE(rc == 0);
   const json s = json::parse(slurp(o / "summary.json"));
   std::vector<std::string> files = s["files"];
@@ -309,7 +311,8 @@ TEST_CASE("a staged run exports each stage's optimum as the stage ends", "[expor
     CHECK(fs::exists(o / f));
   }
   // The last stage's optimum is the run's optimum: the same sheet.
-  CHECK(slurp(o / "stage_01/export_optimal/optimal_0020.stl").substr(84) == slurp(o / "export_optimal/optimal_0020.stl").substr(84));
+  CHECK(slurp(o / "stage_01/export_optimal/optimal_0020.stl").substr(84) ==
+        slurp(o / "export_optimal/optimal_0020.stl").substr(84));
 }
 
 TEST_CASE("a truss pattern has no sheet to export: a warning, and every other output", "[exports]") {
@@ -321,17 +324,20 @@ TEST_CASE("a truss pattern has no sheet to export: a warning, and every other ou
   REQUIRE(rc == 0);
   const json s = json::parse(slurp(o / "summary.json"));
   REQUIRE(s["warnings"].size() == 1);
-  CHECK_THAT(s["warnings"][0].get<std::string>(), Catch::Contains("no FOLD, OBJ or STL export: the pattern has no panels"));
+  CHECK_THAT(s["warnings"][0].get<std::string>(),
+             Catch::Contains("no FOLD, OBJ or STL export: the pattern has no panels"));
   CHECK(fs::exists(o / "profile_initial.csv"));
   CHECK(!fs::exists(o / "export_initial"));
 }
 
 TEST_CASE("export options are checked like every other key", "[exports]") {
   const fs::path dir = scratch("exports_bad");
-  const Child c = spawn({"validate", workflow("merlin-folding.yaml").string(), "--set", "output.mesh.thickness=-1"}, dir);
+  const Child c =
+      spawn({"validate", workflow("merlin-folding.yaml").string(), "--set", "output.mesh.thickness=-1"}, dir);
   CHECK(wait_for(c) == 2);
   CHECK_THAT(c.err(), Catch::Contains("output.mesh.thickness"));
-  const Child d = spawn({"validate", workflow("merlin-folding.yaml").string(), "--set", "output.mesh.states=some"}, dir);
+  const Child d =
+      spawn({"validate", workflow("merlin-folding.yaml").string(), "--set", "output.mesh.states=some"}, dir);
   CHECK(wait_for(d) == 2);
   CHECK_THAT(d.err(), Catch::Contains("output.mesh.states"));
 }

@@ -92,8 +92,10 @@ TEST_CASE("pop-through: stability labels by the inertia agree with the eigenvalu
   CHECK(with_values == 4);
   CHECK(difference(in, ev).u == 0);
   std::vector<const PathEvent*> a, b;
-  for (const auto& e : ev.events) if (e.kind == "critical-point") a.push_back(&e);
-  for (const auto& e : in.events) if (e.kind == "critical-point") b.push_back(&e);
+  for (const auto& e : ev.events)
+    if (e.kind == "critical-point") a.push_back(&e);
+  for (const auto& e : in.events)
+    if (e.kind == "critical-point") b.push_back(&e);
   REQUIRE(a.size() == 2);
   REQUIRE(b.size() == 2);
   for (size_t k = 0; k < a.size(); ++k) {

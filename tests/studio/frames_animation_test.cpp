@@ -24,12 +24,16 @@ std::string output_of(const std::string& command) {
   return out;
 }
 
-bool have_ffmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1") == 0; }
+bool have_ffmpeg() {
+  return std::system("command -v ffmpeg >/dev/null 2>&1 && command -v ffprobe >/dev/null 2>&1") == 0;
+}
 
 // "key=value" lines of ffprobe about the first video stream.
 std::map<std::string, std::string> probe(const fs::path& f) {
-  const std::string s = output_of("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                                  "stream=codec_name,width,height,nb_read_frames -of default=nw=1 '" + f.string() + "'");
+  const std::string s = output_of(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=codec_name,width,height,nb_read_frames -of default=nw=1 '" +
+      f.string() + "'");
   std::map<std::string, std::string> m;
   std::istringstream in(s);
   std::string line;
@@ -73,14 +77,16 @@ std::vector<std::string> pngs_in(const fs::path& dir) {
 
 }  // namespace
 
-TEST_CASE("frames: crease colours, a colour bar, the default count, GIF and MP4 read back", "[cli][render][animation]") {
+TEST_CASE("frames: crease colours, a colour bar, the default count, GIF and MP4 read back",
+          "[cli][render][animation]") {
   REQUIRE(have_ffmpeg());  // a dependency (scripts/setup-deps.sh)
   const fs::path dir = scratch("frames-animation");
   const fs::path out = dir / "out";
   // MERLIN's Miura folding (5 x 5 cells, 21 states) at the default frame count.
   REQUIRE(run({"run", workflow("merlin-folding.yaml").string(), "-o", out.string(), "-q", "--set", "output.vtu=false",
-               "--set", "output.plots=false", "--set", "output.png={width: 320, height: 240, frames: 6, color_by: strain_energy_density}",
-               "--set", "output.animation={format: both, fps: 4, width: 160}"},
+               "--set", "output.plots=false", "--set",
+               "output.png={width: 320, height: 240, frames: 6, color_by: strain_energy_density}", "--set",
+               "output.animation={format: both, fps: 4, width: 160}"},
               dir) == 0);
   const auto frames = pngs_in(out / "frames_initial");
   CHECK(frames == std::vector<std::string>{"initial_0000.png", "initial_0004.png", "initial_0008.png",
@@ -109,7 +115,8 @@ TEST_CASE("frames: crease colours, a colour bar, the default count, GIF and MP4 
   CHECK(summary.at("settings").at("output.animation.fps") == 4.0);
 }
 
-TEST_CASE("animation: without ffmpeg on PATH the run says what is missing and keeps the rest", "[cli][render][animation]") {
+TEST_CASE("animation: without ffmpeg on PATH the run says what is missing and keeps the rest",
+          "[cli][render][animation]") {
   const fs::path dir = scratch("no-ffmpeg");
   const fs::path out = dir / "out";
   // A PATH with Xvfb (for the frames) and nothing else.
@@ -120,9 +127,9 @@ TEST_CASE("animation: without ffmpeg on PATH the run says what is missing and ke
   fs::create_symlink(xvfb, bin / "Xvfb");
   const std::string old = std::getenv("PATH") ? std::getenv("PATH") : "";
   ::setenv("PATH", bin.c_str(), 1);
-  const int rc = run({"run", workflow("merlin-folding.yaml").string(), "-o", out.string(), "-q", "--set", "output.vtu=false",
-                      "--set", "output.plots=false", "--set", "output.png={width: 160, height: 120, frames: 2}",
-                      "--set", "output.animation=true"},
+  const int rc = run({"run", workflow("merlin-folding.yaml").string(), "-o", out.string(), "-q", "--set",
+                      "output.vtu=false", "--set", "output.plots=false", "--set",
+                      "output.png={width: 160, height: 120, frames: 2}", "--set", "output.animation=true"},
                      dir);
   ::setenv("PATH", old.c_str(), 1);
   CHECK(rc == 4);  // an output could not be written

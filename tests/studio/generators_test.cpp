@@ -105,7 +105,8 @@ TEST_CASE("kresling: a storey compatible at two heights is stress-free in its ba
   CHECK(st[100].energy.bar <= 1e-10 * peak);
 }
 
-TEST_CASE("kresling: displacement control with stable tracking finds the second stable state", "[generators][kresling]") {
+TEST_CASE("kresling: displacement control with stable tracking finds the second stable state",
+          "[generators][kresling]") {
   // The designed height 0.5: a top travel of 1.0 of the prescribed 1.3. The folds' pull
   // stretches the bars a little there (3e-4 of the barrier's bar energy).
   check_second_state("kresling-snap.yaml", 1.3, 1.0, 0.011, 1e-3);
@@ -134,7 +135,8 @@ TEST_CASE("kresling: a two-storey tower snaps storey by storey into three stable
   CHECK(snaps >= 1);
 }
 
-TEST_CASE("kresling: load control (MGDCM) passes the limit point and finds the second stable state", "[generators][kresling][load-control]") {
+TEST_CASE("kresling: load control (MGDCM) passes the limit point and finds the second stable state",
+          "[generators][kresling][load-control]") {
   Run r("kresling-snap-load.yaml", {});
   INFO(r.path.summary.message);
   REQUIRE(r.path.summary.ok());
@@ -161,22 +163,31 @@ TEST_CASE("waterbomb: the base pops through to its mirror image, a second stable
   check_second_state("waterbomb-popthrough.yaml", 0.65, 0.5, 0.006, 1e-4);
 }
 
-TEST_CASE("kresling design: adjoint gradient over generator parameters equals finite differences", "[generators][adjoint][fd]") {
+TEST_CASE("kresling design: adjoint gradient over generator parameters equals finite differences",
+          "[generators][adjoint][fd]") {
   PluginLoader loader;
-  const Workflow w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/kresling-design.yaml",
-                                   {"analysis.newton.residual_tolerance=1e-13", "analysis.newton.correction_tolerance=1e-13"},
-                                   loader);
+  const Workflow w =
+      load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/kresling-design.yaml",
+                    {"analysis.newton.residual_tolerance=1e-13", "analysis.newton.correction_tolerance=1e-13"}, loader);
   SceneBuilder sb(loader, w.scene);
-  std::vector<WeightedObjective> obj = {{"stored-energy", 1.0, std::shared_ptr<const Objective>(loader.make_objective("stored-energy", ParamSet{}))}};
+  std::vector<WeightedObjective> obj = {
+      {"stored-energy", 1.0, std::shared_ptr<const Objective>(loader.make_objective("stored-energy", ParamSet{}))}};
   // second_height (the workflow's variable) with radius and height: every real parameter in use.
   std::vector<DesignVariable> vars(3);
-  vars[0].name = "second_height"; vars[0].lower = 0.3; vars[0].upper = 1.0;
-  vars[1].name = "radius"; vars[1].lower = 0.5; vars[1].upper = 2.0;
-  vars[2].name = "height"; vars[2].lower = 1.0; vars[2].upper = 2.0;
+  vars[0].name = "second_height";
+  vars[0].lower = 0.3;
+  vars[0].upper = 1.0;
+  vars[1].name = "radius";
+  vars[1].lower = 0.5;
+  vars[1].upper = 2.0;
+  vars[2].name = "height";
+  vars[2].lower = 1.0;
+  vars[2].upper = 2.0;
   const Eigen::Vector3d p(0.55, 1.05, 1.45);
   const auto ev = evaluate_design(sb, vars, obj, w.path, p, true);
   REQUIRE(ev.ok);
-  const Eigen::Vector3d fd = test::design_central_differences(sb, vars, obj, w.path, p, Eigen::Vector3d::Constant(1e-6));
+  const Eigen::Vector3d fd =
+      test::design_central_differences(sb, vars, obj, w.path, p, Eigen::Vector3d::Constant(1e-6));
   INFO("adjoint " << ev.gradient.transpose() << "\n  fd " << fd.transpose());
   CHECK(fd.cwiseAbs().minCoeff() > 1e-3);
   CHECK((ev.gradient - fd).norm() <= 1e-6 * fd.norm());
@@ -196,7 +207,8 @@ TEST_CASE("kresling design: adjoint gradient over generator parameters equals fi
   CHECK(s.objective < 0.6 * s.initial_objective);
 }
 
-TEST_CASE("square twist: it folds by bending its panels (the hidden degrees of freedom)", "[generators][square-twist]") {
+TEST_CASE("square twist: it folds by bending its panels (the hidden degrees of freedom)",
+          "[generators][square-twist]") {
   Run soft("square-twist-fold.yaml", {});
   Run stiff("square-twist-fold.yaml", {"materials.bend.k=10000"});
   INFO(soft.path.summary.message << " / " << stiff.path.summary.message);
@@ -218,8 +230,8 @@ TEST_CASE("square twist: it folds by bending its panels (the hidden degrees of f
   for (size_t k = 1; k < st.size(); ++k) CHECK(st[k].energy.total() >= st[k - 1].energy.total());
   // Pre-creased (creases resting at 90 degrees): the flat sheet is not in equilibrium, it would
   // fold by itself (the reaction pulls the square on), and the profile has a single well.
-  Run creased("square-twist-fold.yaml", {"pattern.params.rest_fold=90", "analysis.increments=120",
-                                         "displacements.0.value.z=-1.2"});
+  Run creased("square-twist-fold.yaml",
+              {"pattern.params.rest_fold=90", "analysis.increments=120", "displacements.0.value.z=-1.2"});
   REQUIRE(creased.path.summary.ok());
   const auto& sc = creased.path.states;
   CHECK(sc[1].reaction < 0);

@@ -18,8 +18,9 @@ void refused(const std::string& name, const std::string& workflow, const std::st
   const fs::path dir = scratch(name);
   const std::string file = kWorkflows + workflow;
   const fs::path out = dir / "out";
-  const CliResult r =
-      cli(std::string(run ? "run " : "validate ") + quote(file) + (run ? " -o " + quote(out.string()) : "") + " " + args, dir);
+  const CliResult r = cli(
+      std::string(run ? "run " : "validate ") + quote(file) + (run ? " -o " + quote(out.string()) : "") + " " + args,
+      dir);
   INFO("stderr:\n" << r.err);
   CHECK(r.rc == 2);
   CHECK_THAT(r.err, !Contains("internal error"));
@@ -85,7 +86,8 @@ TEST_CASE("loader: an objective's state of 2^32 + 1 is not state 1", "[cli][load
   CHECK_FALSE(fs::exists(dir / "out" / "summary.json"));
 }
 
-TEST_CASE("loader: bad input is exit 2 with its location, never an internal error (issue 10, item 6)", "[cli][loader]") {
+TEST_CASE("loader: bad input is exit 2 with its location, never an internal error (issue 10, item 6)",
+          "[cli][loader]") {
   SECTION("a list in a list of components") {
     refused("fix-nested", "one-crease.yaml", "--set 'supports.0.fix=[[x]]'", "supports[0].fix[0]",
             {"expected one of: x, y, z, got a list"});
@@ -98,7 +100,8 @@ TEST_CASE("loader: bad input is exit 2 with its location, never an internal erro
     const CliResult r = cli("validate " + quote(file.string()), dir);
     INFO("stderr:\n" << r.err);
     CHECK(r.rc == 2);
-    CHECK_FALSE(line_starting(r.err, prefix(file, locate(text, "? [a, b]", 2), "<top>") + "a key must be a plain name").empty());
+    CHECK_FALSE(line_starting(r.err, prefix(file, locate(text, "? [a, b]", 2), "<top>") + "a key must be a plain name")
+                    .empty());
   }
   SECTION("a list as a design name") {
     refused("design-name", "miura-unit-staged.yaml", "--set 'design.0.name=[a]'", "design[0].name",
@@ -117,15 +120,18 @@ TEST_CASE("loader: contradictions are refused naming both places (issue 10, item
   SECTION("one dof prescribed twice with different values") {
     const fs::path dir = scratch("two-values");
     const fs::path file = dir / "two.yaml";
-    const std::string text = derive("    value: {y: -1.5}\n", "    value: {y: -1.5}\n  - {nodes: [1], value: {y: -1.0}}\n");
+    const std::string text =
+        derive("    value: {y: -1.5}\n", "    value: {y: -1.5}\n  - {nodes: [1], value: {y: -1.0}}\n");
     spit(file, text);
     const CliResult r = cli("validate " + quote(file.string()), dir);
     INFO("stderr:\n" << r.err);
     CHECK(r.rc == 2);
     const std::string line = line_starting(r.err, prefix(file, locate(text, "[1], value"), "displacements[1].nodes"));
     REQUIRE_FALSE(line.empty());
-    CHECK_THAT(line, Contains("node 1 y is prescribed -1 here and -1.5 at " +
-                              prefix(file, locate(text, "joint   "), "displacements[0].nodes").substr(0, file.string().size())));
+    CHECK_THAT(
+        line,
+        Contains("node 1 y is prescribed -1 here and -1.5 at " +
+                 prefix(file, locate(text, "joint   "), "displacements[0].nodes").substr(0, file.string().size())));
     CHECK_THAT(line, Contains("displacements[0].nodes"));
   }
   SECTION("the same value twice is one prescription") {
@@ -135,13 +141,14 @@ TEST_CASE("loader: contradictions are refused naming both places (issue 10, item
     CHECK(cli("validate " + quote(file.string()), dir).rc == 0);
   }
   SECTION("a design variable listed twice") {
-    refused("design-twice", "one-crease.yaml", "--set 'design=[{param: h0, lower: 0.1, upper: 1.9}, {param: h0, lower: 0.2, upper: 1.8}]'",
-            "design[1]", {"parameter h0 is already a design variable at", "design[0]"});
+    refused("design-twice", "one-crease.yaml",
+            "--set 'design=[{param: h0, lower: 0.1, upper: 1.9}, {param: h0, lower: 0.2, upper: 1.8}]'", "design[1]",
+            {"parameter h0 is already a design variable at", "design[0]"});
   }
   SECTION("a coordinate in two variables") {
     refused("coordinate-twice", "miura-unit-staged.yaml",
-            "--set 'design.1={coordinates: [{node: 4, component: x, factor: -1}], lower: -26.4, upper: -21.4}'", "design[1]",
-            {"node 4 x is already a design variable at", "design[0]"});
+            "--set 'design.1={coordinates: [{node: 4, component: x, factor: -1}], lower: -26.4, upper: -21.4}'",
+            "design[1]", {"node 4 x is already a design variable at", "design[0]"});
   }
 }
 
@@ -155,13 +162,15 @@ TEST_CASE("loader: quoted numbers and booleans are strings, refused where number
           {"expected a real number, got the quoted string \"1.0\""});
   // A string is a string, quoted or not.
   const fs::path dir = scratch("quoted-string");
-  CHECK(cli("validate " + quote(kWorkflows + "one-crease.yaml") + " --set 'optimizer.algorithm=\"LD_SLSQP\"'", dir).rc == 0);
+  CHECK(
+      cli("validate " + quote(kWorkflows + "one-crease.yaml") + " --set 'optimizer.algorithm=\"LD_SLSQP\"'", dir).rc ==
+      0);
 }
 
 TEST_CASE("loader: messages name the real cause (issue 10, item 11)", "[cli][loader]") {
   SECTION("infinity") {
-    refused("inf", "one-crease.yaml", "--set analysis.newton.residual_tolerance=.inf", "analysis.newton.residual_tolerance",
-            {"value .inf is infinite: only finite numbers are accepted"});
+    refused("inf", "one-crease.yaml", "--set analysis.newton.residual_tolerance=.inf",
+            "analysis.newton.residual_tolerance", {"value .inf is infinite: only finite numbers are accepted"});
     refused("nan", "one-crease.yaml", "--set materials.bar.k=.nan", "materials.bar.k", {"value .nan is not a number"});
     refused("overflow", "one-crease.yaml", "--set materials.bar.k=1e999", "materials.bar.k",
             {"value 1e999 is beyond the largest double"});
@@ -177,8 +186,8 @@ TEST_CASE("loader: messages name the real cause (issue 10, item 11)", "[cli][loa
     CHECK_THAT(r.err, !Contains("bad file"));
   }
   SECTION("a file as a plugin folder") {
-    refused("plugin-file", "one-crease.yaml", "--set 'plugin_paths=[" + kWorkflows + "one-crease.yaml]'", "plugin_paths[0]",
-            {"is a file, not a folder of plugins"});
+    refused("plugin-file", "one-crease.yaml", "--set 'plugin_paths=[" + kWorkflows + "one-crease.yaml]'",
+            "plugin_paths[0]", {"is a file, not a folder of plugins"});
   }
   SECTION("a tolerance below machine precision is refused when the workflow is read, saying why") {
     refused("tiny-tolerance", "one-crease.yaml", "--set analysis.newton.residual_tolerance=1e-20",

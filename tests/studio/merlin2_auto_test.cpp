@@ -77,7 +77,9 @@ Differences compare_unit_cell(bool merlin_rest) {
       if ((Eigen::Vector3d(nodes[a][1], nodes[a][2], nodes[a][3]) - m.X0.segment<3>(3 * n)).norm() < 1e-9) ours[a] = n;
   for (int n : ours) REQUIRE(n >= 0);
   auto theta = [&](const std::array<int, 4>& q, const Eigen::VectorXd& u) {
-    auto P = [&](int node1) { return Eigen::Vector3d(m.X0.segment<3>(3 * ours[node1 - 1]) + u.segment<3>(3 * ours[node1 - 1])); };
+    auto P = [&](int node1) {
+      return Eigen::Vector3d(m.X0.segment<3>(3 * ours[node1 - 1]) + u.segment<3>(3 * ours[node1 - 1]));
+    };
     return dihedral_angle(P(q[0]), P(q[1]), P(q[2]), P(q[3]), nullptr, nullptr);
   };
   if (merlin_rest) {
@@ -89,7 +91,8 @@ Differences compare_unit_cell(bool merlin_rest) {
     for (auto& h : m.hinges)
       for (size_t q = 0; q < hinges.size(); ++q) {
         const int j = ours[hinges[q][0] - 1], k = ours[hinges[q][1] - 1];
-        if (m.families[h.family].name != "bend" || !((h.n[0] == j && h.n[1] == k) || (h.n[0] == k && h.n[1] == j))) continue;
+        if (m.families[h.family].name != "bend" || !((h.n[0] == j && h.n[1] == k) || (h.n[0] == k && h.n[1] == j)))
+          continue;
         auto X = [&](int n) { return Eigen::Vector3d(m.X0.segment<3>(3 * n) + uf.segment<3>(3 * n)); };
         const double mine = dihedral_angle(X(h.n[0]), X(h.n[1]), X(h.n[2]), X(h.n[3]), nullptr, nullptr);
         const bool same = std::abs(mine - theta(hinges[q], uf)) < 1e-6;
@@ -133,9 +136,10 @@ TEST_CASE("MERLIN2 unit cell, N5B8 'auto', with MERLIN2's own bend rest angles: 
 // acos, which on these flat panels puts them up to 2.6e-8 rad off pi (row 0 of its angles
 // file); the studio's are pi to rounding. That offset is a fixed pre-rotation, so its effect
 // falls as 1/step: 7.4e-6 at step 1 (E_fold), <= 1e-6 from step 7 on, 5e-8 at the end.
-TEST_CASE("MERLIN2 unit cell, N5B8 'auto' (workflow): every hinge angle to 1e-8, energies and reaction "
-          "to 1e-6 from step 7",
-          "[merlin][m2][auto]") {
+TEST_CASE(
+    "MERLIN2 unit cell, N5B8 'auto' (workflow): every hinge angle to 1e-8, energies and reaction "
+    "to 1e-6 from step 7",
+    "[merlin][m2][auto]") {
   const Differences d = compare_unit_cell(false);
   for (int c = 0; c < 5; ++c) {
     INFO(kColumns[c]);
@@ -143,7 +147,7 @@ TEST_CASE("MERLIN2 unit cell, N5B8 'auto' (workflow): every hinge angle to 1e-8,
     CHECK(d.worst(c) <= 1e-5);
     CHECK(d.step.back()[c] <= 1e-7);
     WARN("largest relative difference of " << kColumns[c] << " from MERLIN2: " << d.worst(c) << " (from step 7: "
-                                          << d.worst(c, 7) << ", at the end: " << d.step.back()[c] << ")");
+                                           << d.worst(c, 7) << ", at the end: " << d.step.back()[c] << ")");
   }
   CHECK(d.worst(5) <= 1e-8);
   WARN("largest relative difference of a hinge angle from MERLIN2: " << d.worst(5));
@@ -152,7 +156,8 @@ TEST_CASE("MERLIN2 unit cell, N5B8 'auto' (workflow): every hinge angle to 1e-8,
 // MERLIN2's own examples from their input files run to the end of their paths: GMiura from the
 // OBJ (our stand-in for GMiura_FreeformOri.obj, tests/data/obj/make_gmiura_obj.py) and the
 // ConfigEggbox sheet; each under 'auto' with MERLIN2's sizes (N5B8: one centre per quad).
-TEST_CASE("MERLIN2 examples run to the end of their paths: GMiura from its OBJ, ConfigEggbox, the unit cells", "[merlin][m2][auto]") {
+TEST_CASE("MERLIN2 examples run to the end of their paths: GMiura from its OBJ, ConfigEggbox, the unit cells",
+          "[merlin][m2][auto]") {
   struct Case {
     const char* file;
     int nodes, hinges;
@@ -161,7 +166,7 @@ TEST_CASE("MERLIN2 examples run to the end of their paths: GMiura from its OBJ, 
   // GMiura: 81 + 64 nodes, 4 bends per quad + 112 interior edges; eggbox: 25 + 16 nodes,
   // 64 bends + 24 folds.
   for (const Case& c : {Case{"merlin2-gmiura.yaml", 145, 64 * 4 + 112, -30}, Case{"merlin2-eggbox.yaml", 41, 88, -0.5},
-                      Case{"merlin2-unitcell-auto.yaml", 13, 20, -0.75}, Case{"merlin-unitcell.yaml", 9, 8, -0.75}}) {
+                        Case{"merlin2-unitcell-auto.yaml", 13, 20, -0.75}, Case{"merlin-unitcell.yaml", 9, 8, -0.75}}) {
     INFO(c.file);
     PluginLoader loader;
     Workflow w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + c.file, {}, loader);
@@ -178,7 +183,8 @@ TEST_CASE("MERLIN2 examples run to the end of their paths: GMiura from its OBJ, 
     CHECK(path.states.back().energy.total() > 0);
     WARN(c.file << ": " << path.states.size() - 1 << " increments, final energy " << path.states.back().energy.total()
                 << " (bar " << path.states.back().energy.bar << ", fold " << path.states.back().energy.fold << ", bend "
-                << path.states.back().energy.bend << "), reaction " << path.states.back().reaction << "; path " << seconds << " s (docs/merlin.md, Speed)");
+                << path.states.back().energy.bend << "), reaction " << path.states.back().reaction << "; path "
+                << seconds << " s (docs/merlin.md, Speed)");
   }
 }
 
@@ -195,8 +201,12 @@ TEST_CASE("MERLIN2 'auto' under a shape design: adjoint gradient over pattern pa
   std::vector<WeightedObjective> obj = {
       {"stored-energy", 1.0, std::shared_ptr<const Objective>(loader.make_objective("stored-energy", ParamSet{}))}};
   std::vector<DesignVariable> vars(2);
-  vars[0].name = "gamma"; vars[0].lower = 20; vars[0].upper = 40;
-  vars[1].name = "a"; vars[1].lower = 1.5; vars[1].upper = 2.5;
+  vars[0].name = "gamma";
+  vars[0].lower = 20;
+  vars[0].upper = 40;
+  vars[1].name = "a";
+  vars[1].lower = 1.5;
+  vars[1].upper = 2.5;
   const Eigen::Vector2d p(32, 2.1);
   const auto ev = evaluate_design(sb, vars, obj, w.path, p, true);
   REQUIRE(ev.ok);
@@ -204,6 +214,6 @@ TEST_CASE("MERLIN2 'auto' under a shape design: adjoint gradient over pattern pa
   INFO("adjoint " << ev.gradient.transpose() << "\n  fd " << fd.transpose());
   CHECK(fd.cwiseAbs().minCoeff() > 1e-4);
   CHECK((ev.gradient - fd).norm() <= 1e-6 * fd.norm());
-  WARN("merlin2-auto design gradient: adjoint " << ev.gradient.transpose() << ", FD " << fd.transpose() << ", relative difference "
-                                                << (ev.gradient - fd).norm() / fd.norm());
+  WARN("merlin2-auto design gradient: adjoint " << ev.gradient.transpose() << ", FD " << fd.transpose()
+                                                << ", relative difference " << (ev.gradient - fd).norm() / fd.norm());
 }

@@ -150,7 +150,8 @@ TEST_CASE("merlin2: a non-planar quad bends along its shorter diagonal and gets 
   CHECK(area(m, 1, 4) == Approx(spoke(W, H)).epsilon(1e-14));
   // Ids ascend around the face, so MERLIN2's sorted pairing is the panel's own.
   for (int k = 0; k < 4; ++k)
-    CHECK(stiffness(m, k, 4) == Approx(bend_k((node(m, k) - ctr).norm() + (node(m, (k + 2) % 4) - ctr).norm())).epsilon(1e-14));
+    CHECK(stiffness(m, k, 4) ==
+          Approx(bend_k((node(m, k) - ctr).norm() + (node(m, (k + 2) % 4) - ctr).norm())).epsilon(1e-14));
 }
 
 TEST_CASE("merlin2: a triangle's edges get 2 t S / (perimeter (1 - nu)); no bending hinge", "[merlin2-calibration]") {

@@ -24,7 +24,10 @@ std::vector<std::vector<double>> read_csv(const std::string& file) {
   bool header = true;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#') continue;
-    if (header) { header = false; continue; }
+    if (header) {
+      header = false;
+      continue;
+    }
     std::vector<double> r;
     std::stringstream ss(line);
     std::string cell;
@@ -42,12 +45,13 @@ DesignEvaluation run_analysis(const std::string& workflow, PluginLoader& loader)
 
 // |a - b| <= rel * max(|b|, floor): relative agreement, with a floor for values that pass
 // through zero (stated per use).
-bool close(double a, double b, double rel, double floor) { return std::abs(a - b) <= rel * std::max(std::abs(b), floor); }
+bool close(double a, double b, double rel, double floor) {
+  return std::abs(a - b) <= rel * std::max(std::abs(b), floor);
+}
 
 }  // namespace
 
-TEST_CASE("MERLIN2 unit cell, displacement control: energies, reaction and hinge angles per step",
-          "[merlin][m2]") {
+TEST_CASE("MERLIN2 unit cell, displacement control: energies, reaction and hinge angles per step", "[merlin][m2]") {
   PluginLoader loader;
   const DesignEvaluation ev = run_analysis("merlin-unitcell.yaml", loader);
   REQUIRE(ev.ok);
@@ -77,9 +81,11 @@ TEST_CASE("MERLIN2 unit cell, displacement control: energies, reaction and hinge
     for (int h = 0; h < 8; ++h) {
       auto P = [&](int node1) {
         const int n = node1 - 1;
-        return Eigen::Vector3d(m.X0[3 * n] + s.u[3 * n], m.X0[3 * n + 1] + s.u[3 * n + 1], m.X0[3 * n + 2] + s.u[3 * n + 2]);
+        return Eigen::Vector3d(m.X0[3 * n] + s.u[3 * n], m.X0[3 * n + 1] + s.u[3 * n + 1],
+                               m.X0[3 * n + 2] + s.u[3 * n + 2]);
       };
-      const double th = dihedral_angle(P(hinges[h][0]), P(hinges[h][1]), P(hinges[h][2]), P(hinges[h][3]), nullptr, nullptr);
+      const double th =
+          dihedral_angle(P(hinges[h][0]), P(hinges[h][1]), P(hinges[h][2]), P(hinges[h][3]), nullptr, nullptr);
       CHECK(close(th, angles[k][2 + h], 1e-5, 1.0));
     }
   }
@@ -116,7 +122,8 @@ TEST_CASE("MERLIN v1 Miura 5x5 pop-through, MGDCM load control: limit point and 
   // Energy split along the path, interpolated on the load-node displacement within each
   // monotone stretch of MERLIN's curve; 1e-4 relative (floor: 1e-3 of the column's maximum).
   double emax[4] = {0, 0, 0, 0};
-  for (const auto& r : ref) for (int c = 0; c < 4; ++c) emax[c] = std::max(emax[c], r[3 + c]);
+  for (const auto& r : ref)
+    for (int c = 0; c < 4; ++c) emax[c] = std::max(emax[c], r[3 + c]);
   int compared = 0;
   for (size_t i = 1; i < ref.size(); ++i) {
     const double uz = ref[i][2], lam = ref[i][1];

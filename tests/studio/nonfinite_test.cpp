@@ -83,8 +83,9 @@ TEST_CASE("non-finite: bar k = 1e308 is an error naming the increment and the el
   const std::string err = c.err();
   INFO(err);
   std::smatch m;
-  REQUIRE(std::regex_search(err, m, std::regex("a number overflowed at increment ([0-9]+) \\(load factor [^)]*\\): "
-                                               "min_eigenvalue is infinite")));
+  REQUIRE(std::regex_search(err, m,
+                            std::regex("a number overflowed at increment ([0-9]+) \\(load factor [^)]*\\): "
+                                       "min_eigenvalue is infinite")));
   const int increment = std::stoi(m[1]);
   CHECK_THAT(err, Contains("the tangent stiffness is beyond double precision") && Contains("bar 0 (nodes 0-1"));
   const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));

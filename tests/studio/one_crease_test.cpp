@@ -24,8 +24,9 @@ struct Loaded {
   explicit Loaded(const std::vector<std::string>& sets) {
     w = load_workflow(kWorkflow, sets, loader);
     for (size_t k = 0; k < w.objective_names.size(); ++k)
-      objectives.push_back({w.objective_names[k].first, w.objective_names[k].second,
-                            std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
+      objectives.push_back(
+          {w.objective_names[k].first, w.objective_names[k].second,
+           std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
   }
 };
 
@@ -115,7 +116,8 @@ TEST_CASE("one-crease: the optimal design is bistable", "[one-crease][acceptance
   // An interior local minimum of the computed energy profile...
   int kmin = -1;
   for (size_t k = 1; k + 1 < st.size(); ++k)
-    if (st[k].energy.total() < st[k - 1].energy.total() && st[k].energy.total() <= st[k + 1].energy.total() && k > st.size() / 2)
+    if (st[k].energy.total() < st[k - 1].energy.total() && st[k].energy.total() <= st[k + 1].energy.total() &&
+        k > st.size() / 2)
       kmin = static_cast<int>(k);
   REQUIRE(kmin > 0);
   // ... where the reaction changes sign (zero reaction between the neighbours).
@@ -133,7 +135,7 @@ TEST_CASE("one-crease: the optimal design is bistable", "[one-crease][acceptance
   const Summary s = solve_equilibrium(m, released, free, u, no);
   REQUIRE(s.ok());
   CHECK(std::abs(u[3] - st[kmin].u[3]) < 0.05);  // stays near the second state (joint y)
-  CHECK(-u[3] > 1.3);                              // far from the undeformed state
+  CHECK(-u[3] > 1.3);                            // far from the undeformed state
   Eigen::VectorXd vals;
   lowest_eigenpairs(m, free, u, 2, &vals, nullptr);
   CHECK(vals[0] > 0);  // a strict local minimum of the energy: a second stable state
@@ -155,7 +157,8 @@ TEST_CASE("one-crease: design gradient matches central finite differences", "[on
       pp[i] += h;
       pm[i] -= h;
       fd[i] = (evaluate_design(sb, vars, L.objectives, L.w.path, pp, false).objective -
-               evaluate_design(sb, vars, L.objectives, L.w.path, pm, false).objective) / (2 * h);
+               evaluate_design(sb, vars, L.objectives, L.w.path, pm, false).objective) /
+              (2 * h);
     }
     INFO("p = " << p.transpose() << " adjoint " << ev.gradient.transpose() << " fd " << fd.transpose());
     CHECK((ev.gradient - fd).norm() <= 1e-6 * fd.norm());
@@ -200,7 +203,8 @@ TEST_CASE("one-crease: a path too coarse to decide gives no bistability verdict"
   for (const long n : {1L, 60L}) {
     Loaded L({"pattern.params.h0=0.7396", "analysis.increments=" + std::to_string(n)});
     SceneBuilder sb(L.loader, L.w.scene);
-    const auto ev = evaluate_design(sb, L.w.design, L.objectives, L.w.path, Eigen::VectorXd::Constant(1, 0.7396), false);
+    const auto ev =
+        evaluate_design(sb, L.w.design, L.objectives, L.w.path, Eigen::VectorXd::Constant(1, 0.7396), false);
     REQUIRE(ev.ok);
     const BistabilityVerdict v = assess_bistability(ev.scene, ev.path);
     INFO(v.message);

@@ -35,18 +35,23 @@ struct Outside {
 std::vector<Outside> outside(const OptionInfo& o) {
   const ParamSpec& s = o.spec;
   std::vector<Outside> v;
-  if (!s.choices.empty()) return {{"no-such-" + s.name.substr(s.name.rfind('.') + 1), ParamValue(std::string("no-such"))}};
+  if (!s.choices.empty())
+    return {{"no-such-" + s.name.substr(s.name.rfind('.') + 1), ParamValue(std::string("no-such"))}};
   if (s.type == ParamType::Integer) {
     for (double b : {s.lower - 1, s.upper + 1}) {
       const bool fits = b >= INT_MIN && b <= INT_MAX;
-      v.push_back({std::to_string(static_cast<long>(b)), fits ? std::optional<ParamValue>(static_cast<long>(b)) : std::nullopt});
+      v.push_back({std::to_string(static_cast<long>(b)),
+                   fits ? std::optional<ParamValue>(static_cast<long>(b)) : std::nullopt});
     }
     return v;
   }
   if (s.type != ParamType::Real && s.type != ParamType::RealList) return v;
-  if (std::isfinite(s.lower)) v.push_back({"", ParamValue(s.lower_open ? s.lower : std::nextafter(s.lower, -INFINITY))});
-  if (std::isfinite(s.upper)) v.push_back({"", ParamValue(s.upper_open ? s.upper : std::nextafter(s.upper, INFINITY))});
-  else if (!o.infinity_ok) v.push_back({"", ParamValue(INFINITY)});
+  if (std::isfinite(s.lower))
+    v.push_back({"", ParamValue(s.lower_open ? s.lower : std::nextafter(s.lower, -INFINITY))});
+  if (std::isfinite(s.upper))
+    v.push_back({"", ParamValue(s.upper_open ? s.upper : std::nextafter(s.upper, INFINITY))});
+  else if (!o.infinity_ok)
+    v.push_back({"", ParamValue(INFINITY)});
   for (auto& x : v) {
     x.yaml = with_digits(std::get<double>(*x.value));
     if (s.type == ParamType::RealList) {
@@ -60,7 +65,8 @@ std::vector<Outside> outside(const OptionInfo& o) {
 // IsValid() of the struct that owns the workflow key, on w.
 bool owner_is_valid(const Workflow& w, const std::string& key, std::string* err) {
   auto under = [&](const char* p) { return key.rfind(p, 0) == 0; };
-  if (under("analysis.load.monitor.") || key == "fidelity" || key == "analysis.merlin2_steps") return workflow_options().check(w, err);
+  if (under("analysis.load.monitor.") || key == "fidelity" || key == "analysis.merlin2_steps")
+    return workflow_options().check(w, err);
   if (under("analysis.")) return w.path.IsValid(err);
   if (under("model.") && CalibrationPreset::Declared().find(key.substr(6))) return w.calibration.IsValid(err);
   if (under("model.")) return w.scene.model_options.IsValid(err);
@@ -83,7 +89,8 @@ void switch_on(Workflow& w, const std::string& key) {
     if (!o || o->spec.type != ParamType::Boolean) continue;
     o->set(w, ParamValue(true));
     for (const auto& r : workflow_options().options())
-      if (r.required && r.key().rfind(sw + ".", 0) == 0 && r.spec.type == ParamType::Real && !r.admits(r.get(w), nullptr))
+      if (r.required && r.key().rfind(sw + ".", 0) == 0 && r.spec.type == ParamType::Real &&
+          !r.admits(r.get(w), nullptr))
         r.set(w, ParamValue(r.spec.lower + 1));
   }
 }
@@ -117,8 +124,10 @@ TEST_CASE("options: the defaults of every declaration are admitted by it", "[opt
         LoadControlOptions().residual_tolerance);
 }
 
-TEST_CASE("options: a value just outside any declared range is refused by the loader and by IsValid, "
-          "with the same range text", "[options]") {
+TEST_CASE(
+    "options: a value just outside any declared range is refused by the loader and by IsValid, "
+    "with the same range text",
+    "[options]") {
   int tested = 0;
   for (const auto& o : workflow_options().options()) {
     for (const auto& x : outside(o)) {
@@ -174,12 +183,15 @@ TEST_CASE("options: IsValid and the loader agree where they used to differ (max_
 
 TEST_CASE("options: docs/workflow-keys.md is the generated reference", "[options][docs]") {
   const std::string committed = slurp(std::string(ORISTUDIO_SOURCE_DIR) + "/docs/workflow-keys.md");
-  INFO("docs/workflow-keys.md is stale: regenerate it with\n  build/studio/oristudio options --markdown > docs/workflow-keys.md");
+  INFO(
+      "docs/workflow-keys.md is stale: regenerate it with\n  build/studio/oristudio options --markdown > "
+      "docs/workflow-keys.md");
   CHECK(committed == options_reference(true));
   // Every declared and every structured key is in it, the undocumented ones of issue 11 included.
   for (const auto& o : workflow_options().options()) CHECK_THAT(committed, Catch::Contains("| `" + o.key() + "` |"));
   for (const auto& s : structured_keys()) CHECK_THAT(committed, Catch::Contains("| `" + s.key + "` |"));
-  for (const char* k : {"analysis.load.correction_tolerance", "analysis.load.residual_tolerance", "analysis.load.max_iterations"})
+  for (const char* k :
+       {"analysis.load.correction_tolerance", "analysis.load.residual_tolerance", "analysis.load.max_iterations"})
     CHECK_THAT(committed, Catch::Contains(std::string("| `") + k + "` |"));
 }
 
@@ -229,9 +241,9 @@ TEST_CASE("options: a fidelity preset is applied first and explicit keys overrid
   CHECK(a.path.newton.correction_tolerance == 1e-12);
   CHECK(a.scene.model_options.panels == PanelScheme::N5B8);
   const Workflow b = load_workflow(kOneCrease, {"fidelity=draft"}, loader);
-  CHECK(b.path.increments == 60);                       // the workflow's own key
-  CHECK(b.path.newton.residual_tolerance == 1e-12);     // ditto
-  CHECK(b.path.newton.correction_tolerance == 1e-6);    // the preset's
+  CHECK(b.path.increments == 60);                     // the workflow's own key
+  CHECK(b.path.newton.residual_tolerance == 1e-12);   // ditto
+  CHECK(b.path.newton.correction_tolerance == 1e-6);  // the preset's
 }
 
 TEST_CASE("options: a switch takes true/false or the mapping of its settings", "[options]") {

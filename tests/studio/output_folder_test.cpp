@@ -46,7 +46,9 @@ void finished_run(const fs::path& dir, const fs::path& out) {
 TEST_CASE("output folder: a rerun that writes less leaves nothing of the earlier run", "[cli][output-folder]") {
   const fs::path dir = scratch("rerun-less");
   const fs::path out = dir / "out";
-  REQUIRE(run({"run", workflow("one-crease.yaml").string(), "-o", out.string(), "-q", "--set", "output.png={every: 30}"}, dir) == 0);
+  REQUIRE(
+      run({"run", workflow("one-crease.yaml").string(), "-o", out.string(), "-q", "--set", "output.png={every: 30}"},
+          dir) == 0);
   CHECK(fs::exists(out / "history.csv"));
   CHECK(fs::exists(out / "vtu_optimal"));
   check_consistent(out);
@@ -140,8 +142,8 @@ TEST_CASE("output folder: a second run into a folder in use is refused", "[cli][
 TEST_CASE("output folder: SIGINT during one optimization keeps the history so far", "[cli][output-folder][signals]") {
   const fs::path dir = scratch("sigint-optimization");
   const fs::path out = dir / "out";
-  const int rc = run(args({"run", workflow("one-crease.yaml").string(), "-o", out.string()}), dir,
-                     "after-iteration=2:SIGINT");
+  const int rc =
+      run(args({"run", workflow("one-crease.yaml").string(), "-o", out.string()}), dir, "after-iteration=2:SIGINT");
   CHECK(rc == 130);
   const json s = json::parse(slurp(out / "summary.json"));
   CHECK(s["status"] == "interrupted");
@@ -189,7 +191,8 @@ TEST_CASE("output folder: empty and root paths are bad input", "[cli][output-fol
   CHECK(left == std::set<std::string>{"child.stderr", "child.stdout"});
 }
 
-TEST_CASE("output folder: a folder that cannot be used is refused before anything is computed", "[cli][output-folder]") {
+TEST_CASE("output folder: a folder that cannot be used is refused before anything is computed",
+          "[cli][output-folder]") {
   const fs::path dir = scratch("unusable");
   const std::string wf = workflow("three-crease-staged.yaml").string();
   auto refused = [&](const std::string& o, const std::string& why) {
@@ -201,7 +204,9 @@ TEST_CASE("output folder: a folder that cannot be used is refused before anythin
     CHECK_THAT(c.err(), !Contains("analysing"));
   };
   { std::ofstream(dir / "plain") << "a file\n"; }
-  SECTION("a parent that is a file") { refused((dir / "plain" / "out").string(), "cannot create the output folder's parent"); }
+  SECTION("a parent that is a file") {
+    refused((dir / "plain" / "out").string(), "cannot create the output folder's parent");
+  }
   SECTION("a file") { refused((dir / "plain").string(), "exists and is not a folder"); }
   SECTION("a folder of other files") {
     fs::create_directories(dir / "mine");
@@ -215,6 +220,7 @@ TEST_CASE("output folder: a folder that cannot be used is refused before anythin
 TEST_CASE("output folder: a relative path is relative to the current folder", "[cli][output-folder]") {
   const fs::path dir = scratch("relative");
   fs::create_directories(dir / "here");
-  REQUIRE(run(args({"run", workflow("one-crease.yaml").string(), "-o", "rel/out", "--unset", "design"}), dir / "here") == 0);
+  REQUIRE(run(args({"run", workflow("one-crease.yaml").string(), "-o", "rel/out", "--unset", "design"}),
+              dir / "here") == 0);
   CHECK(fs::exists(dir / "here" / "rel" / "out" / "summary.json"));
 }

@@ -72,8 +72,10 @@ TEST_CASE("resume: a staged run stopped after stage 4 resumes to the uninterrupt
   REQUIRE(names_a == names_b);  // no checkpoint left, nothing missing
   for (const auto& kv : a) {
     INFO(kv.first);
-    if (kv.first == "summary.json") CHECK(comparable(kv.second) == comparable(b.at(kv.first)));
-    else CHECK(kv.second == b.at(kv.first));  // bitwise
+    if (kv.first == "summary.json")
+      CHECK(comparable(kv.second) == comparable(b.at(kv.first)));
+    else
+      CHECK(kv.second == b.at(kv.first));  // bitwise
   }
   const json s = json::parse(b.at("summary.json"));
   CHECK(s["resumed"]["stages"] == 5);

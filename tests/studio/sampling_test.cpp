@@ -27,7 +27,7 @@ TEST_CASE("sampling: SplitMix64 matches its reference output, gaussians have mea
   }
   m /= n;
   v = v / n - m * m;
-  CHECK(std::abs(m) < 5.0 / std::sqrt(n));      // 5 standard errors
+  CHECK(std::abs(m) < 5.0 / std::sqrt(n));  // 5 standard errors
   CHECK(std::abs(v - 1) < 5 * std::sqrt(2.0 / n));
   CHECK(case_seed(1, 0) != case_seed(1, 1));
   CHECK(case_seed(1, 5) == case_seed(1, 5));

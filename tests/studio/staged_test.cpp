@@ -77,7 +77,7 @@ TEST_CASE("Miura-unit staged optimization: developable optima that store less en
   for (size_t k = 0; k < ss.stages.size(); ++k) {
     const auto& st = ss.stages[k];
     CHECK(std::abs(st.optimization.constraint_residuals[0]) <= 1e-8);  // developability at node 5
-    CHECK(st.optimization.objective < unopt[k] - 0.01);                 // measured: 2.5 % lower
+    CHECK(st.optimization.objective < unopt[k] - 0.01);                // measured: 2.5 % lower
   }
   // Bistability emerges: the final optimum has a second stable state (released load, positive
   // lowest eigenvalue) and an energy barrier.
@@ -105,7 +105,8 @@ PopThrough pop_through(const std::vector<std::string>& sets) {
   P.constraints = w.constraints;
   P.path = w.path;
   P.optimizer = w.optimizer;
-  P.objectives.push_back({"stored-energy", 1.0, std::shared_ptr<const Objective>(loader.make_objective("stored-energy", {}))});
+  P.objectives.push_back(
+      {"stored-energy", 1.0, std::shared_ptr<const Objective>(loader.make_objective("stored-energy", {}))});
   SceneBuilder sb(loader, w.scene);
   Eigen::VectorXd p0(3);
   for (int k = 0; k < 3; ++k) p0[k] = P.variables[k].initial;
@@ -141,11 +142,11 @@ TEST_CASE("Miura unit on MERLIN2's supports: the unoptimized design pops through
     const auto& st = r.ss.stages[k];
     INFO("stage " << k);
     REQUIRE(r.unopt[k].ok);
-    CHECK(switches(r.unopt[k].path) >= 1);        // (Fig. 11a) the unoptimized design snaps
-    CHECK(switches(st.evaluation.path) == 0);     // (Fig. 11b) the optimum follows one branch
+    CHECK(switches(r.unopt[k].path) >= 1);                          // (Fig. 11a) the unoptimized design snaps
+    CHECK(switches(st.evaluation.path) == 0);                       // (Fig. 11b) the optimum follows one branch
     CHECK(st.optimization.objective < r.unopt[k].objective - 0.1);  // measured: 0.12-0.14 lower
-    CHECK(st.bistability.bistable);               // a local minimum of the profile, released: stable
-    CHECK(st.energy_barrier > 0.01);              // measured 0.023-0.035
+    CHECK(st.bistability.bistable);                                 // a local minimum of the profile, released: stable
+    CHECK(st.energy_barrier > 0.01);                                // measured 0.023-0.035
     // The unoptimized path peaks at several times the optimum's end energy (measured 13.4-16.3
     // against 2.2-3.1); the optimum's never exceeds its end value.
     CHECK(peak(st.evaluation.path) <= st.optimization.objective * (1 + 1e-9));
@@ -180,8 +181,11 @@ TEST_CASE("Miura unit on MERLIN2's supports: the paper's own stage designs, anal
   // while stages 1-2 are monotonic: the behaviour of the paper's Fig. 12.
   PluginLoader loader;
   Workflow w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/miura-unit-popthrough.yaml", {}, loader);
-  const double design[5][3] = {{24.20, 29.24, 11.97}, {24.03, 29.03, 12.04}, {24.29, 29.33, 12.23},
-                               {24.30, 29.30, 12.27}, {24.28, 29.30, 12.26}};
+  const double design[5][3] = {{24.20, 29.24, 11.97},
+                               {24.03, 29.03, 12.04},
+                               {24.29, 29.33, 12.23},
+                               {24.30, 29.30, 12.27},
+                               {24.28, 29.30, 12.26}};
   const double paper_objective[5] = {2.15, 2.38, 2.60, 2.82, 3.03};
   std::vector<double> barrier;
   for (int k = 0; k < 5; ++k) {

@@ -23,9 +23,10 @@ struct Run {
   DesignEvaluation ev;
   explicit Run(const std::string& file) {
     w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + file, {}, loader);
-    objectives = {{"stored-energy", 1.0,
-                   std::shared_ptr<const Objective>(loader.make_objective("stored-energy", ParamSet{}))}};
-    const std::vector<DesignVariable> vars = {{"theta10", -1.5707, 1.5707, 0.5236}, {"theta20", -1.5707, 1.5707, 0.6236}};
+    objectives = {
+        {"stored-energy", 1.0, std::shared_ptr<const Objective>(loader.make_objective("stored-energy", ParamSet{}))}};
+    const std::vector<DesignVariable> vars = {{"theta10", -1.5707, 1.5707, 0.5236},
+                                              {"theta20", -1.5707, 1.5707, 0.6236}};
     SceneBuilder sb(loader, w.scene);
     ev = evaluate_design(sb, vars, objectives, w.path, Eigen::Vector2d(0.5236, 0.6236), true);
   }

@@ -16,9 +16,10 @@ inline DesignProblem workflow_problem(const Workflow& w, PluginLoader& loader) {
   P.path = w.path;
   P.optimizer = w.optimizer;
   for (size_t k = 0; k < w.objective_names.size(); ++k)
-    P.objectives.push_back({w.objective_names[k].first, w.objective_names[k].second,
-                            std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k])),
-                            k < w.objective_where.size() ? w.objective_where[k] : ""});
+    P.objectives.push_back(
+        {w.objective_names[k].first, w.objective_names[k].second,
+         std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k])),
+         k < w.objective_where.size() ? w.objective_where[k] : ""});
   return P;
 }
 

@@ -86,28 +86,28 @@ struct BifurcationOptions {
 
 /// One equilibrium on a branch.
 struct BifurcationPoint {
-  int step = 0;               ///< k: t = k / steps
-  double load_factor = 0;     ///< t in [0, 1]
-  double displacement = 0;    ///< t * |prescribed| (plot abscissa)
-  EnergySplit energy;         ///< stored energy by bucket; energy.total() is the plot ordinate
-  double reaction = 0;        ///< dE/d(displacement): force along the imposed displacement
-  double min_eigenvalue = 0;  ///< lowest eigenvalue of the free-dof tangent
+  int step = 0;                            ///< k: t = k / steps
+  double load_factor = 0;                  ///< t in [0, 1]
+  double displacement = 0;                 ///< t * |prescribed| (plot abscissa)
+  EnergySplit energy;                      ///< stored energy by bucket; energy.total() is the plot ordinate
+  double reaction = 0;                     ///< dE/d(displacement): force along the imposed displacement
+  double min_eigenvalue = 0;               ///< lowest eigenvalue of the free-dof tangent
   std::vector<double> lowest_eigenvalues;  ///< ascending, up to num_eigenvalues
-  bool stable = true;         ///< see the stability rule in the header comment
+  bool stable = true;                      ///< see the stability rule in the header comment
   int newton_iterations = 0;
-  Eigen::VectorXd u;          ///< full displacement vector (size num_dofs)
+  Eigen::VectorXd u;  ///< full displacement vector (size num_dofs)
 };
 
 /// A branch: points at consecutive steps, ascending in t.
 struct Branch {
-  int id = 0;                 ///< index in BifurcationDiagram::branches
+  int id = 0;  ///< index in BifurcationDiagram::branches
   /// Branch whose solution this one was found from (-1 for the branch of the undeformed state
   /// and for solutions found from scratch); with `joined`, the branch it meets at its start.
   int parent = -1;
   /// True when the backward continuation reached a known solution of `parent`: points.front()
   /// is then that solution (shared with the parent), the bifurcation point within one step.
   bool joined = false;
-  int found_at_step = 0;      ///< step at which the search found the branch
+  int found_at_step = 0;  ///< step at which the search found the branch
   std::vector<BifurcationPoint> points;
   /// How the branch ends: "end" (reached t = 1), "lost" (Newton failed or jumped: a limit point
   /// or the end of the branch's existence), "merged" (converged onto a solution already claimed
@@ -124,17 +124,17 @@ struct Branch {
 struct DiagramSegment {
   int branch = 0;
   bool stable = true;
-  std::vector<double> x;      ///< displacement
-  std::vector<double> y;      ///< total energy (or reaction, see stability_segments)
+  std::vector<double> x;  ///< displacement
+  std::vector<double> y;  ///< total energy (or reaction, see stability_segments)
 };
 
 struct BifurcationDiagram {
   std::vector<Branch> branches;  ///< branches[0]: the branch of the undeformed state
   std::vector<int> free_dofs;
   int steps = 0;
-  double size = 1;               ///< structure size used for the relative tolerances
-  Summary summary;               ///< Converged when the whole range was traced
-  int newton_solves = 0;         ///< plain + deflated Newton runs
+  double size = 1;        ///< structure size used for the relative tolerances
+  Summary summary;        ///< Converged when the whole range was traced
+  int newton_solves = 0;  ///< plain + deflated Newton runs
 };
 
 /// Traces the bifurcation diagram of `model` under `bc` (displacement control: bc.prescribed

@@ -19,8 +19,8 @@ const char* to_string(ConstraintKind k);
 
 struct ConstraintSpec {
   ConstraintKind kind = ConstraintKind::Developability;
-  int vertex = -1;            ///< Developability, Kawasaki: pattern node id
-  std::vector<int> chain;     ///< Reach: node ids from a support to the moved joint
+  int vertex = -1;         ///< Developability, Kawasaki: pattern node id
+  std::vector<int> chain;  ///< Reach: node ids from a support to the moved joint
   /// Reach: required margin (g = |u| + margin - L_chain + (X_k - X_0).e <= 0).
   double margin = 0;
   /// What feasible means: |h| <= tolerance (equality) or g <= tolerance (inequality). A final
@@ -32,7 +32,7 @@ struct ConstraintSpec {
   /// h - band <= 0 and -1 for -h - band <= 0 (an inequality); side = 0: the equality h = 0.
   double band = 0;
   int side = 0;
-  std::string where;          ///< "file:line:col: key" for messages
+  std::string where;  ///< "file:line:col: key" for messages
   bool equality() const { return kind != ConstraintKind::Reach && side == 0; }
   std::string label() const;
 };

@@ -26,7 +26,7 @@ struct CoordinateLink {
 };
 
 struct DesignVariable {
-  std::string name;   ///< a real pattern parameter, or a label for a coordinate variable
+  std::string name;  ///< a real pattern parameter, or a label for a coordinate variable
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
   double initial = 0;
@@ -52,8 +52,8 @@ struct DesignEvaluation {
   /// infeasible and the optimizer steps back.
   bool objective_error = false;
   double objective = 0;
-  Eigen::VectorXd gradient;   ///< dJ/dp, size #variables (when requested and ok)
-  Eigen::VectorXd dJ_dX0;     ///< dJ/dX0 over the model dofs (when requested and ok)
+  Eigen::VectorXd gradient;  ///< dJ/dp, size #variables (when requested and ok)
+  Eigen::VectorXd dJ_dX0;    ///< dJ/dX0 over the model dofs (when requested and ok)
   PathResult path;
   SceneInstance scene;
   bool numerical_geometry_jacobian = false;
@@ -71,9 +71,8 @@ Eigen::MatrixXd geometry_jacobian(const SceneBuilder& scene, const std::vector<D
 /// Evaluates the design p (values of `vars` in order): J and, if with_gradient, dJ/dp by the
 /// adjoint (adjoint.h) chained with d(X0)/dp.
 DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
-                                 const std::vector<WeightedObjective>& objectives,
-                                 const PathOptions& path_options, const Eigen::VectorXd& p,
-                                 bool with_gradient);
+                                 const std::vector<WeightedObjective>& objectives, const PathOptions& path_options,
+                                 const Eigen::VectorXd& p, bool with_gradient);
 
 /// Constraint values at p and (if jac != nullptr) their gradients dc/dp (#constraints x #vars).
 /// Throws std::invalid_argument on a constraint that does not apply to the pattern.
@@ -82,19 +81,20 @@ Eigen::VectorXd evaluate_constraints(const SceneBuilder& scene, const std::vecto
                                      Eigen::MatrixXd* jac);
 
 struct OptimizerOptions {
-  std::string algorithm = "LD_MMA";   ///< NLopt name without the NLOPT_ prefix
-  std::string inner_algorithm;        ///< for AUGLAG*: local optimizer name
-  double xtol_rel = 1e-10;            ///< step tolerance (delta_step of eq. 27)
+  std::string algorithm = "LD_MMA";  ///< NLopt name without the NLOPT_ prefix
+  std::string inner_algorithm;       ///< for AUGLAG*: local optimizer name
+  double xtol_rel = 1e-10;           ///< step tolerance (delta_step of eq. 27)
   double ftol_rel = 1e-14;
   double ftol_abs = 0;
-  double optimality_tolerance = 1e-8; ///< first-order optimality (delta_opt of eq. 27), tested at feasible designs only
+  double optimality_tolerance =
+      1e-8;  ///< first-order optimality (delta_opt of eq. 27), tested at feasible designs only
   /// How the optimizer sees the problem. "initial": the objective divided by |f(p0)| and the
   /// first-order optimality measured on that objective against p / (upper - lower), so that a
   /// problem with stiffnesses or lengths scaled by 1e-12 stops where the unscaled one does;
   /// "none": NLopt gets the objective as it is and delta_opt is absolute (fmincon's way).
   std::string scaling = "initial";
   int max_evaluations = 200;
-  double max_time_seconds = 0;        ///< 0: no limit
+  double max_time_seconds = 0;  ///< 0: no limit
   /// The paper's move-limit heuristic, eq. (28): each update of variable i is limited to
   /// |p_i^{k+1} - p_i^0| / (N + k + 1), N = move_limit_iterations; the bound uses the current
   /// iterate (eq. 28 is implicit) and at least move_limit_min * (upper - lower).
@@ -125,14 +125,14 @@ struct IterationRecord {
   /// inf-norm of the projected (Lagrangian) gradient; under OptimizerOptions::scaling
   /// "initial" of the scaled objective f / |f(p0)| against p / (upper - lower) (dimensionless)
   double first_order_optimality = 0;
-  double step = 0;                    ///< |p_k - p_{k-1}|
+  double step = 0;  ///< |p_k - p_{k-1}|
   double max_constraint_violation = 0;
 };
 
 struct OptimizationSummary {
   Termination termination = Termination::Failed;
   std::string message;
-  std::string nlopt_result;           ///< NLopt's code, e.g. "XTOL_REACHED"
+  std::string nlopt_result;  ///< NLopt's code, e.g. "XTOL_REACHED"
   Eigen::VectorXd initial_design, design;
   double initial_objective = 0, objective = 0;
   int iterations = 0, evaluations = 0, rejected = 0;
@@ -153,8 +153,7 @@ OptimizationSummary optimize_design(const SceneBuilder& scene, const DesignProbl
 
 /// Unconstrained convenience form.
 OptimizationSummary optimize_design(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
-                                    const std::vector<WeightedObjective>& objectives,
-                                    const PathOptions& path_options, const OptimizerOptions& options,
-                                    IterationCallback on_iteration = nullptr);
+                                    const std::vector<WeightedObjective>& objectives, const PathOptions& path_options,
+                                    const OptimizerOptions& options, IterationCallback on_iteration = nullptr);
 
 }  // namespace oristudio

@@ -12,11 +12,11 @@ namespace oristudio {
 /// Energy of a bar and its partial derivatives.
 /// l: current length, L: rest length. Subscripts: l, L.
 struct BarLawEval {
-  double U = 0;       ///< energy
-  double U_l = 0;     ///< dU/dl  (axial force)
-  double U_ll = 0;    ///< d2U/dl2
-  double U_L = 0;     ///< dU/dL
-  double U_lL = 0;    ///< d2U/dl dL
+  double U = 0;     ///< energy
+  double U_l = 0;   ///< dU/dl  (axial force)
+  double U_ll = 0;  ///< d2U/dl2
+  double U_L = 0;   ///< dU/dL
+  double U_lL = 0;  ///< d2U/dl dL
 };
 
 class BarLaw {
@@ -38,12 +38,12 @@ class BarLaw {
 /// models). Subscripts: t = th, r = th0 (rest), L.
 struct SpringLawEval {
   double U = 0;
-  double U_t = 0;     ///< moment M = dU/dth
-  double U_tt = 0;    ///< tangent stiffness dM/dth
-  double U_r = 0;     ///< dU/dth0
-  double U_tr = 0;    ///< d2U/dth dth0
-  double U_L = 0;     ///< dU/dL
-  double U_tL = 0;    ///< d2U/dth dL
+  double U_t = 0;   ///< moment M = dU/dth
+  double U_tt = 0;  ///< tangent stiffness dM/dth
+  double U_r = 0;   ///< dU/dth0
+  double U_tr = 0;  ///< d2U/dth dth0
+  double U_L = 0;   ///< dU/dL
+  double U_tL = 0;  ///< d2U/dth dL
 };
 
 class SpringLaw {

@@ -54,9 +54,9 @@ LinearSolverKind resolve_linear_solver(LinearSolverKind kind, int n, const Linea
 
 /// Accumulated cost of a solver's work (seconds of wall time).
 struct LinearSolverStats {
-  int analyses = 0;          ///< symbolic analyses (once per pattern)
-  int factorizations = 0;    ///< numeric factorizations (every attempt, including LDL' fallbacks)
-  int fallbacks = 0;         ///< LLT attempts that failed (not positive definite) and were redone as LDL'
+  int analyses = 0;        ///< symbolic analyses (once per pattern)
+  int factorizations = 0;  ///< numeric factorizations (every attempt, including LDL' fallbacks)
+  int fallbacks = 0;       ///< LLT attempts that failed (not positive definite) and were redone as LDL'
   /// factorize() calls on indefinite matrices (a failed LLT and its LDL' count as one) and
   /// their share of factorization_seconds.
   int indefinite_factorizations = 0;

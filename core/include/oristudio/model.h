@@ -21,9 +21,9 @@ enum class ElementKind { Bar, PlanarSpring, Hinge };
 struct Family {
   std::string name;
   ElementKind kind = ElementKind::Bar;
-  std::string law_name;                       ///< plugin name, for reports
-  std::shared_ptr<const BarLaw> bar_law;      ///< set when kind == Bar
-  std::shared_ptr<const SpringLaw> spring_law;///< set otherwise
+  std::string law_name;                         ///< plugin name, for reports
+  std::shared_ptr<const BarLaw> bar_law;        ///< set when kind == Bar
+  std::shared_ptr<const SpringLaw> spring_law;  ///< set otherwise
   /// Energy split bucket this family reports into: "bar", "spring", "fold" or "bend".
   std::string bucket = "bar";
   bool is_null() const;
@@ -45,17 +45,17 @@ struct Bar {
 };
 
 struct PlanarSpring {
-  int n[3];        ///< (a, b, c): joint b, angle from ray b->a to ray b->c
+  int n[3];  ///< (a, b, c): joint b, angle from ray b->a to ray b->c
   int family;
-  double theta0;   ///< rest angle, from the undeformed geometry
+  double theta0;  ///< rest angle, from the undeformed geometry
 };
 
 struct Hinge {
-  int n[4];               ///< [j, k, i, l]: axis j->k, wings i and l
+  int n[4];  ///< [j, k, i, l]: axis j->k, wings i and l
   int family;
-  double theta0;          ///< rest angle in [0, 2pi)
-  double L0;              ///< rest axis length |X_k - X_j| (scales the law)
-  bool rest_from_geometry;///< true: theta0 = dihedral(X0) (depends on the design)
+  double theta0;            ///< rest angle in [0, 2pi)
+  double L0;                ///< rest axis length |X_k - X_j| (scales the law)
+  bool rest_from_geometry;  ///< true: theta0 = dihedral(X0) (depends on the design)
   /// Multiplies the family law's energy: k_i / k with calibrated hinge stiffnesses
   /// (ModelOptions::calibrator), 1 otherwise; set when the model is built, like Bar::area_factor.
   double stiffness_factor = 1.0;
@@ -96,15 +96,13 @@ class Model {
   EnergySplit energy(const Eigen::VectorXd& u) const;
   /// Energy E(u), its gradient g = dE/du (the internal force) and, if K != nullptr, the
   /// tangent stiffness K = d2E/du2 (num_dofs x num_dofs, symmetric).
-  double energy_gradient_hessian(const Eigen::VectorXd& u, Eigen::VectorXd* g,
-                                 Eigen::SparseMatrix<double>* K) const;
+  double energy_gradient_hessian(const Eigen::VectorXd& u, Eigen::VectorXd* g, Eigen::SparseMatrix<double>* K) const;
   /// Sensitivities with respect to the undeformed coordinates at fixed displacement u:
   ///   gX = dE/dX0 (size num_dofs()), and if KuX != nullptr the mixed second derivative
   ///   KuX = d2E/du dX0 (num_dofs x num_dofs, row = u, column = X0), i.e. dR/dX0.
   /// Element factors that follow X0 (area_factor_dX0, stiffness_factor_dX0, length_scale_dX0)
   /// are differentiated too.
-  void reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* gX,
-                               Eigen::SparseMatrix<double>* KuX) const;
+  void reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* gX, Eigen::SparseMatrix<double>* KuX) const;
 
   /// Sparsity pattern of K (computed from the element connectivity; reusable).
   std::vector<Eigen::Triplet<double>> stiffness_pattern() const;
@@ -202,16 +200,16 @@ class Assembler {
   const Model& model_;
   std::vector<int> free_;
   std::vector<Item> items_;
-  std::vector<int> bucket_;        // per family: 0 bar, 1 spring, 2 fold, 3 bend
-  std::vector<int> slots_;         // per element entry (column-major), index into K_'s values
-  std::vector<size_t> split_at_;   // item ranges of the threads: [split_at_[t], split_at_[t+1])
+  std::vector<int> bucket_;       // per family: 0 bar, 1 spring, 2 fold, 3 bend
+  std::vector<int> slots_;        // per element entry (column-major), index into K_'s values
+  std::vector<size_t> split_at_;  // item ranges of the threads: [split_at_[t], split_at_[t+1])
   Eigen::SparseMatrix<double> K_, Kff_;
-  std::vector<int> ff_from_;       // Kff_ value k = K_ value ff_from_[k] (-1: structural zero)
+  std::vector<int> ff_from_;  // Kff_ value k = K_ value ff_from_[k] (-1: structural zero)
   std::vector<int> ff_diag_;
   int threads_ = 1;
   double shift_ = 0;
   long work_ = 0;
-  std::vector<Buffers> buffers_;   // threads 1..T-1
+  std::vector<Buffers> buffers_;  // threads 1..T-1
   // Memo of the last evaluation.
   Eigen::VectorXd u_last_, g_last_;
   double E_last_ = 0;

@@ -123,12 +123,12 @@ struct FamilyLaw {
 
 /// Result of triangulating a face-based pattern (nodes may be appended: N5B8 centres).
 struct Triangulation {
-  Eigen::MatrixXd nodes;            ///< #nodes' x 3 (original nodes first)
-  std::vector<BarSpec> bars;        ///< family "bar"
-  std::vector<HingeSpec> hinges;    ///< family "fold" (creases) or "bend" (panel diagonals)
+  Eigen::MatrixXd nodes;          ///< #nodes' x 3 (original nodes first)
+  std::vector<BarSpec> bars;      ///< family "bar"
+  std::vector<HingeSpec> hinges;  ///< family "fold" (creases) or "bend" (panel diagonals)
   std::vector<std::array<int, 3>> triangles;
-  std::vector<int> triangle_face;   ///< the pattern face each triangle comes from
-  std::vector<int> face_centre;     ///< per pattern face: its N5B8 centre node, -1 if none
+  std::vector<int> triangle_face;  ///< the pattern face each triangle comes from
+  std::vector<int> face_centre;    ///< per pattern face: its N5B8 centre node, -1 if none
 };
 
 /// Triangulates the faces of a 3D pattern and creates bars and hinges (see bar-and-hinge.md):
@@ -142,8 +142,7 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme,
 /// Builds the model. `laws` maps each family the pattern uses to its law; a family absent
 /// from `laws` or bound to a null law is dropped from assembly (it costs nothing).
 /// Throws std::invalid_argument with a message naming the element on degenerate geometry.
-Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws,
-                  const ModelOptions& options);
+Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>& laws, const ModelOptions& options);
 
 /// Families a pattern produces: its declared ones; else, for a face-based pattern, bar and fold,
 /// and bend only where panels get bending hinges (a panel with more than three vertices, or an

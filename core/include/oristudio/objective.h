@@ -20,8 +20,8 @@ struct ObjectiveContext {
 
 /// dJ/du at one state of the path (the adjoint solves one system per such state).
 struct StateSensitivity {
-  int state = 0;            ///< index into path.states
-  Eigen::VectorXd dJ_du;    ///< size num_dofs (only free entries matter to the adjoint)
+  int state = 0;          ///< index into path.states
+  Eigen::VectorXd dJ_du;  ///< size num_dofs (only free entries matter to the adjoint)
   /// Additional explicit dJ/dX0 of this state's term (u held fixed), size num_dofs.
   Eigen::VectorXd dJ_dX0;
 };
@@ -41,7 +41,7 @@ struct ObjectiveValue {
   double value = 0;
   std::vector<StateSensitivity> terms;  ///< J = sum of terms; each term depends on one state
   ObjectiveStatus status = ObjectiveStatus::Ok;
-  std::string message;                  ///< when !ok(): why J could not be evaluated
+  std::string message;  ///< when !ok(): why J could not be evaluated
   bool ok() const { return status == ObjectiveStatus::Ok; }
 };
 
@@ -53,9 +53,9 @@ struct ObjectiveValue {
 /// still falls is no valley, so a monotone profile has no barrier.
 struct EnergyBarrier {
   bool exists = false;
-  double value = 0;             ///< E_peak - E_valley (0 when !exists)
-  int peak = -1, valley = -1;   ///< state indices (-1 when !exists)
-  std::string message;          ///< when !exists: why there is none
+  double value = 0;            ///< E_peak - E_valley (0 when !exists)
+  int peak = -1, valley = -1;  ///< state indices (-1 when !exists)
+  std::string message;         ///< when !exists: why there is none
 };
 
 /// Inputs: energy[k] and reaction[k] (dE/d(displacement)) of the path states k = 0..n-1 (the

@@ -35,14 +35,14 @@ struct OptionInfo {
   /// name = the key (dotted in groups); type; default (from the struct's default values); range
   /// (lower/upper, open or closed); choices (a String option with fixed values); doc line.
   ParamSpec spec;
-  bool infinity_ok = false;  ///< Real: +inf is admitted (means "no limit"); written .inf in YAML
-  bool empty_ok = false;     ///< String with choices: "" is admitted too (means "none")
-  std::string noun;          ///< String with choices: what a value names, e.g. "NLopt algorithm"
+  bool infinity_ok = false;     ///< Real: +inf is admitted (means "no limit"); written .inf in YAML
+  bool empty_ok = false;        ///< String with choices: "" is admitted too (means "none")
+  std::string noun;             ///< String with choices: what a value names, e.g. "NLopt algorithm"
   std::string choices_summary;  ///< String with many choices: shown instead of listing them all
-  std::string note;          ///< why the lower bound is there: appended when a value is below it
-  std::string upper_note;    ///< why the upper bound is there: appended when a value is above it
-  bool required = false;     ///< must be given whenever the mapping it belongs to is given
-  std::string when;          ///< in words, when the option has an effect ("control: load"); "" always
+  std::string note;             ///< why the lower bound is there: appended when a value is below it
+  std::string upper_note;       ///< why the upper bound is there: appended when a value is above it
+  bool required = false;        ///< must be given whenever the mapping it belongs to is given
+  std::string when;             ///< in words, when the option has an effect ("control: load"); "" always
   /// String option whose choices are a registry's names (asked at every check, so a name
   /// registered after the declaration was built is admitted too); empty: spec.choices.
   std::function<std::vector<std::string>()> choices_from;
@@ -80,28 +80,59 @@ class OptionSpecList {
   class Ref {
    public:
     Ref(OptionSpecList* list, size_t index) : list_(list), index_(index) {}
-    Ref& greater_than(double v) { o().spec.lower = v; o().spec.lower_open = true; return *this; }
-    Ref& at_least(double v) { o().spec.lower = v; o().spec.lower_open = false; return *this; }
-    Ref& less_than(double v) { o().spec.upper = v; o().spec.upper_open = true; return *this; }
-    Ref& at_most(double v) { o().spec.upper = v; o().spec.upper_open = false; return *this; }
+    Ref& greater_than(double v) {
+      o().spec.lower = v;
+      o().spec.lower_open = true;
+      return *this;
+    }
+    Ref& at_least(double v) {
+      o().spec.lower = v;
+      o().spec.lower_open = false;
+      return *this;
+    }
+    Ref& less_than(double v) {
+      o().spec.upper = v;
+      o().spec.upper_open = true;
+      return *this;
+    }
+    Ref& at_most(double v) {
+      o().spec.upper = v;
+      o().spec.upper_open = false;
+      return *this;
+    }
     /// +inf is admitted as well (the default may be infinite: "no limit").
-    Ref& or_infinity() { o().infinity_ok = true; return *this; }
+    Ref& or_infinity() {
+      o().infinity_ok = true;
+      return *this;
+    }
     /// Choices: "" is admitted as well (none).
-    Ref& or_empty() { o().empty_ok = true; return *this; }
+    Ref& or_empty() {
+      o().empty_ok = true;
+      return *this;
+    }
     Ref& noun(std::string n, std::string summary = "") {
       o().noun = std::move(n);
       o().choices_summary = std::move(summary);
       return *this;
     }
-    Ref& note(std::string n) { o().note = std::move(n); return *this; }
-    Ref& upper_note(std::string n) { o().upper_note = std::move(n); return *this; }
+    Ref& note(std::string n) {
+      o().note = std::move(n);
+      return *this;
+    }
+    Ref& upper_note(std::string n) {
+      o().upper_note = std::move(n);
+      return *this;
+    }
     /// A String option's choices are what `names` returns when a value is checked.
     Ref& choices_from(std::function<std::vector<std::string>()> names) {
       o().spec.choices = names();
       o().choices_from = std::move(names);
       return *this;
     }
-    Ref& required() { o().required = true; return *this; }
+    Ref& required() {
+      o().required = true;
+      return *this;
+    }
     /// The option has an effect only when `pred` holds; `words` says when (docs, settings).
     Ref& when(std::function<bool(const S&)> pred, std::string words) {
       o().applies = std::move(pred);
@@ -181,9 +212,12 @@ class OptionSpecList {
       o.get = [part, g](const S& s) { return g(std::invoke(part, const_cast<S&>(s))); };
       o.set = [part, st](S& s, const ParamValue& v) { st(std::invoke(part, s), v); };
       const auto sa = so.applies;
-      if (pred && sa) o.applies = [part, pred, sa](const S& s) { return pred(s) && sa(std::invoke(part, const_cast<S&>(s))); };
-      else if (sa) o.applies = [part, sa](const S& s) { return sa(std::invoke(part, const_cast<S&>(s))); };
-      else o.applies = pred;
+      if (pred && sa)
+        o.applies = [part, pred, sa](const S& s) { return pred(s) && sa(std::invoke(part, const_cast<S&>(s))); };
+      else if (sa)
+        o.applies = [part, sa](const S& s) { return sa(std::invoke(part, const_cast<S&>(s))); };
+      else
+        o.applies = pred;
       if (!words.empty()) o.when = so.when.empty() ? words : words + ", " + so.when;
       o.spec.default_value = o.get(S{});
       push(std::move(o));
@@ -206,9 +240,7 @@ class OptionSpecList {
     return nullptr;
   }
   /// True when `o` has an effect in s: every switch above it is on and its condition holds.
-  bool in_force(const S& s, const OptionSpec<S>& o) const {
-    return !off_switch(s, o) && (!o.applies || o.applies(s));
-  }
+  bool in_force(const S& s, const OptionSpec<S>& o) const { return !off_switch(s, o) && (!o.applies || o.applies(s)); }
   /// Checks every option of s against its declaration (options under a switch that is off are
   /// not checked); false with "key: why" in *error.
   bool check(const S& s, std::string* error) const {

@@ -28,8 +28,8 @@ struct ParamSpec {
   std::optional<ParamValue> default_value;  ///< empty: the parameter is required
   double lower = -std::numeric_limits<double>::infinity();
   double upper = std::numeric_limits<double>::infinity();
-  bool lower_open = false;  ///< true: value must be > lower (else >=)
-  bool upper_open = false;  ///< true: value must be < upper (else <=)
+  bool lower_open = false;           ///< true: value must be > lower (else >=)
+  bool upper_open = false;           ///< true: value must be < upper (else <=)
   std::vector<std::string> choices;  ///< for String: allowed values (empty: any)
   /// For String: the value is a file path; a workflow gives it relative to the workflow file.
   bool is_path = false;
@@ -52,13 +52,36 @@ class ParamSpecList {
   class Ref {
    public:
     explicit Ref(ParamSpec* s) : s_(s) {}
-    Ref& greater_than(double v) { s_->lower = v; s_->lower_open = true; return *this; }
-    Ref& at_least(double v) { s_->lower = v; s_->lower_open = false; return *this; }
-    Ref& less_than(double v) { s_->upper = v; s_->upper_open = true; return *this; }
-    Ref& at_most(double v) { s_->upper = v; s_->upper_open = false; return *this; }
-    Ref& choices(std::vector<std::string> c) { s_->choices = std::move(c); return *this; }
+    Ref& greater_than(double v) {
+      s_->lower = v;
+      s_->lower_open = true;
+      return *this;
+    }
+    Ref& at_least(double v) {
+      s_->lower = v;
+      s_->lower_open = false;
+      return *this;
+    }
+    Ref& less_than(double v) {
+      s_->upper = v;
+      s_->upper_open = true;
+      return *this;
+    }
+    Ref& at_most(double v) {
+      s_->upper = v;
+      s_->upper_open = false;
+      return *this;
+    }
+    Ref& choices(std::vector<std::string> c) {
+      s_->choices = std::move(c);
+      return *this;
+    }
     /// A file path: relative values in a workflow are taken relative to the workflow file.
-    Ref& path() { s_->is_path = true; return *this; }
+    Ref& path() {
+      s_->is_path = true;
+      return *this;
+    }
+
    private:
     ParamSpec* s_;
   };

@@ -67,7 +67,6 @@ std::vector<std::string> path_method_names();
 #define ORISTUDIO_PATH_METHOD_CONCAT_(a, b) a##b
 #define ORISTUDIO_PATH_METHOD_CONCAT(a, b) ORISTUDIO_PATH_METHOD_CONCAT_(a, b)
 /// Registers CLASS (default-constructible PathMethod) under NAME; DRIVE: Displacements or Loads.
-#define ORISTUDIO_REGISTER_PATH_METHOD(CLASS, NAME, DRIVE, DOC)                                        \
-  static const bool ORISTUDIO_PATH_METHOD_CONCAT(ori_path_method_, __LINE__) =                         \
-      ::oristudio::register_path_method(::oristudio::PathMethodEntry{                                  \
-          NAME, ::oristudio::PathDrive::DRIVE, DOC, std::make_shared<const CLASS>()})
+#define ORISTUDIO_REGISTER_PATH_METHOD(CLASS, NAME, DRIVE, DOC)                                                   \
+  static const bool ORISTUDIO_PATH_METHOD_CONCAT(ori_path_method_, __LINE__) = ::oristudio::register_path_method( \
+      ::oristudio::PathMethodEntry{NAME, ::oristudio::PathDrive::DRIVE, DOC, std::make_shared<const CLASS>()})

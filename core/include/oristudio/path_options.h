@@ -21,10 +21,10 @@ constexpr double kMinRelativeTolerance = 1e-15;
 
 /// Where a path solve is, reported after every converged increment (for progress displays).
 struct PathProgress {
-  int step = 0;              ///< increments converged so far
-  double load_factor = 0;    ///< t (displacement control) or lambda (load control)
-  double fraction = 0;       ///< of the path done, in [0, 1] (load control: the nearest stop limit)
-  double seconds = 0;        ///< wall time since the solve started
+  int step = 0;            ///< increments converged so far
+  double load_factor = 0;  ///< t (displacement control) or lambda (load control)
+  double fraction = 0;     ///< of the path done, in [0, 1] (load control: the nearest stop limit)
+  double seconds = 0;      ///< wall time since the solve started
   /// Seconds left at the pace so far (NaN before the first increment).
   double seconds_left() const { return fraction > 0 ? seconds * (1 - fraction) / fraction : std::nan(""); }
 };
@@ -115,7 +115,7 @@ struct PathCommonOptions {
 /// algorithm): passes limit points and snap-backs of the load-displacement curve.
 struct LoadControlOptions {
   int max_increments = 100;
-  double initial_load_factor = 0.05;   ///< b_lambda: load factor of the first increment
+  double initial_load_factor = 0.05;  ///< b_lambda: load factor of the first increment
   /// Converged when |du| <= correction_tolerance * size and |R| <= residual_tolerance * load scale.
   double correction_tolerance = 1e-9;
   double residual_tolerance = 1e-8;

@@ -57,8 +57,8 @@ struct PatternReport {
 
 /// The complete output of a pattern generator.
 struct Pattern {
-  int dim = 3;                  ///< 2: planar model, 3: spatial model
-  Eigen::MatrixXd nodes;        ///< #nodes x dim undeformed coordinates
+  int dim = 3;            ///< 2: planar model, 3: spatial model
+  Eigen::MatrixXd nodes;  ///< #nodes x dim undeformed coordinates
   std::vector<BarSpec> bars;
   std::vector<PlanarSpringSpec> springs;
   std::vector<HingeSpec> hinges;

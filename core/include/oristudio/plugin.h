@@ -45,7 +45,8 @@ class PatternGenerator {
   /// Optional: exact d(nodes)/d(parameter) for the named real parameters. Return false if not
   /// provided; the core then differentiates generate() numerically and says so.
   virtual bool jacobian(const std::vector<std::string>& params, PatternJacobian* out) const {
-    (void)params; (void)out;
+    (void)params;
+    (void)out;
     return false;
   }
 };
@@ -108,22 +109,17 @@ struct PluginNote {
 // The section is allocated and of type SHT_NOTE (its name starts with ".note"), so
 // `readelf -n ori-<name>.so` lists the manifest.
 #define ORISTUDIO_PLUGIN_NOTE_SECTION __attribute__((used, section(".note.oristudio"), aligned(4)))
-#define ORISTUDIO_REGISTER_(KIND, BASE, CLASS, NAME, DOC)                                   \
-  ORISTUDIO_PLUGIN_NOTE_SECTION static const ::oristudio::detail::PluginNote<sizeof(NAME)>  \
-      ORISTUDIO_CONCAT(ori_plugin_note_, __LINE__) = {                                      \
-          10, static_cast<std::uint32_t>(4 + (sizeof(NAME) + 3) / 4 * 4),                   \
-          ::oristudio::detail::kNotePlugin, "OriStudio",                                    \
-          static_cast<std::uint32_t>(::oristudio::PluginKind::KIND), NAME};                 \
-  static ::oristudio::detail::Registrar ORISTUDIO_CONCAT(ori_registrar_, __LINE__)(          \
-      ::oristudio::PluginKind::KIND, NAME, DOC, &CLASS::Params,                             \
+#define ORISTUDIO_REGISTER_(KIND, BASE, CLASS, NAME, DOC)                                                        \
+  ORISTUDIO_PLUGIN_NOTE_SECTION static const ::oristudio::detail::PluginNote<sizeof(NAME)> ORISTUDIO_CONCAT(     \
+      ori_plugin_note_, __LINE__) = {                                                                            \
+      10,          static_cast<std::uint32_t>(4 + (sizeof(NAME) + 3) / 4 * 4), ::oristudio::detail::kNotePlugin, \
+      "OriStudio", static_cast<std::uint32_t>(::oristudio::PluginKind::KIND),  NAME};                            \
+  static ::oristudio::detail::Registrar ORISTUDIO_CONCAT(ori_registrar_, __LINE__)(                              \
+      ::oristudio::PluginKind::KIND, NAME, DOC, &CLASS::Params,                                                  \
       reinterpret_cast<void*>(&::oristudio::detail::make_plugin<CLASS, ::oristudio::BASE>))
 
 /// Registers a pattern generator class (needs static Params() and a ParamSet constructor).
-#define ORISTUDIO_REGISTER_PATTERN(CLASS, NAME, DOC) \
-  ORISTUDIO_REGISTER_(Pattern, PatternGenerator, CLASS, NAME, DOC)
-#define ORISTUDIO_REGISTER_BAR_LAW(CLASS, NAME, DOC) \
-  ORISTUDIO_REGISTER_(BarLaw, BarLaw, CLASS, NAME, DOC)
-#define ORISTUDIO_REGISTER_SPRING_LAW(CLASS, NAME, DOC) \
-  ORISTUDIO_REGISTER_(SpringLaw, SpringLaw, CLASS, NAME, DOC)
-#define ORISTUDIO_REGISTER_OBJECTIVE(CLASS, NAME, DOC) \
-  ORISTUDIO_REGISTER_(Objective, Objective, CLASS, NAME, DOC)
+#define ORISTUDIO_REGISTER_PATTERN(CLASS, NAME, DOC) ORISTUDIO_REGISTER_(Pattern, PatternGenerator, CLASS, NAME, DOC)
+#define ORISTUDIO_REGISTER_BAR_LAW(CLASS, NAME, DOC) ORISTUDIO_REGISTER_(BarLaw, BarLaw, CLASS, NAME, DOC)
+#define ORISTUDIO_REGISTER_SPRING_LAW(CLASS, NAME, DOC) ORISTUDIO_REGISTER_(SpringLaw, SpringLaw, CLASS, NAME, DOC)
+#define ORISTUDIO_REGISTER_OBJECTIVE(CLASS, NAME, DOC) ORISTUDIO_REGISTER_(Objective, Objective, CLASS, NAME, DOC)

@@ -82,8 +82,8 @@ class PluginLoader {
   std::vector<std::string> find_files(const std::string& name) const;
   std::vector<std::string> path_;
   std::vector<void*> handles_;
-  std::map<std::string, std::string> loaded_files_;   // realpath -> plugin library name
-  std::map<std::string, LoadedPlugin> plugins_;       // plugin name -> plugin
+  std::map<std::string, std::string> loaded_files_;  // realpath -> plugin library name
+  std::map<std::string, LoadedPlugin> plugins_;      // plugin name -> plugin
 };
 
 /// Installed and build-tree plugin folders compiled into the core.

@@ -23,12 +23,12 @@ namespace oristudio {
 struct NodeSelector {
   enum class Kind { Ids, Set, All, Boundary, Nearest, Below, Above };
   Kind kind = Kind::Ids;
-  std::vector<int> ids;          ///< Ids
-  std::string set;               ///< Set: a pattern node set name
+  std::vector<int> ids;                             ///< Ids
+  std::string set;                                  ///< Set: a pattern node set name
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< Nearest
-  int axis = 2;                  ///< Below/Above: 0=x, 1=y, 2=z
-  double value = 0;              ///< Below/Above threshold (inclusive, with 1e-9 slack)
-  std::string where;             ///< "file:line:col: key.path" for messages
+  int axis = 2;                                     ///< Below/Above: 0=x, 1=y, 2=z
+  double value = 0;                                 ///< Below/Above threshold (inclusive, with 1e-9 slack)
+  std::string where;                                ///< "file:line:col: key.path" for messages
 };
 
 /// Resolves a selector against a pattern. Throws std::invalid_argument (with `where`) when it
@@ -43,8 +43,7 @@ struct SupportSpec {
 struct DisplacementSpec {
   NodeSelector nodes;
   /// Final displacement per component; NaN = not imposed.
-  std::array<double, 3> value{{std::numeric_limits<double>::quiet_NaN(),
-                               std::numeric_limits<double>::quiet_NaN(),
+  std::array<double, 3> value{{std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN(),
                                std::numeric_limits<double>::quiet_NaN()}};
 };
 
@@ -103,8 +102,8 @@ class SceneBuilder {
   /// d(X0)/d(p) for the named real pattern parameters at `overrides`: #dofs x #params.
   /// Uses the plugin's exact jacobian() when provided, else central differences of generate()
   /// (and sets *numerical = true).
-  Eigen::MatrixXd node_jacobian(const std::map<std::string, double>& overrides,
-                                const std::vector<std::string>& params, bool* numerical) const;
+  Eigen::MatrixXd node_jacobian(const std::map<std::string, double>& overrides, const std::vector<std::string>& params,
+                                bool* numerical) const;
   const SceneDescription& description() const { return desc_; }
   /// Replaces a material family's law parameters (staged continuation).
   void set_material_param(const std::string& family, const std::string& name, double value);

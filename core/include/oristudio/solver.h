@@ -19,10 +19,10 @@ namespace oristudio {
 
 /// One converged (or last attempted) equilibrium state along a path.
 struct PathState {
-  int step = 0;              ///< 0 = undeformed
-  double load_factor = 0;    ///< t in [0,1] for displacement control, lambda for load control
-  double displacement = 0;   ///< t * |prescribed| (displacement control) or monitored dof
-  double reaction = 0;       ///< dE/d(displacement): force along the imposed displacement
+  int step = 0;             ///< 0 = undeformed
+  double load_factor = 0;   ///< t in [0,1] for displacement control, lambda for load control
+  double displacement = 0;  ///< t * |prescribed| (displacement control) or monitored dof
+  double reaction = 0;      ///< dE/d(displacement): force along the imposed displacement
   EnergySplit energy;
   int newton_iterations = 0;
   std::vector<double> lowest_eigenvalues;  ///< of the free-dof tangent, ascending (if computed)
@@ -30,13 +30,13 @@ struct PathState {
   /// Inertia labels: the number of negative eigenvalues of the free-dof tangent, from its
   /// factorization (-1: not known, e.g. eigenvalue labels).
   int negative_eigenvalues = -1;
-  Eigen::VectorXd u;                       ///< full displacement vector
+  Eigen::VectorXd u;  ///< full displacement vector
 };
 
 /// An event along the path: a branch switch (stable tracking) or a critical point.
 struct PathEvent {
   int step = 0;
-  std::string kind;          ///< "branch-switch", "critical-point"
+  std::string kind;  ///< "branch-switch", "critical-point"
   double displacement = 0;
   double energy_before = 0, energy_after = 0;
   std::string message;
@@ -53,26 +53,26 @@ struct PathEvent {
 /// left of total_seconds is bookkeeping (vectors, line-search updates, copies of states).
 struct PathTimings {
   double total_seconds = 0;
-  double assembly_seconds = 0;       ///< element loops: energies, forces and tangents
-  double analysis_seconds = 0;       ///< symbolic analyses of K_ff (once per pattern)
-  double factorization_seconds = 0;  ///< numeric factorizations for Newton steps and predictors
-  double solve_seconds = 0;          ///< their triangular solves
-  double eigen_seconds = 0;          ///< stability labels (inertia checks, eigen-decompositions, shift-invert)
-  int newton_iterations = 0;         ///< tangent solves of Newton / MGDCM iterations
-  long assemblies = 0;               ///< element loops run (the rest were re-used states)
-  long tangent_assemblies = 0;       ///< of which with the tangent stiffness
-  int factorizations = 0;            ///< numeric factorizations (incl. LDL' fallbacks, shifts)
-  int fallbacks = 0;                 ///< LLT attempts redone as LDL' (indefinite K_ff)
-  int indefinite_factorizations = 0; ///< of the factorizations, those of indefinite matrices
-  double indefinite_seconds = 0;     ///< their share of factorization_seconds
-  int reused_factorizations = 0;     ///< factorizations not redone: the tangent's was at hand
+  double assembly_seconds = 0;        ///< element loops: energies, forces and tangents
+  double analysis_seconds = 0;        ///< symbolic analyses of K_ff (once per pattern)
+  double factorization_seconds = 0;   ///< numeric factorizations for Newton steps and predictors
+  double solve_seconds = 0;           ///< their triangular solves
+  double eigen_seconds = 0;           ///< stability labels (inertia checks, eigen-decompositions, shift-invert)
+  int newton_iterations = 0;          ///< tangent solves of Newton / MGDCM iterations
+  long assemblies = 0;                ///< element loops run (the rest were re-used states)
+  long tangent_assemblies = 0;        ///< of which with the tangent stiffness
+  int factorizations = 0;             ///< numeric factorizations (incl. LDL' fallbacks, shifts)
+  int fallbacks = 0;                  ///< LLT attempts redone as LDL' (indefinite K_ff)
+  int indefinite_factorizations = 0;  ///< of the factorizations, those of indefinite matrices
+  double indefinite_seconds = 0;      ///< their share of factorization_seconds
+  int reused_factorizations = 0;      ///< factorizations not redone: the tangent's was at hand
   /// Factorizations of shifted tangents for stability labels and shift-invert eigenvalues
   /// (part of eigen_seconds, not of factorizations).
   int label_factorizations = 0;
-  int threads = 1;                   ///< element-loop threads used
+  int threads = 1;  ///< element-loop threads used
   int free_dofs = 0;
-  long tangent_nonzeros = 0;         ///< stored entries of K_ff
-  std::string linear_solver;         ///< backend of the last factorization
+  long tangent_nonzeros = 0;  ///< stored entries of K_ff
+  std::string linear_solver;  ///< backend of the last factorization
 };
 
 struct PathResult {
@@ -86,18 +86,15 @@ struct PathResult {
 /// Solves R_free(u) = 0 by Newton from the initial guess u (prescribed/fixed entries of u are
 /// kept as given). On return u holds the last iterate. K_ff is factorized as LinearSolverKind::Auto
 /// chooses, the element loops use the automatic number of threads.
-Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc,
-                          const std::vector<int>& free_dofs, Eigen::VectorXd& u,
-                          const NewtonOptions& options);
+Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, const std::vector<int>& free_dofs,
+                          Eigen::VectorXd& u, const NewtonOptions& options);
 /// Same, reporting where the time went.
-Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc,
-                          const std::vector<int>& free_dofs, Eigen::VectorXd& u,
-                          const NewtonOptions& options, PathTimings* timings);
+Summary solve_equilibrium(const Model& model, const BoundaryConditions& bc, const std::vector<int>& free_dofs,
+                          Eigen::VectorXd& u, const NewtonOptions& options, PathTimings* timings);
 
 /// Follows the displacement-controlled path t = 0 .. 1 in `options.increments` equal steps
 /// (cut adaptively on failure). Every accepted state is recorded.
-PathResult solve_displacement_path(const Model& model, const BoundaryConditions& bc,
-                                   const PathOptions& options);
+PathResult solve_displacement_path(const Model& model, const BoundaryConditions& bc, const PathOptions& options);
 
 /// Follows the equilibrium path under the load lambda * F (bc.loads) with MGDCM.
 /// States record load_factor = lambda, displacement = u[monitored dof], reaction = lambda |F|.
@@ -111,9 +108,8 @@ PathResult solve_path(const Model& model, const BoundaryConditions& bc, const Pa
 
 /// Lowest `count` eigenvalues (ascending) and their eigenvectors (columns, free dofs) of the
 /// free-dof tangent at u. Dense for small systems, shift-invert Lanczos for large ones.
-void lowest_eigenpairs(const Model& model, const std::vector<int>& free_dofs,
-                       const Eigen::VectorXd& u, int count, Eigen::VectorXd* values,
-                       Eigen::MatrixXd* vectors);
+void lowest_eigenpairs(const Model& model, const std::vector<int>& free_dofs, const Eigen::VectorXd& u, int count,
+                       Eigen::VectorXd* values, Eigen::MatrixXd* vectors);
 
 /// Same for a given free-dof tangent Kff (symmetric, both triangles; e.g. Assembler::Kff()):
 /// all eigenvalues of the dense matrix up to dense_max_dofs, else shift-invert Lanczos
@@ -123,8 +119,7 @@ void lowest_eigenpairs(const Eigen::SparseMatrix<double>& Kff, int count, Eigen:
                        LinearSolverKind solver = LinearSolverKind::Auto);
 
 /// Free-dof submatrix of a full sparse matrix (rows and columns restricted to `free_dofs`).
-Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K,
-                                        const std::vector<int>& free_dofs);
+Eigen::SparseMatrix<double> restrict_to(const Eigen::SparseMatrix<double>& K, const std::vector<int>& free_dofs);
 
 /// Entries `idx` of a full vector v (size num_dofs) as a vector of size idx.size().
 Eigen::VectorXd gather(const Eigen::VectorXd& v, const std::vector<int>& idx);

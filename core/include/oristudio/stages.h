@@ -49,10 +49,10 @@ struct BistabilityVerdict {
   /// false when the path cannot tell (no prescribed displacement, or fewer than 3 states: an
   /// interior minimum needs a state on each side); `bistable` is then false and means nothing.
   bool decided = true;
-  int state = -1;                ///< path state nearest the second stable state
-  double displacement = 0;       ///< of the released equilibrium along the imposed direction
-  double energy = 0;             ///< stored energy there (> 0: metastable)
-  double min_eigenvalue = 0;     ///< of the released tangent (> 0: stable)
+  int state = -1;             ///< path state nearest the second stable state
+  double displacement = 0;    ///< of the released equilibrium along the imposed direction
+  double energy = 0;          ///< stored energy there (> 0: metastable)
+  double min_eigenvalue = 0;  ///< of the released tangent (> 0: stable)
   std::string message;
 };
 
@@ -71,7 +71,7 @@ struct StageResult {
   int stage = 0;
   std::map<std::string, double> parameters;  ///< scheduled values at this stage
   OptimizationSummary optimization;
-  DesignEvaluation evaluation;               ///< analysis of the stage optimum
+  DesignEvaluation evaluation;  ///< analysis of the stage optimum
   BistabilityVerdict bistability;
   double energy_barrier = 0;
 };
@@ -79,7 +79,7 @@ struct StageResult {
 struct StagedSummary {
   Termination termination = Termination::Failed;
   std::string message;
-  int failed_stage = -1;                     ///< -1: every stage finished
+  int failed_stage = -1;  ///< -1: every stage finished
   std::vector<StageResult> stages;
   double seconds = 0;
 };

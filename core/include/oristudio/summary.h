@@ -5,12 +5,12 @@
 namespace oristudio {
 
 enum class Termination {
-  Converged,      ///< all tolerances met
-  StepLimit,      ///< iteration / increment budget exhausted before convergence
-  Diverged,       ///< residual grew or became non-finite; step cutting could not recover
-  Unstable,       ///< converged to a state whose tangent is not positive definite
-  Infeasible,     ///< the input state is outside the model's domain (degenerate geometry, ...)
-  Failed          ///< any other failure (see message)
+  Converged,   ///< all tolerances met
+  StepLimit,   ///< iteration / increment budget exhausted before convergence
+  Diverged,    ///< residual grew or became non-finite; step cutting could not recover
+  Unstable,    ///< converged to a state whose tangent is not positive definite
+  Infeasible,  ///< the input state is outside the model's domain (degenerate geometry, ...)
+  Failed       ///< any other failure (see message)
 };
 
 const char* to_string(Termination t);

@@ -17,14 +17,14 @@ enum class LineKind : unsigned char { Plain, Mountain, Valley, Flat, Boundary };
 
 /// One deformation frame of a bar-and-hinge structure.
 struct Frame {
-  Eigen::MatrixXd points;                    ///< #nodes x 3 current coordinates (z = 0 for planar)
-  std::vector<std::array<int, 2>> lines;     ///< bars, as node index pairs
-  std::vector<std::vector<int>> polygons;    ///< triangles / panels to shade (may be empty)
-  std::map<std::string, Eigen::MatrixXd> point_data;  ///< per-node fields, #nodes x (1 or 3)
-  std::map<std::string, Eigen::VectorXd> line_data;   ///< per-bar scalar fields (size = #lines)
+  Eigen::MatrixXd points;                               ///< #nodes x 3 current coordinates (z = 0 for planar)
+  std::vector<std::array<int, 2>> lines;                ///< bars, as node index pairs
+  std::vector<std::vector<int>> polygons;               ///< triangles / panels to shade (may be empty)
+  std::map<std::string, Eigen::MatrixXd> point_data;    ///< per-node fields, #nodes x (1 or 3)
+  std::map<std::string, Eigen::VectorXd> line_data;     ///< per-bar scalar fields (size = #lines)
   std::map<std::string, Eigen::VectorXd> polygon_data;  ///< per-polygon scalar fields (size = #polygons)
-  std::vector<LineKind> line_kinds;          ///< per bar (size = #lines), or empty: all Plain
-  double time = 0;                           ///< PVD timestep value
+  std::vector<LineKind> line_kinds;                     ///< per bar (size = #lines), or empty: all Plain
+  double time = 0;                                      ///< PVD timestep value
 };
 
 /// Writes `frames` as <dir>/<stem>_<NNNN>.vtu plus <dir>/<stem>.pvd (a ParaView time series).
@@ -36,10 +36,10 @@ std::vector<std::string> write_vtu_series(const std::vector<Frame>& frames, cons
 struct Series {
   std::string name;
   std::vector<double> x, y;
-  std::string style = "line";  ///< "line", "points", "dashed"
+  std::string style = "line";               ///< "line", "points", "dashed"
   std::array<double, 3> color{-1, -1, -1};  ///< RGB in [0,1]; negative: automatic palette
-  std::string marker = "circle";  ///< points: "circle", "diamond", "square", "cross", "plus"
-  double marker_size = 0;         ///< points, pixels at 600 pixels of image; 0: automatic
+  std::string marker = "circle";            ///< points: "circle", "diamond", "square", "cross", "plus"
+  double marker_size = 0;                   ///< points, pixels at 600 pixels of image; 0: automatic
 };
 
 struct PlotOptions {
@@ -79,15 +79,15 @@ struct SnapshotOptions {
   /// Fixed bounds over all frames (xmin,xmax,ymin,ymax,zmin,zmax) so the camera does not jump;
   /// empty: computed from the frames given.
   std::vector<double> bounds;
-  std::string title;          ///< drawn top-left, e.g. "u = 0.75" (reserves a band at the top)
+  std::string title;  ///< drawn top-left, e.g. "u = 0.75" (reserves a band at the top)
   bool show_nodes = true;
-  ColorMap color;             ///< colour by a field (none by default)
-  bool crease_colors = false; ///< bars by Frame::line_kinds: mountain red, valley blue, flat grey, boundary black
+  ColorMap color;              ///< colour by a field (none by default)
+  bool crease_colors = false;  ///< bars by Frame::line_kinds: mountain red, valley blue, flat grey, boundary black
   /// Panels opaque (light blue, the back face sand) rather than translucent.
   bool opaque_panels = true;
   /// The undeformed shape (#nodes x 3 or x 2) drawn as a light outline behind the frame; empty: none.
   Eigen::MatrixXd ghost;
-  ProfilePanel profile;       ///< a chart at the right of the shape (none by default)
+  ProfilePanel profile;  ///< a chart at the right of the shape (none by default)
   /// FXAA: smoother edges at twice the CPU time of a frame on a software GL (llvmpipe).
   bool antialias = true;
 };
@@ -135,8 +135,7 @@ void render_snapshot(const Frame& frame, const SnapshotOptions& options, const s
 std::vector<double> frames_bounds(const std::vector<Frame>& frames);
 
 /// Renders a 2D line chart off-screen to a PNG (atomic write).
-void render_plot(const std::vector<Series>& series, const PlotOptions& options,
-                 const std::string& png);
+void render_plot(const std::vector<Series>& series, const PlotOptions& options, const std::string& png);
 
 /// The first executable file `exe` in the folders of $PATH (a default path when unset); "" if none.
 std::string find_on_path(const std::string& exe);
