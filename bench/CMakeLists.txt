@@ -1,6 +1,6 @@
 # Benchmarks: programs that measure, not tests (not registered with ctest).
 add_executable(oristudio_bench_scaling scaling.cpp)
-target_link_libraries(oristudio_bench_scaling PRIVATE oristudio_core)
+target_link_libraries(oristudio_bench_scaling PRIVATE oristudio_core_internal)
 # The scenes load these plugins from the build tree's plugin folder.
 foreach(_p ori-miura ori-ogden-bar ori-enhanced-linear-spring)
   if(TARGET ${_p})
@@ -15,14 +15,14 @@ endif()
 
 # Importing ~10 000-segment SVGs with the svg-file pattern (docs/import.md, "Speed").
 add_executable(oristudio_bench_svg_import svg_import.cpp)
-target_link_libraries(oristudio_bench_svg_import PRIVATE oristudio_core)
+target_link_libraries(oristudio_bench_svg_import PRIVATE oristudio_core_internal)
 if(TARGET ori-svg-file)
   add_dependencies(oristudio_bench_svg_import ori-svg-file)
 endif()
 
 # The MERLIN comparison: MERLIN v1's Miura folding path at n x n cells (docs/performance.md).
 add_executable(oristudio_bench_merlin merlin_folding.cpp)
-target_link_libraries(oristudio_bench_merlin PRIVATE oristudio_core)
+target_link_libraries(oristudio_bench_merlin PRIVATE oristudio_core_internal)
 foreach(_p ori-miura ori-ogden-bar ori-enhanced-linear-spring)
   if(TARGET ${_p})
     add_dependencies(oristudio_bench_merlin ${_p})

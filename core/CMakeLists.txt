@@ -10,7 +10,14 @@ set_target_properties(oristudio_core PROPERTIES OUTPUT_NAME oristudio_core EXPOR
 target_include_directories(oristudio_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# include/: the public API, what a plugin sees and what is installed (docs/plugins.md).
+# include_private/: the core's API for the in-tree layers (render, studio, tests, bench, fuzz),
+# through oristudio_core_internal; not installed, not on a plugin's include path.
+target_include_directories(oristudio_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include_private)
 target_link_libraries(oristudio_core PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt ${CMAKE_DL_LIBS} Threads::Threads)
+add_library(oristudio_core_internal INTERFACE)
+target_include_directories(oristudio_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include_private)
+target_link_libraries(oristudio_core_internal INTERFACE oristudio_core)
 target_compile_definitions(oristudio_core PRIVATE
   ORISTUDIO_BUILD_PLUGIN_DIR="${ORISTUDIO_BUILD_PLUGIN_DIR}"
   ORISTUDIO_BUILD_ROOT="${CMAKE_BINARY_DIR}"
@@ -63,4 +70,5 @@ install(TARGETS oristudio_core EXPORT OriStudioTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# Only the public headers (include/oristudio), never include_private.
 install(DIRECTORY include/oristudio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

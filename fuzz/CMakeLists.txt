@@ -52,8 +52,8 @@ foreach(_imp fold:fold-file:.fold svg:svg-file:.svg obj:obj-file:.obj)
   list(GET _f 0 _short)
   list(GET _f 1 _plugin)
   list(GET _f 2 _suffix)
-  oristudio_fuzzer(fuzz_${_short} SOURCES fuzz_import.cpp LIBS oristudio_core
+  oristudio_fuzzer(fuzz_${_short} SOURCES fuzz_import.cpp LIBS oristudio_core_internal
     DEFINITIONS FUZZ_PATTERN="${_plugin}" FUZZ_SUFFIX="${_suffix}"
     DEPENDS ori-${_plugin} ori-linear-bar ori-linear-spring)
 endforeach()
-oristudio_fuzzer(fuzz_plugin_manifest SOURCES fuzz_plugin_manifest.cpp LIBS oristudio_core)
+oristudio_fuzzer(fuzz_plugin_manifest SOURCES fuzz_plugin_manifest.cpp LIBS oristudio_core_internal)

@@ -21,7 +21,7 @@
 //     left NaN); fold-angle: EdgeSpec.fold_angle_deg = edges_foldAngle, which triangulate()
 //     turns into theta0 = pi - foldAngle (its hinge orientation, core/src/triangulate.cpp).
 // Every problem is a std::invalid_argument "<file>: <field>[index]...: what is wrong".
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include "face_sheet.h"
 #include "import_file.h"

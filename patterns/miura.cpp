@@ -18,7 +18,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "oristudio/plugin.h"
+#include "oristudio/pattern_plugin.h"
 
 namespace {
 

@@ -16,7 +16,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "oristudio/plugin.h"
+#include "oristudio/pattern_plugin.h"
 
 namespace {
 

@@ -9,7 +9,7 @@
 // Edges of two faces are creases ('U': fold hinges resting as the geometry is, MERLIN2's reading),
 // edges of one face the boundary ('B'), unless a line group or the `assignments` file says
 // otherwise. Every problem is a std::invalid_argument naming the file, line and element.
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include <tiny_obj_loader.h>
 

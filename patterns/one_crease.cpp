@@ -1,6 +1,6 @@
 // one-crease: the paper's Section 2 (Fig. 1c): two bars of length l0 meeting at a middle joint
 // of height h0 above two pinned supports, with one rotational spring at the joint.
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -1,7 +1,7 @@
 // one-crease-3d: the paper's Section 2 structure as a 3D bar-and-hinge strip, for checking the
 // planar and the spatial models against each other. Two rectangular panels of length l0 and
 // width w meet at the crease, of height h0 above the supporting edges.
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -7,7 +7,7 @@
 //   #ff00ff undriven crease (U), #00ff00 cut (C); any other stroke: the element is dropped with a
 //   warning. Target fold angle = opacity x stroke-opacity x 180 degrees (mountain negative);
 //   facets 0, others none. Model coordinates: (x, -y) x scale (the drawing seen from +z).
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include <algorithm>
 #include <cmath>

@@ -27,7 +27,7 @@
 //    spring twice, the half joint-2 spring four times (4 x 1/2 K_spr2 dth2^2 = 2 K_spr2 dth2^2).
 //    The workflow must fix the support, the auxiliary node (x, y) and joint 2's x (the symmetry
 //    condition), and prescribe joint 2's y.
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include "three_crease_geometry.h"
 

@@ -26,7 +26,7 @@
 // the diagonal's angle to the long edge (exact to first order in the strain), the fold hinges
 // carry k = K_spr / width per unit length (linear-spring: U = 1/2 k L (theta - theta0)^2), the
 // bending hinges keep the panels flat (they store nothing while the panels stay flat).
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include "three_crease_geometry.h"
 

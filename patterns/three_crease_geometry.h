@@ -7,7 +7,7 @@
 // symmetry axis at joint 1 + l2 (cos th20, sin th20); the right half is the mirror image.
 //  * half (symmetric): rows 0 support, 1 joint 1, 2 joint 2, 3 auxiliary node (l2 above joint 2);
 //  * full: rows 0 left support, 1 left joint 1, 2 joint 2, 3 right joint 1, 4 right support.
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include <cmath>
 #include <string>

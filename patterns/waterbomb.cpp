@@ -25,7 +25,7 @@
 #include <string>
 
 #include "generator_support.h"
-#include "oristudio/plugin.h"
+#include "oristudio/pattern_plugin.h"
 
 namespace {
 

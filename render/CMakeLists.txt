@@ -32,7 +32,7 @@ target_include_directories(oristudio_render PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_compile_features(oristudio_render PUBLIC cxx_std_17)
 # The core only for its atomic file writer (oristudio/atomic_file.h), shared with the studio.
-target_link_libraries(oristudio_render PUBLIC Eigen3::Eigen PRIVATE oristudio_core ${VTK_LIBRARIES})
+target_link_libraries(oristudio_render PUBLIC Eigen3::Eigen PRIVATE oristudio_core_internal ${VTK_LIBRARIES})
 # Registers the OpenGL2 / FreeType / context-device object factories; without it
 # vtkRenderWindow::New() returns nullptr and text and charts do not draw.
 vtk_module_autoinit(TARGETS oristudio_render MODULES ${VTK_LIBRARIES})

@@ -3,13 +3,14 @@
 # lines), all headers (system and Eigen included), the preprocessed lines, and whether Eigen/Sparse
 # is among them. The figures of docs/plugins.md ("What a plugin includes") come from this script.
 # Usage: include-cost.sh HEADER [CXX] [-I dir ...]     e.g. include-cost.sh oristudio/plugin.h
+# Only the public include folder (core/include) is on the path, after the folders given.
 set -euo pipefail
 header="${1:?usage: include-cost.sh HEADER [CXX] [-I dir ...]}"
 shift
 cxx="${1:-g++}"
 [ $# -gt 0 ] && shift
 root="$(cd "$(dirname "$0")/.." && pwd)"
-incs=("-I$root/core/include" "$@")
+incs=("$@" "-I$root/core/include")
 eigen=$(pkg-config --cflags eigen3 2>/dev/null || echo -I/usr/include/eigen3)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -33,7 +33,7 @@ add_library(oristudio_studio STATIC
   ensemble.cpp
   mpi_session.cpp)
 target_include_directories(oristudio_studio PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(oristudio_studio PUBLIC oristudio_core yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(oristudio_studio PUBLIC oristudio_core_internal yaml-cpp nlohmann_json::nlohmann_json)
 if(TARGET oristudio_render)
   target_sources(oristudio_studio PRIVATE render_writers.cpp plot_writer.cpp frame_fields.cpp animation_writer.cpp ensemble_plots.cpp)
   target_link_libraries(oristudio_studio PUBLIC oristudio_render)

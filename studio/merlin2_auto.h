@@ -1,6 +1,6 @@
 #pragma once
 // MERLIN2's 'auto' material model (PrepareData.m with MaterCalib = 'auto', MERLIN2 v1.1) as a
-// SheetCalibrator (core/include/oristudio/model_builder.h): the studio's MERLIN2 compatibility,
+// SheetCalibrator (core/include_private/oristudio/model_builder.h): the studio's MERLIN2 compatibility,
 // chosen by `model: {calibration: merlin2-auto, ...}` (studio/calibration.h, docs/merlin.md).
 // With the plate modulus G = E t^3 / (12 (1 - nu^2)):
 //  * bar areas (Filipov et al., IJSS 2017, as MERLIN2 applies them): a quad with edges 1..4 (in

@@ -24,7 +24,7 @@ endfunction()
 # core: mechanics, solvers, adjoint, loader (tests/core/*_test.cpp)
 file(GLOB _core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
 if(_core_tests)
-  oristudio_test_executable(core_tests SOURCES ${_core_tests} LIBS oristudio_core)
+  oristudio_test_executable(core_tests SOURCES ${_core_tests} LIBS oristudio_core_internal)
 endif()
 
 # plugins: built-in plugin sources compiled into the test, found through their registry.
@@ -37,7 +37,7 @@ foreach(_src IN ITEMS import_file.cpp face_sheet.cpp svg_reader.cpp crease_graph
 endforeach()
 if(_plugin_tests)
   oristudio_test_executable(plugin_tests SOURCES ${_plugin_tests} ${_plugin_sources}
-    LIBS oristudio_core oristudio_import tinyobjloader::tinyobjloader_double)
+    LIBS oristudio_core_internal oristudio_import tinyobjloader::tinyobjloader_double)
 endif()
 
 # studio: workflows end to end through the CLI and the library.
@@ -73,7 +73,18 @@ add_test(NAME arch:layers COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/layers.
 add_test(NAME arch:layers-finds-violations
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/layers.sh" "${CMAKE_CURRENT_SOURCE_DIR}/arch/bad")
 set_tests_properties(arch:layers-finds-violations PROPERTIES
-  PASS_REGULAR_EXPRESSION "core/src/bad.cpp:1:#include <vtkActor.h>: core/.*plugins/bad.cpp:1:#include \"../core/src/newton.h\": a plugin")
+  PASS_REGULAR_EXPRESSION "core/src/bad.cpp:1:#include <vtkActor.h>: core/.*plugins/bad.cpp:1:#include \"../core/src/newton.h\": a plugin.*plugins/bad.cpp:2:#include <oristudio/solver.h>: a plugin.*examples/bad.cpp:1:#include \"oristudio/text.h\": a plugin")
+
+# Plugin headers (docs/plugins.md, "What a plugin includes"): each kind's header compiles with the
+# public include folder alone and pulls in only its kind (no Eigen/Sparse); the checker finds the
+# violations planted in tests/arch/bad/include.
+add_test(NAME arch:plugin-headers
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/plugin_headers.sh" "${CMAKE_CXX_COMPILER}")
+add_test(NAME arch:plugin-headers-finds-violations
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/plugin_headers.sh" "${CMAKE_CXX_COMPILER}"
+                 "-I${CMAKE_CURRENT_SOURCE_DIR}/arch/bad/include")
+set_tests_properties(arch:plugin-headers-finds-violations PROPERTIES
+  PASS_REGULAR_EXPRESSION "oristudio/pattern_plugin.h: pulls in Eigen/Sparse\noristudio/pattern_plugin.h: pulls in a law or objective header")
 
 # Sizes (docs/architecture.md): files <= 600 lines and functions <= 150 lines in core/, studio/,
 # render/; the checker finds the function and the file planted in tests/arch/bad (thresholds 40/12).

@@ -9,11 +9,10 @@
 
 namespace oristudio {
 
-AdjointResult adjoint_gradient(const ObjectiveContext& ctx, const ObjectiveValue& value) {
+AdjointResult adjoint_gradient(const Model& m, const PathResult& path, const ObjectiveValue& value) {
   AdjointResult res;
-  const Model& m = ctx.model;
   const int n = m.num_dofs();
-  const auto& free = ctx.path.free_dofs;
+  const auto& free = path.free_dofs;
   res.dJ_dX0 = Eigen::VectorXd::Zero(n);
   // One assembly pattern and one symbolic analysis for all terms; the factorization of a
   // state is re-used by the terms that refer to the same state in a row.
@@ -21,12 +20,12 @@ AdjointResult adjoint_gradient(const ObjectiveContext& ctx, const ObjectiveValue
   SymmetricSolver ldlt;
   int factored_state = -1;
   for (const auto& term : value.terms) {
-    if (term.state < 0 || term.state >= static_cast<int>(ctx.path.states.size())) {
+    if (term.state < 0 || term.state >= static_cast<int>(path.states.size())) {
       res.ok = false;
       res.message = "objective term refers to path state " + std::to_string(term.state) + " that does not exist";
       return res;
     }
-    const Eigen::VectorXd& u = ctx.path.states[term.state].u;
+    const Eigen::VectorXd& u = path.states[term.state].u;
     if (term.dJ_dX0.size() == n) res.dJ_dX0 += term.dJ_dX0;
     if (term.dJ_du.size() != n || free.empty()) continue;
     Eigen::VectorXd b(free.size());

@@ -115,7 +115,7 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
     }
     ev.objective += wo.weight * v.value;
     if (with_gradient) {
-      AdjointResult a = adjoint_gradient(ctx, v);
+      AdjointResult a = adjoint_gradient(ev.scene.model, ev.path, v);
       if (!a.ok) {
         ev.ok = false;
         ev.message = "objective '" + wo.name + "': " + a.message;

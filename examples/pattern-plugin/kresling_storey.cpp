@@ -15,7 +15,7 @@
 //
 //   node sets:  "bottom" = b_0..b_{n-1} (nodes 0..n-1), "top" = t_0..t_{n-1} (nodes n..2n-1)
 //   families:   derived by the core from the faces: "bar", "fold"
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include <cmath>
 #include <stdexcept>

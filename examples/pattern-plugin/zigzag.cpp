@@ -7,7 +7,7 @@
 //   node sets:  "ends"   = the first and last node (typically pinned)
 //               "middle" = the joint nearest to the centre of the span (typically pushed)
 //   families:   "bar", "spring"
-#include <oristudio/plugin.h>
+#include <oristudio/pattern_plugin.h>
 
 #include <stdexcept>
 #include <string>

@@ -5,7 +5,7 @@
 //   fold (crease):         k = 1 / (1 / (D / L*) + 1 / (0.55 D (L / t)^(1/3))),
 // and U = 1/2 k(L) L (theta - theta0)^2. L only enters through k(L) L, whose derivative the shape
 // sensitivities need (U_L, U_tL).
-#include <oristudio/plugin.h>
+#include <oristudio/law_plugin.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "oristudio/plugin.h"
+#include "oristudio/law_plugin.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // linear-bar: U = 1/2 k (l - L)^2. With this convention the paper's K_b is k (Section 2: eq. 6
 // is the sum over the two bars).
-#include <oristudio/plugin.h>
+#include <oristudio/law_plugin.h>
 
 namespace {
 

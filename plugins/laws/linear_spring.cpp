@@ -1,6 +1,6 @@
 // linear-spring: U = 1/2 k L (theta - theta0)^2, L the hinge length (1 for planar springs).
 // For a planar spring the paper's K_spr is k (Section 2: eq. 7 in terms of the full angle).
-#include <oristudio/plugin.h>
+#include <oristudio/law_plugin.h>
 
 namespace {
 

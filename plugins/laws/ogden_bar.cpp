@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "oristudio/plugin.h"
+#include "oristudio/law_plugin.h"
 
 namespace {
 

@@ -2,7 +2,7 @@
 // drop from a peak to a later local minimum of the energy (find_energy_barrier in objective.h;
 // docs/adjoint.md). Undefined at a design whose path has no such minimum: the optimizer treats
 // the design as infeasible. Maximise it with a negative weight to design bistability on purpose.
-#include <oristudio/plugin.h>
+#include <oristudio/objective_plugin.h>
 
 #include <algorithm>
 
@@ -20,8 +20,7 @@ class EnergyBarrier : public oristudio::Objective {
 
   oristudio::ObjectiveValue evaluate(const oristudio::ObjectiveContext& ctx, bool with_gradient) const override {
     oristudio::ObjectiveValue v;
-    const auto& st = ctx.path.states;
-    const long n = static_cast<long>(st.size());
+    const long n = ctx.num_states();
     if (skip_ > n - 2) {
       v.status = oristudio::ObjectiveStatus::Error;
       v.message = "skip = " + std::to_string(skip_) + " leaves no peak and later state on a path of " +
@@ -29,10 +28,10 @@ class EnergyBarrier : public oristudio::Objective {
                   std::to_string(std::max(0L, n - 2));
       return v;
     }
-    std::vector<double> E(st.size()), R(st.size());
-    for (size_t k = 0; k < st.size(); ++k) {
-      E[k] = st[k].energy.total();
-      R[k] = st[k].reaction;
+    std::vector<double> E(n), R(n);
+    for (int k = 0; k < n; ++k) {
+      E[k] = ctx.energy(k).total();
+      R[k] = ctx.reaction(k);
     }
     const oristudio::EnergyBarrier b = oristudio::find_energy_barrier(E, R, static_cast<int>(skip_));
     if (!b.exists) {
@@ -46,8 +45,8 @@ class EnergyBarrier : public oristudio::Objective {
       oristudio::StateSensitivity s;
       s.state = k;
       if (with_gradient) {
-        ctx.model.energy_gradient_hessian(st[k].u, &s.dJ_du, nullptr);
-        ctx.model.reference_sensitivities(st[k].u, &s.dJ_dX0, nullptr);
+        ctx.energy_gradient(k, &s.dJ_du);
+        ctx.energy_dX0(k, &s.dJ_dX0);
         s.dJ_du *= sgn;
         s.dJ_dX0 *= sgn;
       }

@@ -1,6 +1,6 @@
 // reaction-at-end: the reaction along the imposed displacement at a state of the path (the end
 // by default), R = w . dE/du with w the unit prescribed-displacement direction.
-#include <oristudio/plugin.h>
+#include <oristudio/objective_plugin.h>
 
 #include <cmath>
 
@@ -18,7 +18,7 @@ class ReactionAtEnd : public oristudio::Objective {
 
   oristudio::ObjectiveValue evaluate(const oristudio::ObjectiveContext& ctx, bool with_gradient) const override {
     oristudio::ObjectiveValue v;
-    const int n = static_cast<int>(ctx.path.states.size());
+    const int n = ctx.num_states();
     // In 64 bits: a state given as 2^32 + 1 must not wrap to state 1.
     const long wanted = state_ < 0 ? n + state_ : state_;
     if (wanted < 0 || wanted >= n) {
@@ -27,30 +27,19 @@ class ReactionAtEnd : public oristudio::Objective {
       return v;
     }
     const int k = static_cast<int>(wanted);
-    if (ctx.bc.prescribed.empty()) {
+    if (ctx.bc().prescribed.empty()) {
       v.status = oristudio::ObjectiveStatus::Error;
       v.message = "reaction-at-end needs prescribed displacements (displacement control)";
       return v;
     }
-    const int nd = ctx.model.num_dofs();
-    Eigen::VectorXd w = Eigen::VectorXd::Zero(nd);
-    const double nv = ctx.bc.prescribed_norm();
-    for (const auto& p : ctx.bc.prescribed) w[p.dof] = p.value / nv;
-    const Eigen::VectorXd& u = ctx.path.states[k].u;
-    Eigen::VectorXd g;
-    Eigen::SparseMatrix<double> K;
-    ctx.model.energy_gradient_hessian(u, &g, with_gradient ? &K : nullptr);
-    const double R = w.dot(g);
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(ctx.num_dofs());
+    const double nv = ctx.bc().prescribed_norm();
+    for (const auto& p : ctx.bc().prescribed) w[p.dof] = p.value / nv;
+    const double R = ctx.directional_force(k, w);
     v.value = squared_ ? R * R : R;
     oristudio::StateSensitivity s;
     s.state = k;
-    if (with_gradient) {
-      Eigen::SparseMatrix<double> KuX;
-      ctx.model.reference_sensitivities(u, nullptr, &KuX);
-      const double f = squared_ ? 2 * R : 1.0;
-      s.dJ_du = f * (K * w);                 // d(w.g)/du = K w (K symmetric)
-      s.dJ_dX0 = f * (KuX.transpose() * w);  // d(w.g)/dX0 at fixed u
-    }
+    if (with_gradient) ctx.directional_force_gradient(k, w, squared_ ? 2 * R : 1.0, &s.dJ_du, &s.dJ_dX0);
     v.terms.push_back(std::move(s));
     return v;
   }

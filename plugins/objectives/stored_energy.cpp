@@ -1,5 +1,5 @@
 // stored-energy: the total elastic energy at the end of the prescribed path (paper eq. 10, 32).
-#include <oristudio/plugin.h>
+#include <oristudio/objective_plugin.h>
 
 namespace {
 
@@ -13,7 +13,7 @@ class StoredEnergy : public oristudio::Objective {
   explicit StoredEnergy(const oristudio::ParamSet& p) : state_(p.integer("state")) {}
   oristudio::ObjectiveValue evaluate(const oristudio::ObjectiveContext& ctx, bool with_gradient) const override {
     oristudio::ObjectiveValue v;
-    const int n = static_cast<int>(ctx.path.states.size());
+    const int n = ctx.num_states();
     // In 64 bits: a state given as 2^32 + 1 must not wrap to state 1.
     const long wanted = state_ < 0 ? n + state_ : state_;
     if (wanted < 0 || wanted >= n) {
@@ -22,16 +22,15 @@ class StoredEnergy : public oristudio::Objective {
       return v;
     }
     const int k = static_cast<int>(wanted);
-    const Eigen::VectorXd& u = ctx.path.states[k].u;
     oristudio::StateSensitivity s;
     s.state = k;
     if (with_gradient) {
       // dJ/du = internal force; its free part vanishes at equilibrium, so the adjoint adds
       // only round-off, but the general path is kept for non-equilibrium states.
-      v.value = ctx.model.energy_gradient_hessian(u, &s.dJ_du, nullptr);
-      ctx.model.reference_sensitivities(u, &s.dJ_dX0, nullptr);
+      v.value = ctx.energy_gradient(k, &s.dJ_du);
+      ctx.energy_dX0(k, &s.dJ_dX0);
     } else {
-      v.value = ctx.model.energy(u).total();
+      v.value = ctx.model_energy(k).total();
     }
     v.terms.push_back(std::move(s));
     return v;

@@ -2,11 +2,15 @@
 # The layering rules of docs/architecture.md, checked on the #include lines of a source tree:
 #   core/      no VTK, yaml-cpp, CLI11, fmt, nlohmann-json; nothing of render/ or studio/
 #   render/    no yaml-cpp, CLI11; nothing of studio/
-#   plugins/, patterns/, examples/   only the public API (<oristudio/...>), never the core's
-#              private headers (core/src) or the render/studio layers
+#   plugins/, patterns/, examples/   only the public API (core/include/oristudio), never the
+#              core's private headers (core/include_private, core/src) or the render/studio layers
 # Usage: layers.sh ROOT   (exit 0: clean; 1: each violation printed as file:line: include: rule)
 set -uo pipefail
 root="${1:?usage: layers.sh ROOT}"
+# The headers of core/include_private/oristudio (the core's API for render, studio and tests), by
+# name: they are spelled <oristudio/...> like the public ones. Listed from this script's tree.
+here="$(cd "$(dirname "$0")/../.." && pwd)"
+private_api=$(cd "$here/core/include_private/oristudio" && ls *.h | sed 's/\.h$//' | paste -sd'|')
 cd "$root" || exit 2
 status=0
 # check FOLDER REGEX RULE: every #include in FOLDER matching REGEX is a violation of RULE.
@@ -26,7 +30,7 @@ check core 'vtk|yaml-cpp/|CLI/|fmt/|nlohmann/|oristudio/render/|render/|studio/'
   "core/ is mechanics and solvers: it knows nothing of VTK, YAML, the CLI or JSON"
 check render 'yaml-cpp/|CLI/|studio/|\.\./studio' "render/ knows VTK, not the workflow or the CLI"
 for f in plugins patterns examples; do
-  check "$f" "\\.\\./|core/src|($core_private)|oristudio/render/|vtk|yaml-cpp/|CLI/" \
-    "a plugin sees only the public API headers <oristudio/...>"
+  check "$f" "\\.\\./|core/src|include_private|($core_private)|oristudio/($private_api)\\.h|oristudio/render/|vtk|yaml-cpp/|CLI/" \
+    "a plugin sees only the public API headers (core/include/oristudio)"
 done
 exit "$status"

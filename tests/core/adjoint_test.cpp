@@ -21,15 +21,14 @@ struct MixedObjective : Objective {
   Eigen::VectorXd c;
   ObjectiveValue evaluate(const ObjectiveContext& ctx, bool with_gradient) const override {
     ObjectiveValue v;
-    const auto& u = ctx.path.states.back().u;
     StateSensitivity s;
-    s.state = static_cast<int>(ctx.path.states.size()) - 1;
+    s.state = ctx.num_states() - 1;
     Eigen::VectorXd g;
-    const double E = ctx.model.energy_gradient_hessian(u, &g, nullptr);
-    v.value = c.dot(u) + E;
+    const double E = ctx.energy_gradient(s.state, &g);
+    v.value = c.dot(ctx.u(s.state)) + E;
     if (with_gradient) {
       s.dJ_du = c + g;
-      ctx.model.reference_sensitivities(u, &s.dJ_dX0, nullptr);
+      ctx.energy_dX0(s.state, &s.dJ_dX0);
     }
     v.terms.push_back(s);
     return v;
@@ -64,7 +63,7 @@ TEST_CASE("adjoint gradient matches central finite differences", "[adjoint][fd]"
   REQUIRE(path.summary.ok());
   ObjectiveContext ctx{m, bc, path};
   const ObjectiveValue v = obj.evaluate(ctx, true);
-  const AdjointResult a = adjoint_gradient(ctx, v);
+  const AdjointResult a = adjoint_gradient(m, path, v);
   REQUIRE(a.ok);
   // The free displacements respond to the design: the adjoint term is not zero here.
   Eigen::VectorXd explicit_only = v.terms[0].dJ_dX0;

@@ -1,2 +1,3 @@
 #include "../core/src/newton.h"
-#include <oristudio/plugin.h>
+#include <oristudio/solver.h>
+#include <oristudio/objective_plugin.h>

@@ -8,7 +8,9 @@
 // element derivatives (Model::reference_sensitivities), not from finite differences.
 #include <Eigen/Dense>
 
+#include "oristudio/model.h"
 #include "oristudio/objective.h"
+#include "oristudio/solver.h"
 
 namespace oristudio {
 
@@ -18,8 +20,8 @@ struct AdjointResult {
   std::string message;
 };
 
-/// Total derivative of `value` (as returned by Objective::evaluate with gradients) with respect
-/// to the model's X0.
-AdjointResult adjoint_gradient(const ObjectiveContext& ctx, const ObjectiveValue& value);
+/// Total derivative of `value` (as returned by Objective::evaluate with gradients, on the
+/// ObjectiveContext of `model` and `path`) with respect to the model's X0.
+AdjointResult adjoint_gradient(const Model& model, const PathResult& path, const ObjectiveValue& value);
 
 }  // namespace oristudio

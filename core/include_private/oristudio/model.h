@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "oristudio/energy_split.h"
 #include "oristudio/law.h"
 
 namespace oristudio {
@@ -61,12 +62,6 @@ struct Hinge {
   double stiffness_factor = 1.0;
   FactorGradient stiffness_factor_dX0;  ///< its derivative in X0 at fixed Model::length_scale
   double stiffness_factor_dscale = 0;   ///< and its derivative in Model::length_scale
-};
-
-/// Energy of a state split by bucket.
-struct EnergySplit {
-  double bar = 0, spring = 0, fold = 0, bend = 0;
-  double total() const { return bar + spring + fold + bend; }
 };
 
 class Model {

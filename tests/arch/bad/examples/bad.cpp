@@ -1,0 +1,2 @@
+#include "oristudio/text.h"
+#include "oristudio/pattern_plugin.h"
