@@ -53,7 +53,9 @@ if(ORISTUDIO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
-if(ORISTUDIO_FUZZ)
+# The harnesses also replay their seeds and regression inputs as tests (fuzz:<harness>), in every
+# build with tests: without ORISTUDIO_FUZZ only those replay executables are built.
+if(ORISTUDIO_FUZZ OR ORISTUDIO_BUILD_TESTS)
   add_subdirectory(fuzz)
 endif()
 if(ORISTUDIO_BUILD_BENCH AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt")
