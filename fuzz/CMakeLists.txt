@@ -13,8 +13,8 @@ if(ORISTUDIO_FUZZ)
   endif()
 
   # Coverage feedback from the code the harnesses drive: the studio, the importers and every
-  # plugin. The core is left uninstrumented (its solvers dominate the test suite's time when the
-  # same build runs it under the sanitizers; scripts/sanitize.sh).
+  # plugin. The rest of the core is left uninstrumented (its solvers dominate the test suite's
+  # time when the same build runs it under the sanitizers; scripts/sanitize.sh).
   foreach(_dir studio patterns plugins)
     if(EXISTS "${CMAKE_SOURCE_DIR}/${_dir}/CMakeLists.txt")
       get_property(_targets DIRECTORY "${CMAKE_SOURCE_DIR}/${_dir}" PROPERTY BUILDSYSTEM_TARGETS)
@@ -26,6 +26,9 @@ if(ORISTUDIO_FUZZ)
       endforeach()
     endif()
   endforeach()
+  # ... and, of the core, the one file a harness is about: the manifest reader.
+  set_source_files_properties("${CMAKE_SOURCE_DIR}/core/src/plugin_manifest.cpp"
+    DIRECTORY "${CMAKE_SOURCE_DIR}/core" PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 
 add_library(oristudio_fuzz_support STATIC fuzz_support.cpp)
@@ -51,6 +54,9 @@ function(oristudio_fuzzer name)
     add_test(NAME fuzz:${name} COMMAND ${name}-replay ${F_SEEDS}
              "${CMAKE_CURRENT_SOURCE_DIR}/seeds/${name}" "${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name}")
     set_tests_properties(fuzz:${name} PROPERTIES LABELS "fuzz;sanitize" TIMEOUT 600)
+  endif()
+  if(TARGET oristudio_sanitize_subset)
+    add_dependencies(oristudio_sanitize_subset ${_exes})
   endif()
   foreach(_e ${_exes})
     target_link_libraries(${_e} PRIVATE oristudio_fuzz_support ${F_LIBS})

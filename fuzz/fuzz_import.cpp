@@ -27,8 +27,10 @@ extern "C" int LLVMFuzzerInitialize(int*, char***) {
   loader = new PluginLoader();  // the build tree's plugins; kept for the whole run
   // Loaded now, so that libFuzzer sees the plugin's coverage from the first input on.
   loader->get(PluginKind::Pattern, FUZZ_PATTERN);
-  std::shared_ptr<const BarLaw> bar(loader->make_bar_law("linear-bar", ParamSet()).release());
-  std::shared_ptr<const SpringLaw> spring(loader->make_spring_law("linear-spring", ParamSet()).release());
+  ParamSet k;  // the laws' stiffness is required (no default); its value does not matter here
+  k.set("k", 1.0);
+  std::shared_ptr<const BarLaw> bar(loader->make_bar_law("linear-bar", k).release());
+  std::shared_ptr<const SpringLaw> spring(loader->make_spring_law("linear-spring", k).release());
   laws["bar"] = FamilyLaw{"linear-bar", bar, nullptr};
   for (const char* f : {"fold", "bend"}) laws[f] = FamilyLaw{"linear-spring", nullptr, spring};
   input_file = fuzz::scratch_dir() + "/input" FUZZ_SUFFIX;

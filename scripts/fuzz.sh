@@ -9,7 +9,10 @@
 #   bash scripts/fuzz.sh 1000000 fuzz_fold  # one harness, 1e6 executions
 # Fails on a crash, a leak, a timeout (20 s for one input), more than 2 GiB of memory or any
 # sanitizer report; the input is saved in build-asan/fuzz-out/<harness>/. Prints one line per
-# harness with the executions done.
+# harness with the executions done and their rate.
+# Environment: ORISTUDIO_FUZZ_SECONDS=T also stops each harness after T seconds (libFuzzer's
+# -max_total_time; the line then says how many executions were done); ORISTUDIO_FUZZ_NO_BUILD=1
+# uses the harnesses as built (for a run beside a build of other targets in the same folder).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS="${1:-10000}"
@@ -19,8 +22,12 @@ HARNESSES=("$@")
 [ ${#HARNESSES[@]} -eq 0 ] && HARNESSES=("${ALL[@]}")
 B="${ORISTUDIO_ASAN_BUILD:-build-asan}"
 case "$B" in /*) ;; *) B="$PWD/$B" ;; esac
-[ -f "$B/CMakeCache.txt" ] && grep -q "ORISTUDIO_FUZZ:BOOL=ON" "$B/CMakeCache.txt" || bash scripts/sanitizers/configure.sh "$B"
-cmake --build "$B" -j2 --target "${HARNESSES[@]}"
+if [ -z "${ORISTUDIO_FUZZ_NO_BUILD:-}" ]; then
+  [ -f "$B/CMakeCache.txt" ] && grep -q "ORISTUDIO_FUZZ:BOOL=ON" "$B/CMakeCache.txt" || bash scripts/sanitizers/configure.sh "$B"
+  cmake --build "$B" -j2 --target "${HARNESSES[@]}"
+fi
+limit=()
+[ -n "${ORISTUDIO_FUZZ_SECONDS:-}" ] && limit=(-max_total_time="$ORISTUDIO_FUZZ_SECONDS")
 
 # Seeds per harness (folders; libFuzzer reads them recursively and writes only to the first).
 seeds() {
@@ -54,7 +61,7 @@ for h in "${HARNESSES[@]}"; do
   log="$out/log.txt"
   start=$(date +%s)
   # shellcheck disable=SC2046
-  if "$B/fuzz/$h" -runs="$RUNS" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
+  if "$B/fuzz/$h" -runs="$RUNS" "${limit[@]}" -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 "${dict[@]}" \
        -artifact_prefix="$out/" "$corpus" $(seeds "$h") >"$log" 2>&1; then
     result="clean"
   else
@@ -62,7 +69,8 @@ for h in "${HARNESSES[@]}"; do
     status=1
   fi
   runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
-  echo "fuzz: $h: $runs executions in $(( $(date +%s) - start )) s: $result"
+  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
+  echo "fuzz: $h: $runs executions in $(( $(date +%s) - start )) s ($rate exec/s): $result"
   [ "$result" = clean ] || tail -40 "$log"
 done
 exit "$status"

@@ -8,8 +8,15 @@ set(ORISTUDIO_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
 add_library(oristudio_test_main OBJECT test_main.cpp)
 target_link_libraries(oristudio_test_main PUBLIC Catch2::Catch2)
 
+# The sanitizer subset CI builds and runs under ASan + UBSan (scripts/sanitize.sh --subset,
+# docs/reliability.md "Sanitizers"): the test executables given SANITIZE below (their tests carry
+# the ctest label `sanitize`), the fuzz harnesses and their replays (fuzz/CMakeLists.txt), the
+# CLI and every plugin library (the tests load them from the build tree).
+add_custom_target(oristudio_sanitize_subset)
+
+# SANITIZE: the executable's tests are in the sanitizer subset (label `sanitize`).
 function(oristudio_test_executable name)
-  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "SANITIZE" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES} $<TARGET_OBJECTS:oristudio_test_main>)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
@@ -18,13 +25,18 @@ function(oristudio_test_executable name)
     ORISTUDIO_BINARY_DIR="${CMAKE_BINARY_DIR}"
     ORISTUDIO_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins"
     ORISTUDIO_CLI="$<TARGET_FILE:oristudio>")
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+  if(T_SANITIZE)
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600 LABELS sanitize)
+    add_dependencies(oristudio_sanitize_subset ${name})
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES TIMEOUT 600)
+  endif()
 endfunction()
 
 # core: mechanics, solvers, adjoint, loader (tests/core/*_test.cpp)
 file(GLOB _core_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cpp")
 if(_core_tests)
-  oristudio_test_executable(core_tests SOURCES ${_core_tests} LIBS oristudio_core)
+  oristudio_test_executable(core_tests SANITIZE SOURCES ${_core_tests} LIBS oristudio_core)
 endif()
 
 # plugins: built-in plugin sources compiled into the test, found through their registry.
@@ -36,7 +48,7 @@ foreach(_src IN ITEMS import_file.cpp face_sheet.cpp svg_reader.cpp crease_graph
   list(REMOVE_ITEM _plugin_sources "${CMAKE_SOURCE_DIR}/patterns/${_src}")
 endforeach()
 if(_plugin_tests)
-  oristudio_test_executable(plugin_tests SOURCES ${_plugin_tests} ${_plugin_sources}
+  oristudio_test_executable(plugin_tests SANITIZE SOURCES ${_plugin_tests} ${_plugin_sources}
     LIBS oristudio_core oristudio_import tinyobjloader::tinyobjloader_double)
 endif()
 
@@ -63,6 +75,15 @@ endif()
 if(TARGET plugin_tests)
   target_link_libraries(plugin_tests PRIVATE nlohmann_json::nlohmann_json)
 endif()
+# The subset's tests run the CLI and load the build tree's plugins.
+add_dependencies(oristudio_sanitize_subset oristudio)
+foreach(_dir plugins patterns)
+  get_property(_targets DIRECTORY "${CMAKE_SOURCE_DIR}/${_dir}" PROPERTY BUILDSYSTEM_TARGETS)
+  list(FILTER _targets INCLUDE REGEX "^ori-")
+  if(_targets)
+    add_dependencies(oristudio_sanitize_subset ${_targets})
+  endif()
+endforeach()
 if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/extremes/CMakeLists.txt")
   add_subdirectory(extremes)
 endif()

@@ -41,7 +41,7 @@ file(MAKE_DIRECTORY "${_tp}/broken")
 string(REPEAT "this is not a shared library, just garbage text standing in for a corrupt download\n" 8 _garbage)
 file(WRITE "${_tp}/broken/ori-broken.so" "${_garbage}")
 
-oristudio_test_executable(loader_tests SOURCES loader_test.cpp LIBS oristudio_core)
+oristudio_test_executable(loader_tests SANITIZE SOURCES loader_test.cpp LIBS oristudio_core)
 add_dependencies(loader_tests ori-test-good ori-test-other ori-test-misnamed ori-test-badver ori-test-dupa ori-test-dupb
   ori-test-same ori-test-noentry ori-test-ctor ori-test-ctor-badver)
 # The built-in plugins are on the default search path of the test executable (build tree).
