@@ -78,10 +78,22 @@ class PointGrid {
   }
 
  private:
-  long long cell(double x) const { return static_cast<long long>(std::llround(x / tol_)); }
-  static long long hash(long long x, long long y) { return x * 73856093LL ^ y * 19349663LL; }
+  // The cell of a coordinate, clamped to +-2^62 so that llround is defined and the neighbours
+  // (cell +- 1) cannot overflow: points that far out (x / tol beyond 2^62, found by fuzz_svg) or
+  // not finite share a cell, which costs only distance checks in find, never a wrong merge.
+  long long cell(double x) const {
+    constexpr double kMax = 4611686018427387904.0;  // 2^62
+    const double c = x / tol_;
+    if (!(c > -kMax)) return -(1LL << 62);
+    if (!(c < kMax)) return 1LL << 62;
+    return std::llround(c);
+  }
+  // Unsigned, so that the products wrap (a signed overflow is undefined behaviour).
+  static unsigned long long hash(long long x, long long y) {
+    return static_cast<unsigned long long>(x) * 73856093ULL ^ static_cast<unsigned long long>(y) * 19349663ULL;
+  }
   double tol_;
-  std::unordered_map<long long, std::vector<int>> cells_;
+  std::unordered_map<unsigned long long, std::vector<int>> cells_;
   std::map<std::pair<double, double>, int> exact_;
 };
 

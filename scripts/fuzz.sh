@@ -68,8 +68,8 @@ for h in "${HARNESSES[@]}"; do
     result="FAILED (see $log)"
     status=1
   fi
-  runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
-  rate=$(grep -o 'stat::average_exec_per_sec: [0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
   echo "fuzz: $h: $runs executions in $(( $(date +%s) - start )) s ($rate exec/s): $result"
   [ "$result" = clean ] || tail -40 "$log"
 done
