@@ -7,8 +7,8 @@
 # MERLIN2's own file they are OBJ vertices 8, 2 and 59, i.e. node ids 7, 1 and 58:
 #   ./build/studio/oristudio run workflows/merlin2-gmiura.yaml \
 #       --set pattern.params.file=/path/to/GMiura_FreeformOri.obj \
-#       --set 'supports[0].nodes=[7]' --set 'supports[1].nodes=[1]' --set 'supports[2].nodes=[58]' \
-#       --set 'displacements[0].nodes=[58]'
+#       --set 'supports.0.nodes=[7]' --set 'supports.1.nodes=[1]' --set 'supports.2.nodes=[58]' \
+#       --set 'displacements.0.nodes=[58]'
 name: merlin2-gmiura
 pattern:
   name: obj-file

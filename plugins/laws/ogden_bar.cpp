@@ -38,7 +38,13 @@ class OgdenBar : public oristudio::BarLaw {
     const double lam = l / L;
     const double lam2 = lam * lam, lam4 = lam2 * lam2;
     const double c = E0_ / 4;  // C0 / (alpha1 - alpha2)
-    const double W = c * ((lam4 * lam - 1) / 5 - (lam - 1));
+    // The energy expanded in the stretch s = lambda - 1 = (l - L)/L: (lambda^5 - 1)/5 -
+    // (lambda - 1) = s^2 (2 + 2s + s^2 + s^3/5). The unexpanded form cancels to ~1e-16 c
+    // absolute, 1e-7 of the bar energy at the strains of a first small step (1e-6..1e-5;
+    // docs/merlin.md). W1 = c s (4 + ...) keeps its relative accuracy (~1e-16 / s) either way,
+    // and stays as it was, so the forces, the tangent and every path are unchanged.
+    const double s = (l - L) / L;
+    const double W = c * s * s * (2 + s * (2 + s * (1 + s / 5)));
     const double W1 = c * (lam4 - 1);    // dW/dlambda
     const double W2 = E0_ * lam2 * lam;  // d2W/dlambda2
     oristudio::BarLawEval r;

@@ -50,12 +50,21 @@ struct Differences {
 
 constexpr const char* kColumns[6] = {"E_total", "E_bar", "E_fold", "E_bend", "reaction", "hinge angle"};
 
-// Runs workflows/merlin2-unitcell-auto.yaml and compares it with MERLIN2, step by step. With
+// Where the studio's model and MERLIN2's have the same rest angles, per column: 1e-9, the hinge
+// angles 1e-10, and E_bar 5e-8, since MERLIN2's Ogden energy, (lambda^5 - 1)/5 - (lambda - 1),
+// cancels to 1e-16 absolute, 2.6e-8 of the bar energy at step 1 (its strains there recomputed
+// exactly: tests/data/merlin/octave/m2_run.m, docs/merlin.md).
+constexpr double kSameRestTolerance[6] = {1e-9, 5e-8, 1e-9, 1e-9, 1e-9, 1e-10};
+
+// Runs workflows/merlin2-unitcell-auto.yaml (with `edits`, as --set gives them) and compares it
+// with the MERLIN2 run `ref_prefix` (file prefix in tests/data/merlin), step by step. With
 // `merlin_rest`, the bending hinges rest at the angles MERLIN2 computed for them (row 0 of its
 // angles file) instead of the studio's exact ones.
-Differences compare_unit_cell(bool merlin_rest) {
+Differences compare_unit_cell(bool merlin_rest, const std::string& ref_prefix = "m2_unitcell_A_N5B8",
+                              const std::vector<std::string>& edits = {}) {
   PluginLoader loader;
-  Workflow w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/merlin2-unitcell-auto.yaml", {}, loader);
+  Workflow w =
+      load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/merlin2-unitcell-auto.yaml", edits, loader);
   SceneBuilder sb(loader, w.scene);
   SceneInstance scene = sb.build();
   Model& m = scene.model;
@@ -63,9 +72,9 @@ Differences compare_unit_cell(bool merlin_rest) {
   CHECK(m.num_nodes() == 13);
   CHECK(m.bars.size() == 28);
   CHECK(m.hinges.size() == 20);
-  const auto ref = test::read_csv("m2_unitcell_A_N5B8_history.csv");
-  const auto angles = test::read_csv("m2_unitcell_A_N5B8_angles.csv");
-  const auto hinges = merlin_hinges("m2_unitcell_A_N5B8_angles.csv");
+  const auto ref = test::read_csv(ref_prefix + "_history.csv");
+  const auto angles = test::read_csv(ref_prefix + "_angles.csv");
+  const auto hinges = merlin_hinges(ref_prefix + "_angles.csv");
   REQUIRE(hinges.size() == 20);
   REQUIRE(angles.size() == ref.size());
   // MERLIN numbers the N5B8 centres in its own panel order: match the nodes by position.
@@ -121,21 +130,24 @@ Differences compare_unit_cell(bool merlin_rest) {
 }  // namespace
 
 // The model is MERLIN2's: with the rest angles MERLIN2 computed, every value of every step
-// agrees to 1e-7 (measured: 4.7e-8, E_bar at step 1; every other column <= 2e-9).
-TEST_CASE("MERLIN2 unit cell, N5B8 'auto', with MERLIN2's own bend rest angles: every step to 1e-7",
+// agrees (measured: E_bar 1.5e-8 at step 1, its rest angles printed to 12 digits; every other
+// column <= 2.7e-10).
+TEST_CASE("MERLIN2 unit cell, N5B8 'auto', with MERLIN2's own bend rest angles: every step to 1e-9, bars 5e-8",
           "[merlin][m2][auto]") {
   const Differences d = compare_unit_cell(true);
   for (int c = 0; c < 6; ++c) {
     INFO(kColumns[c]);
-    CHECK(d.worst(c) <= 1e-7);
+    CHECK(d.worst(c) <= kSameRestTolerance[c]);
     WARN("largest relative difference of " << kColumns[c] << " from MERLIN2 (its rest angles): " << d.worst(c));
   }
 }
 
 // The workflow as a user runs it. MERLIN2 computes the rest angles of the bending hinges by
-// acos, which on these flat panels puts them up to 2.6e-8 rad off pi (row 0 of its angles
-// file); the studio's are pi to rounding. That offset is a fixed pre-rotation, so its effect
-// falls as 1/step: 7.4e-6 at step 1 (E_fold), <= 1e-6 from step 7 on, 5e-8 at the end.
+// acos (FoldKe.m), which on these flat panels puts them up to 3.0e-8 rad off pi (row 0 of its
+// angles file: acos of a cosine 1, 3 or 4 units of 2^-53 above -1); the studio's are pi to
+// rounding. That offset is a fixed pre-rotation, so its effect falls as 1/step: 7.4e-6 at step
+// 1 (E_fold), <= 1e-6 from step 7 on, 5e-8 at the end. MERLIN2's own run with exact rest angles
+// differs from its 'AsIs' run by the same amounts (next test).
 TEST_CASE(
     "MERLIN2 unit cell, N5B8 'auto' (workflow): every hinge angle to 1e-8, energies and reaction "
     "to 1e-6 from step 7",
@@ -151,6 +163,27 @@ TEST_CASE(
   }
   CHECK(d.worst(5) <= 1e-8);
   WARN("largest relative difference of a hinge angle from MERLIN2: " << d.worst(5));
+}
+
+// The cause of the step-1 difference above, shown with MERLIN2 itself: its own run with
+// ZeroBend = 'Flat' (every bend at rest at pi exactly; m2_unitcell_A_N5B8_flat_*, made by
+// tests/data/merlin/octave/m2_unitcell_flat.m) differs from its 'AsIs' run by the same 7.4e-6
+// at step 1, and the studio's workflow as a user runs it (as-is rest angles, exact) matches that
+// run at every step; so does `model.bend_rest: flat`. Measured: E_bar 2.6e-8 (step 1), every
+// other column <= 4.2e-10.
+TEST_CASE("MERLIN2 unit cell, N5B8 'auto' (workflow) against MERLIN2's run with flat bends at rest, every step",
+          "[merlin][m2][auto]") {
+  for (const std::vector<std::string>& edits : {std::vector<std::string>{}, {"model.bend_rest=flat"}}) {
+    INFO((edits.empty() ? "workflow as is" : edits[0]));
+    const Differences d = compare_unit_cell(false, "m2_unitcell_A_N5B8_flat", edits);
+    for (int c = 0; c < 6; ++c) {
+      INFO(kColumns[c]);
+      CHECK(d.worst(c) <= kSameRestTolerance[c]);
+      WARN("largest relative difference of " << kColumns[c] << " from MERLIN2 with ZeroBend 'Flat'"
+                                              << (edits.empty() ? "" : " (bend_rest: flat)") << ": " << d.worst(c)
+                                              << " (step 1: " << d.step[1][c] << ")");
+    }
+  }
 }
 
 // MERLIN2's own examples from their input files run to the end of their paths: GMiura from the
