@@ -27,6 +27,7 @@ add_library(oristudio_studio STATIC
   checkpoint.cpp
   pattern_report.cpp
   sampling.cpp
+  contours.cpp
   ensemble_options.cpp
   ensemble_plan.cpp
   ensemble_results.cpp

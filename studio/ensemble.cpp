@@ -150,6 +150,8 @@ void write_tables(const Sweep& s, const Tally& t) {
   const auto v = t.finished();
   write_file_atomic(s.dir + "/ensemble.csv", ensemble_table(s.w, s.plan, v));
   write_file_atomic(s.dir + "/timings.csv", timings_table(v));
+  if (s.plan.copies > 0)
+    write_file_atomic(s.dir + "/cells.csv", cells_table(s.plan, ensemble_statistics(s.w, s.plan, v)));
 }
 
 // The ensemble's summary.json, written last; `plots`: the plot files written.
@@ -182,6 +184,7 @@ int write_summary(const Sweep& s, const Tally& t, int ranks, const std::vector<s
   j["timings"] = {{"total_s", std::chrono::duration<double>(Clock::now() - t.t0).count()}, {"cases_s", cases_s}};
   j["warnings"] = warning.empty() ? json::array() : json::array({warning});
   j["files"] = {kEnsemblePlanFile, "ensemble.csv", "timings.csv"};
+  if (s.plan.copies > 0) j["files"].push_back("cells.csv");
   for (const auto& p : plots) j["files"].push_back(p);
   j["files"].push_back("cases/");
   j["files"].push_back("summary.json");

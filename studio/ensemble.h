@@ -28,6 +28,11 @@ struct EnsemblePlan {
   std::string kind;                  ///< sweep | multistart | imperfections
   std::vector<std::string> columns;  ///< the key of each value of a case
   std::vector<EnsembleCase> cases;
+  /// A sweep with imperfections: the imperfect copies of each cell of the sweep (cases
+  /// cell * copies .. cell * copies + copies - 1, the first parameters' columns the cell's); 0 for
+  /// a plain sweep (one case per cell).
+  int copies = 0;
+  size_t sweep_columns = 0;  ///< the columns that are the sweep's parameters
 };
 
 /// The cases of `w`'s ensemble block, in id order. Grid: the first parameter varies slowest.
@@ -62,9 +67,13 @@ CaseResult case_result(const Workflow& w, const nlohmann::json& s, int id);
 std::string ensemble_table(const Workflow& w, const EnsemblePlan& plan, const std::vector<CaseResult>& results);
 /// timings.csv: case, rank, time_s.
 std::string timings_table(const std::vector<CaseResult>& results);
-/// summary.json's `multistart` (distinct optima, clustered) or `imperfections` (P(bistable) with
-/// its sample size and the barrier's spread); null for a sweep.
+/// summary.json's `multistart` (distinct optima, clustered), `imperfections` (P(bistable) with
+/// its sample size and the barrier's spread) or, for a sweep of imperfect copies, `sweep` (the
+/// same statistics per cell); null for a plain sweep.
 nlohmann::json ensemble_statistics(const Workflow& w, const EnsemblePlan& plan, const std::vector<CaseResult>& results);
+/// cells.csv of a sweep of imperfect copies: one row per cell (its parameter values, copies,
+/// P(bistable) with its 95 % interval, the barrier's spread), from ensemble_statistics().
+std::string cells_table(const EnsemblePlan& plan, const nlohmann::json& stats);
 
 /// The ensemble's plots into `dir` (render layer; with output.plots): a 1D sweep's barrier and
 /// verdicts (ensemble_barrier.png), a 2D sweep's verdict map (ensemble_map.png, no barrier

@@ -16,14 +16,16 @@ const OptionSpecList<EnsembleOptions>& EnsembleOptions::Declared() {
     o.integer("seed", &E::seed, "the ensemble's seed: samples, starts and imperfections follow from it and the case id")
         .at_least(0);
     o.choice("sample", &E::sample,
-             std::vector<std::pair<std::string, std::string>>{{"grid", "grid"}, {"lhs", "lhs"}, {"halton", "halton"}},
-             "how the parameters combine: the full grid of their values, or `samples` points of a Latin hypercube or "
-             "a (seeded, rotated) Halton sequence over their ranges")
+             std::vector<std::pair<std::string, std::string>>{
+                 {"grid", "grid"}, {"lhs", "lhs"}, {"halton", "halton"}, {"sobol", "sobol"}},
+             "how the parameters combine: the full grid of their values, or `samples` points of a Latin hypercube, "
+             "a (seeded, rotated) Halton sequence or a (seeded, digitally shifted) Sobol sequence over their ranges")
         .noun("sample");
-    o.integer("samples", &E::samples, "points of an lhs or halton sample")
+    o.integer("samples", &E::samples,
+              "points of an lhs, halton or sobol sample (sobol: a power of 2 keeps its balance)")
         .at_least(1)
         .at_most(1000000)
-        .when([](const E& e) { return e.sample != "grid"; }, "sample: lhs or halton");
+        .when([](const E& e) { return e.sample != "grid"; }, "sample: lhs, halton or sobol");
     o.boolean("multistart", &E::multistart,
               "restart the optimization from designs sampled (Latin hypercube) in the design bounds: true, or a "
               "mapping of its settings");
@@ -33,8 +35,8 @@ const OptionSpecList<EnsembleOptions>& EnsembleOptions::Declared() {
         .greater_than(0)
         .at_most(1);
     o.boolean("imperfections", &E::imperfections,
-              "copies of the workflow with its node coordinates perturbed (imperfection.*, seeded per copy): true, "
-              "or a mapping of its settings");
+              "copies of the workflow (with parameters: of each cell of the sweep) with its node coordinates "
+              "perturbed (imperfection.*, seeded per copy): true, or a mapping of its settings");
     o.integer("imperfections.copies", &E::copies, "number of perturbed copies").at_least(1).at_most(1000000);
     o.real("imperfections.amplitude", &E::amplitude,
            "standard deviation (gaussian) or half width (uniform), in "
@@ -144,8 +146,10 @@ void read_ensemble(LoadState& s) {
   const int kinds = !o.parameters.empty() + o.multistart + o.imperfections;
   if (kinds == 0)
     s.r.error(en, "ensemble", "an ensemble needs parameters (a sweep), multistart or imperfections");
-  else if (kinds > 1)
-    s.r.error(en, "ensemble", "give one of parameters, multistart and imperfections (combinations are not supported)");
+  else if (o.multistart && kinds > 1)
+    s.r.error(en, "ensemble",
+              "multistart combines with neither parameters nor imperfections (parameters with imperfections is a "
+              "sweep of imperfect copies)");
   if (o.multistart && s.root["design"].IsDefined() == false)
     s.r.error(en["multistart"], "ensemble.multistart", "multistart needs design variables (a design block)");
   if (o.sample == "grid") {
@@ -158,6 +162,8 @@ void read_ensemble(LoadState& s) {
         s.r.raw(o.parameters[k].where + ": a sample (" + o.sample + ") needs a range (from, to)");
     if (o.parameters.size() > static_cast<size_t>(kHaltonMaxDim) && o.sample == "halton")
       s.r.error(en["parameters"], "ensemble.parameters", "a halton sample takes at most 16 parameters");
+    if (o.parameters.size() > static_cast<size_t>(kSobolMaxDim) && o.sample == "sobol")
+      s.r.error(en["parameters"], "ensemble.parameters", "a sobol sample takes at most 21 parameters");
   }
 }
 

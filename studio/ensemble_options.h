@@ -25,8 +25,8 @@ struct EnsembleParameter {
 
 struct EnsembleOptions {
   int seed = 1;
-  std::string sample = "grid";  ///< grid | lhs | halton
-  int samples = 16;             ///< points of an lhs / halton sample
+  std::string sample = "grid";  ///< grid | lhs | halton | sobol
+  int samples = 16;             ///< points of an lhs / halton / sobol sample
   bool multistart = false;
   int starts = 8;
   double tolerance = 1e-3;  ///< two optima are one within this fraction of each range

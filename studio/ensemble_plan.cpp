@@ -41,7 +41,9 @@ void sweep_cases(const Workflow& w, EnsemblePlan& plan) {
   for (const auto& p : e.parameters) plan.columns.push_back(p.key);
   if (e.sample != "grid") {
     const int dim = static_cast<int>(e.parameters.size());
-    const auto pts = e.sample == "lhs" ? latin_hypercube(e.samples, dim, e.seed) : halton(e.samples, dim, e.seed);
+    const auto pts = e.sample == "lhs"      ? latin_hypercube(e.samples, dim, e.seed)
+                     : e.sample == "halton" ? halton(e.samples, dim, e.seed)
+                                            : sobol(e.samples, dim, e.seed);
     for (int i = 0; i < e.samples; ++i) {
       EnsembleCase c{i, {}};
       for (int d = 0; d < dim; ++d)
@@ -69,6 +71,32 @@ void sweep_cases(const Workflow& w, EnsemblePlan& plan) {
   }
 }
 
+std::vector<std::string> imperfection_columns() {
+  return {"imperfection.amplitude", "imperfection.distribution", "imperfection.seed"};
+}
+
+// The imperfection of copy `copy`: its seed follows from the ensemble's seed and the copy's
+// number only, so every cell of a sweep sees the same perturbations (common random numbers: a
+// difference between two cells is the design's, not the draw's).
+std::vector<std::pair<std::string, std::string>> imperfection_values(const EnsembleOptions& e, int copy) {
+  const auto k = imperfection_columns();
+  return {{k[0], exact_text(e.amplitude)}, {k[1], e.distribution}, {k[2], std::to_string(case_seed(e.seed, copy))}};
+}
+
+// Every cell of the sweep in `plan` becomes e.copies imperfect copies, numbered cell by cell.
+void add_copies(const EnsembleOptions& e, EnsemblePlan& plan) {
+  std::vector<EnsembleCase> cells;
+  cells.swap(plan.cases);
+  for (const auto& k : imperfection_columns()) plan.columns.push_back(k);
+  plan.copies = e.copies;
+  for (const EnsembleCase& cell : cells)
+    for (int j = 0; j < e.copies; ++j) {
+      EnsembleCase c{static_cast<int>(plan.cases.size()), cell.values};
+      for (auto& kv : imperfection_values(e, j)) c.values.push_back(kv);
+      plan.cases.push_back(c);
+    }
+}
+
 }  // namespace
 
 EnsemblePlan make_plan(const Workflow& w) {
@@ -87,17 +115,15 @@ EnsemblePlan make_plan(const Workflow& w) {
       }
       plan.cases.push_back(c);
     }
-  } else if (e.imperfections) {
+  } else if (e.imperfections && e.parameters.empty()) {
     plan.kind = "imperfections";
-    plan.columns = {"imperfection.amplitude", "imperfection.distribution", "imperfection.seed"};
-    for (int i = 0; i < e.copies; ++i)
-      plan.cases.push_back({i,
-                            {{plan.columns[0], exact_text(e.amplitude)},
-                             {plan.columns[1], e.distribution},
-                             {plan.columns[2], std::to_string(case_seed(e.seed, i))}}});
+    plan.columns = imperfection_columns();
+    for (int i = 0; i < e.copies; ++i) plan.cases.push_back({i, imperfection_values(e, i)});
   } else {
     plan.kind = "sweep";
     sweep_cases(w, plan);
+    plan.sweep_columns = plan.columns.size();
+    if (e.imperfections) add_copies(e, plan);
   }
   return plan;
 }

@@ -217,12 +217,60 @@ json bistability_statistics(const std::vector<CaseResult>& results) {
   return j;
 }
 
+// A sweep of imperfect copies: the statistics of each cell's copies.
+json cell_statistics(const EnsemblePlan& plan, const std::vector<CaseResult>& results) {
+  const size_t cells = plan.cases.size() / plan.copies;
+  std::vector<std::vector<CaseResult>> by_cell(cells);
+  for (const CaseResult& r : results) by_cell.at(r.id / plan.copies).push_back(r);
+  json list = json::array();
+  for (size_t c = 0; c < cells; ++c) {
+    json values = json::object();
+    const EnsembleCase& first = plan.cases.at(c * plan.copies);
+    for (size_t k = 0; k < plan.sweep_columns; ++k) values[first.values[k].first] = first.values[k].second;
+    json j = bistability_statistics(by_cell[c]);
+    j["copies"] = plan.copies;
+    j["finished"] = by_cell[c].size();
+    j["cell"] = c;
+    j["values"] = values;
+    list.push_back(j);
+  }
+  return {{"copies_per_cell", plan.copies}, {"cells", list}};
+}
+
 }  // namespace
 
 json ensemble_statistics(const Workflow& w, const EnsemblePlan& plan, const std::vector<CaseResult>& results) {
   if (plan.kind == "multistart") return distinct_optima(w, results);
   if (plan.kind == "imperfections") return bistability_statistics(results);
+  if (plan.copies > 0) return cell_statistics(plan, results);
   return nullptr;
+}
+
+std::string cells_table(const EnsemblePlan& plan, const nlohmann::json& stats) {
+  std::string t = "cell";
+  for (size_t k = 0; k < plan.sweep_columns; ++k) t += "," + csv_cell(plan.columns[k]);
+  t += ",copies,finished,sample_size,bistable,p_bistable,p_bistable_low,p_bistable_high,barrier_mean,barrier_std,"
+       "barrier_min,barrier_max\n";
+  const auto field = [](const json& j, const char* key) {
+    return j.contains(key) ? std::optional<double>(j[key].get<double>()) : std::nullopt;
+  };
+  for (const json& c : stats["cells"]) {
+    const std::string row = "cell " + std::to_string(c["cell"].get<long>());
+    t += std::to_string(c["cell"].get<long>());
+    for (size_t k = 0; k < plan.sweep_columns; ++k)
+      t += "," + csv_cell(c["values"][plan.columns[k]].get<std::string>());
+    t += "," + std::to_string(c["copies"].get<long>()) + "," + std::to_string(c["finished"].get<long>()) + "," +
+         std::to_string(c["sample_size"].get<long>()) + "," + std::to_string(c["bistable"].get<long>()) + "," +
+         num(field(c, "p_bistable"), row + " p_bistable");
+    for (int k = 0; k < 2; ++k)
+      t += "," +
+           num(c.contains("p_bistable_95") ? std::optional<double>(c["p_bistable_95"][k].get<double>()) : std::nullopt,
+               row + " p_bistable_95");
+    const json b = c.contains("barrier") ? c["barrier"] : json::object();
+    for (const char* k : {"mean", "std", "min", "max"}) t += "," + num(field(b, k), row + " barrier");
+    t += "\n";
+  }
+  return t;
 }
 
 }  // namespace oristudio::studio

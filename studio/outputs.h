@@ -1,6 +1,6 @@
 #pragma once
-// Output writers: one per format (CSV tables, VTU/PVD series, PNG frames, PNG plots; later
-// exports such as FOLD/OBJ/STL or GIF/MP4 animations), behind one small interface. A writer
+// Output writers: one per format (CSV tables, VTU/PVD series, PNG frames, PNG plots, FOLD/OBJ/
+// STL exports, GIF/MP4 animations), behind one small interface. A writer
 // receives what the run computed (the scenes, the paths, the optimization history, the stages)
 // and the workflow's output options, writes its files into the run's output folder and lists
 // each one for summary.json's `files`. A new format is one new OutputWriter and one line in

@@ -38,4 +38,13 @@ std::vector<std::vector<double>> halton(int n, int dim, std::uint64_t seed);
 /// The largest dimension halton() accepts.
 constexpr int kHaltonMaxDim = 16;
 
+/// The first `n` points of the Sobol sequence in [0, 1)^dim (dim <= 21; Joe and Kuo's direction
+/// numbers new-joe-kuo-6.21201, 32-bit, points in Gray-code order, starting at the point 0),
+/// each dimension XOR-ed with a seeded random 32-bit word (a digital shift: every block of 2^m
+/// consecutive points keeps its one-point-per-interval structure). Returns n rows of dim values,
+/// each a multiple of 2^-32.
+std::vector<std::vector<double>> sobol(int n, int dim, std::uint64_t seed);
+/// The largest dimension sobol() accepts.
+constexpr int kSobolMaxDim = 21;
+
 }  // namespace oristudio::studio

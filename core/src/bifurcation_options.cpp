@@ -8,9 +8,6 @@ namespace oristudio {
 const OptionSpecList<BifurcationOptions>& BifurcationOptions::Declared() {
   static const OptionSpecList<BifurcationOptions> d = [] {
     using B = BifurcationOptions;
-    const char* tol =
-        "a relative tolerance below 1e-15 is under the roundoff of double precision "
-        "(machine epsilon 2.2e-16) and cannot be reached";
     OptionSpecList<B> o;
     o.integer("steps", &B::steps, "displacement steps: points at t = k / steps").at_least(1).at_most(100000);
     o.integer("max_branches", &B::max_branches, "stop creating branches once this many exist")
@@ -20,13 +17,9 @@ const OptionSpecList<BifurcationOptions>& BifurcationOptions::Declared() {
         .at_least(1)
         .at_most(100000);
     o.real("residual_tolerance", &B::residual_tolerance, "converged when |R| <= this * force scale ...")
-        .at_least(kMinRelativeTolerance)
-        .less_than(1)
-        .note(tol);
+        .relative_tolerance();
     o.real("correction_tolerance", &B::correction_tolerance, "... and the last correction <= this * size")
-        .at_least(kMinRelativeTolerance)
-        .less_than(1)
-        .note(tol);
+        .relative_tolerance();
     o.real("deflation_power", &B::deflation_power, "exponent p of the deflation operator").at_least(1).at_most(100);
     o.real("deflation_shift", &B::deflation_shift, "shift sigma of the deflation operator").at_least(0);
     o.integer("eigenvectors", &B::eigenvectors, "lowest modes of each solution perturbed to search for new ones")

@@ -6,16 +6,6 @@ namespace oristudio {
 
 namespace {
 
-const char* kTolNote =
-    "a relative tolerance below 1e-15 is under the roundoff of double precision "
-    "(machine epsilon 2.2e-16) and cannot be reached";
-// A converged state may miss equilibrium by the tolerance times the force scale: above 1e-3 the
-// reported reactions could be off by more than a tenth of a percent (at 1 they were 18 % off).
-constexpr double kMaxRelativeTolerance = 1e-3;
-const char* kLooseTolNote =
-    "a looser tolerance lets a 'converged' state miss equilibrium by that fraction of the "
-    "forces (its reactions and energies would be wrong by as much)";
-
 bool displacement_control(const PathOptions& o) { return o.control == PathControl::Displacement; }
 bool load_control(const PathOptions& o) { return o.control == PathControl::Load; }
 
@@ -56,16 +46,10 @@ const OptionSpecList<NewtonOptions>& NewtonOptions::Declared() {
         .at_most(100000);
     o.real("residual_tolerance", &NewtonOptions::residual_tolerance,
            "converged when |R_free| <= this * force scale (the reactions, or max |K_ii| * size)")
-        .at_least(kMinRelativeTolerance)
-        .at_most(kMaxRelativeTolerance)
-        .note(kTolNote)
-        .upper_note(kLooseTolNote);
+        .relative_tolerance();
     o.real("correction_tolerance", &NewtonOptions::correction_tolerance,
            "... and the last correction |du| <= this * max(size, |u|)")
-        .at_least(kMinRelativeTolerance)
-        .at_most(kMaxRelativeTolerance)
-        .note(kTolNote)
-        .upper_note(kLooseTolNote);
+        .relative_tolerance();
     o.boolean("line_search", &NewtonOptions::line_search, "backtracking (Armijo) line search on the energy");
     o.integer("max_line_search", &NewtonOptions::max_line_search, "halvings of a step by the line search")
         .at_least(0)
@@ -137,15 +121,9 @@ const OptionSpecList<LoadControlOptions>& LoadControlOptions::Declared() {
         .greater_than(0);
     o.real("correction_tolerance", &LoadControlOptions::correction_tolerance,
            "converged when the correction |du| <= this * size ...")
-        .at_least(kMinRelativeTolerance)
-        .at_most(kMaxRelativeTolerance)
-        .note(kTolNote)
-        .upper_note(kLooseTolNote);
+        .relative_tolerance();
     o.real("residual_tolerance", &LoadControlOptions::residual_tolerance, "... and |R| <= this * lambda |F|")
-        .at_least(kMinRelativeTolerance)
-        .at_most(kMaxRelativeTolerance)
-        .note(kTolNote)
-        .upper_note(kLooseTolNote);
+        .relative_tolerance();
     o.integer("max_iterations", &LoadControlOptions::max_iterations, "MGDCM iterations per increment")
         .at_least(2)
         .at_most(100000);

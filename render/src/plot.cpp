@@ -9,6 +9,7 @@
 #include <vtkNew.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
+#include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
 #include <vtkRect.h>
 #include <vtkRenderWindow.h>
@@ -51,11 +52,19 @@ struct Clean {
 // to linear in VTK if any value is <= 0, so those points are dropped instead.
 Clean clean(const Series& s, bool log_y) {
   Clean c;
-  for (size_t i = 0; i < s.x.size(); ++i) {
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) continue;
-    if (log_y && !(s.y[i] > 0)) continue;
-    c.x.push_back(s.x[i]);
-    c.y.push_back(s.y[i]);
+  const auto drawable = [&](size_t i) {
+    return std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!log_y || s.y[i] > 0);
+  };
+  // Segments go by pairs: a pair with one undrawable end is dropped whole.
+  const size_t step = s.style == "segments" ? 2 : 1;
+  for (size_t i = 0; i + step <= s.x.size(); i += step) {
+    bool ok = true;
+    for (size_t k = i; k < i + step; ++k) ok = ok && drawable(k);
+    if (!ok) continue;
+    for (size_t k = i; k < i + step; ++k) {
+      c.x.push_back(s.x[k]);
+      c.y.push_back(s.y[k]);
+    }
   }
   return c;
 }
@@ -130,9 +139,13 @@ void check_series(const std::vector<Series>& series, const std::string& what) {
       throw std::runtime_error(what + ": series '" + s.name + "' has unknown marker '" + s.marker +
                                "' (expected circle, diamond, square, cross or plus)");
   for (const auto& s : series)
-    if (s.style != "line" && s.style != "points" && s.style != "dashed")
+    if (s.style != "line" && s.style != "points" && s.style != "dashed" && s.style != "segments")
       throw std::runtime_error(what + ": series '" + s.name + "' has unknown style '" + s.style +
-                               "' (expected line, points or dashed)");
+                               "' (expected line, points, dashed or segments)");
+  for (const auto& s : series)
+    if (s.style == "segments" && s.x.size() % 2 != 0)
+      throw std::runtime_error(what + ": series '" + s.name + "' of segments has an odd number of points (" +
+                               std::to_string(s.x.size()) + ")");
 }
 
 void fill_chart(vtkChartXY* chart, const std::vector<Series>& series, const PlotOptions& options) {
@@ -198,6 +211,7 @@ void fill_chart(vtkChartXY* chart, const std::vector<Series>& series, const Plot
       pp->SetMarkerSize(static_cast<float>(s.marker_size > 0 ? s.marker_size * px : std::max(7.0, 9 * px)));
     }
     if (s.style == "dashed") plot->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    if (s.style == "segments") vtkPlotLine::SafeDownCast(plot)->PolyLineOff();
     data.push_back(std::move(c));
     ++shown;
   }

@@ -131,6 +131,8 @@ struct SequenceRenderer::Impl {
   vtkSmartPointer<vtkPoints> pts, back_pts, front_pts;  // the 2D layers: panels behind, nodes in front
   vtkSmartPointer<vtkDoubleArray> scalars;
   vtkSmartPointer<vtkTextActor> title;
+  int title_font = 0;                 // the title's font size, shrunk per frame when its text is wider than
+  double title_room = 0;              // this, the shape's width less the margins (pixels)
   vtkSmartPointer<vtkChartXY> chart;  // the profile beside the shape; its last plot is the marker
   vtkSmartPointer<vtkWindowToImageFilter> grab;
   vtkSmartPointer<vtkPNGWriter> encoder;
@@ -227,6 +229,8 @@ void SequenceRenderer::Impl::build(const Frame& f) {
     const double pad = std::max(6.0, 12 * px);
     title->SetDisplayPosition(static_cast<int>(pad), static_cast<int>(o.height - pad));
     ren->AddActor2D(title);
+    title_font = font;
+    title_room = shape_width - 2 * pad;
     title_band = std::min(0.3, (1.4 * font + 2 * pad) / o.height);
   }
   double right_band = 0;
@@ -467,7 +471,17 @@ void SequenceRenderer::render(const Frame& frame, const std::string& png, const 
   auto t0 = std::chrono::steady_clock::now();
   detail::check_frame(frame, "render('" + png + "')");
   m.update(frame);
-  if (m.title) m.title->SetInput(title.empty() ? m.o.title.c_str() : title.c_str());
+  if (m.title) {
+    m.title->SetInput(title.empty() ? m.o.title.c_str() : title.c_str());
+    // A long title (design tag, axis, energy) must not run past the shape into the profile or
+    // off the image: shrink its font to fit.
+    m.title->GetTextProperty()->SetFontSize(m.title_font);
+    double size[2];
+    m.title->GetSize(m.ren, size);
+    if (size[0] > m.title_room)
+      m.title->GetTextProperty()->SetFontSize(
+          std::max(8, static_cast<int>(std::floor(m.title_font * m.title_room / size[0]))));
+  }
   if (m.chart && std::isfinite(marker[0]) && std::isfinite(marker[1])) {
     vtkTable* t = m.chart->GetPlot(m.chart->GetNumberOfPlots() - 1)->GetInput();
     t->SetValue(0, 0, marker[0]);

@@ -124,3 +124,30 @@ TEST_CASE("render_plot draws a one-point line series as a marker, on a readable 
   // The marker is drawn in the series colour (a line through one point draws nothing).
   CHECK(s.has_color(204, 26, 26, 40, 30));
 }
+
+TEST_CASE("render_plot draws a segments series pair by pair, never joining the pairs", "[render][plot]") {
+  DisplayGuard guard;
+  require_display(guard);
+  rtest::ScratchDir dir;
+  // Two horizontal strokes; as a polyline the second point would also be joined to the third by a
+  // long diagonal.
+  Series s;
+  s.name = "contours";
+  s.color = {0.9, 0.1, 0.1};
+  s.x = {0, 1, 0, 1};
+  s.y = {0, 0, 1, 1};
+  PlotOptions o;
+  o.title = "Segments";
+  s.style = "segments";
+  render_plot({s}, o, dir / "segments.png");
+  s.style = "line";
+  render_plot({s}, o, dir / "line.png");
+  rtest::keep_for_looking(dir / "segments.png", "plot_segments.png");
+  const auto seg = rtest::png_stats(dir / "segments.png"), line = rtest::png_stats(dir / "line.png");
+  CHECK(seg.reddish > 400);                 // both strokes drawn
+  CHECK(line.reddish > seg.reddish + 300);  // the polyline's diagonal is not there
+  s.x.pop_back();
+  s.y.pop_back();
+  s.style = "segments";
+  CHECK_THROWS_WITH(render_plot({s}, o, dir / "odd.png"), Catch::Contains("odd number of points"));
+}

@@ -154,3 +154,43 @@ TEST_CASE("colour maps have a fixed range and a colour bar, and the ghost, back 
   g.view = "sideways";
   CHECK_THROWS_WITH(render_snapshot(frames[1], g, dir / "x.png"), Catch::Contains("sideways"));
 }
+
+TEST_CASE("a long frame title is shrunk to the shape's width, short of the profile beside it", "[render][sequence]") {
+  DisplayGuard guard;
+  INFO(guard.message());
+  REQUIRE(guard.available());
+  rtest::ScratchDir dir;
+  const Frame f = folded_sheet(2, 0.3);
+  SnapshotOptions o;
+  o.width = 800;
+  o.height = 400;
+  o.title = " ";
+  o.view = "top";
+  Series curve, marker;
+  curve.x = {0, 1};
+  curve.y = {0, 1};
+  marker.x = {0.5};
+  marker.y = {0.5};
+  marker.style = "points";
+  o.profile.series = {curve, marker};
+  o.profile.fraction = 0.5;
+  SequenceRenderer seq(f, o);
+  const std::string long_title =
+      "kresling-bistability-map (design 12 of 36): top z -1.2999999999999998, energy 0.0123456789012345";
+  seq.render(f, dir / "long.png", long_title, {0.5, 0.5});
+  rtest::keep_for_looking(dir / "long.png", "sequence_long_title.png");
+  const auto s = rtest::png_stats(dir / "long.png");
+  // Dark title pixels in the top band: present at the left, none in the last 10 pixels before
+  // the profile (x = 390..400) nor over the profile's half (the chart's own title is lower).
+  const auto dark_in = [&](int x0, int x1, int rows) {
+    size_t k = 0;
+    for (int y = 0; y < rows; ++y)
+      for (int x = x0; x < x1; ++x) {
+        const unsigned char* p = &s.rgb[(static_cast<size_t>(y) * s.width + x) * 3];
+        k += p[0] < 160 && p[1] < 160 && p[2] < 160;  // small anti-aliased text is grey
+      }
+    return k;
+  };
+  CHECK(dark_in(0, 200, 30) > 100);
+  CHECK(dark_in(390, 400, 30) == 0);
+}

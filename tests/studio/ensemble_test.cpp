@@ -179,6 +179,26 @@ TEST_CASE("sweep: a multi-start of the three-crease optimization reaches one opt
 #endif
 }
 
+TEST_CASE("sweep: a multi-start of a two-storey Kresling design finds both of its optima",
+          "[cli][ensemble][multistart]") {
+  // Pressed from 3.0 to 2.1, the tower stores least when one storey snaps to s = 0.6 or both to
+  // s = 1.05 (workflows/kresling-multistart.yaml): two basins of the second height s.
+  const fs::path dir = scratch("ensemble_multistart_kresling");
+  REQUIRE(run({"sweep", workflow("kresling-multistart.yaml").string(), "-o", "ms", "-q"}, dir) == 0);
+  const json m = json::parse(slurp(dir / "ms/summary.json"))["multistart"];
+  CHECK(m["converged"] == 6);
+  REQUIRE(m["distinct_optima"] == 2);
+  const json &best = m["optima"][0], &other = m["optima"][1];
+  CHECK(best["design"]["second_height"].get<double>() == Approx(1.05).margin(0.01));
+  CHECK(other["design"]["second_height"].get<double>() == Approx(0.6).margin(0.01));
+  // Measured (6 starts, seed 2): 1.0519253 (0.2551358, 2 starts) and 0.6035425 (0.3569028, 4).
+  CHECK(best["objective"].get<double>() == Approx(0.2551358).epsilon(1e-6));
+  CHECK(other["objective"].get<double>() == Approx(0.3569028).epsilon(1e-6));
+  CHECK(best["starts"].get<int>() + other["starts"].get<int>() == 6);
+  CHECK(best["starts"].get<int>() >= 1);
+  CHECK(other["starts"].get<int>() >= 1);
+}
+
 TEST_CASE("sweep: imperfect copies near the bistability boundary give P(bistable) with its sample size",
           "[cli][ensemble][imperfections]") {
   const fs::path dir = scratch("ensemble_imperfections");
@@ -201,6 +221,11 @@ TEST_CASE("sweep: imperfect copies near the bistability boundary give P(bistable
   CHECK(im["p_bistable"].get<double>() == Approx(bistable / 16.0));
   CHECK(im["p_bistable_95"][0].get<double>() < im["p_bistable"].get<double>());
   CHECK(im["barrier"]["std"].get<double>() > 0);
+#if ORISTUDIO_HAVE_RENDER
+  // The barriers of the bistable copies, P(bistable) in the title: a PNG listed in the summary.
+  CHECK(slurp(dir / "out/imp/ensemble_imperfections.png").substr(0, 4) == "\x89PNG");
+  CHECK(std::find(s["files"].begin(), s["files"].end(), "ensemble_imperfections.png") != s["files"].end());
+#endif
   // A copy is reproducible from its seed alone, by a single run.
   size_t r = 1;
   while (cell(table, r, "bistable") != "1") ++r;
@@ -214,6 +239,55 @@ TEST_CASE("sweep: imperfect copies near the bistability boundary give P(bistable
 }
 
 #ifdef ORISTUDIO_MPIEXEC
+TEST_CASE("sweep: imperfect copies of every cell give P(bistable) per cell, with the same draws in each",
+          "[cli][ensemble][imperfections]") {
+  const fs::path dir = scratch("ensemble_robustness");
+  std::string y = kMap;
+  y = y.substr(0, y.find("ensemble:")) +
+      "ensemble:\n  seed: 5\n  parameters:\n    - {key: materials.spring.k, values: [0.02, 0.031, 0.05]}\n"
+      "  imperfections: {copies: 8, amplitude: 0.01}\noutput: {dir: out/rob}\n";
+  spit(dir / "rob.yaml", y);
+  REQUIRE(run({"sweep", "rob.yaml", "-q"}, dir) == 0);
+  const fs::path out = dir / "out/rob";
+  const json s = json::parse(slurp(out / "summary.json"));
+  CHECK(s["kind"] == "sweep");
+  CHECK(s["cases"]["total"] == 24);
+  const std::string table = slurp(out / "ensemble.csv"), cells_csv = slurp(out / "cells.csv");
+  REQUIRE(lines(table).size() == 25);
+  REQUIRE(lines(cells_csv).size() == 4);
+  CHECK(lines(cells_csv)[0].rfind("cell,materials.spring.k,copies,finished,sample_size,bistable,p_bistable,", 0) == 0);
+  const json& list = s["sweep"]["cells"];
+  REQUIRE(list.size() == 3);
+  std::vector<double> p;
+  for (int c = 0; c < 3; ++c) {
+    int bistable = 0;
+    for (int j = 0; j < 8; ++j) {
+      const size_t row = 1 + c * 8 + j;
+      CHECK(cell(table, row, "materials.spring.k") == list[c]["values"]["materials.spring.k"].get<std::string>());
+      // Copy j has one seed in every cell (common random numbers).
+      CHECK(cell(table, row, "imperfection.seed") == cell(table, 1 + j, "imperfection.seed"));
+      bistable += cell(table, row, "bistable") == "1";
+    }
+    CHECK(list[c]["bistable"] == bistable);
+    CHECK(list[c]["sample_size"] == 8);
+    CHECK(cell(cells_csv, 1 + c, "bistable") == std::to_string(bistable));
+    p.push_back(list[c]["p_bistable"].get<double>());
+  }
+  // Soft springs keep the truss bistable whatever the imperfection, stiff ones never; near the
+  // nominal boundary (0.030 .. 0.035) the draws decide.
+  CHECK(p[0] == 1.0);
+  CHECK(p[2] == 0.0);
+  CHECK(p[1] > 0.0);
+  CHECK(p[1] < 1.0);
+#if ORISTUDIO_HAVE_RENDER
+  CHECK(slurp(out / "ensemble_robustness.png").substr(0, 4) == "\x89PNG");
+  CHECK(std::find(s["files"].begin(), s["files"].end(), "cells.csv") != s["files"].end());
+#endif
+  // multistart combines with nothing.
+  CHECK(run({"sweep", "rob.yaml", "--set", "ensemble.multistart=true"}, dir) == 2);
+  CHECK_THAT(slurp(dir / "child.stderr"), Contains("multistart combines with neither"));
+}
+
 TEST_CASE("sweep: on 1, 2 and 3 MPI ranks the table is the serial one, byte for byte", "[cli][ensemble][mpi]") {
   const fs::path dir = scratch("ensemble_mpi");
   spit(dir / "map.yaml", kMap);

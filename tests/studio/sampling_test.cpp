@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
 #include <set>
 
 #include "ensemble.h"
@@ -61,6 +62,46 @@ TEST_CASE("sampling: Halton points are the radical inverses, rotated by the seed
     const double d3 = std::fmod(p[i][1] - p[0][1] + 2, 1.0), e3 = std::fmod(h3[i] - h3[0] + 2, 1.0);
     CHECK(std::min(std::abs(d2 - e2), 1 - std::abs(d2 - e2)) < 1e-12);
     CHECK(std::min(std::abs(d3 - e3), 1 - std::abs(d3 - e3)) < 1e-12);
+  }
+}
+
+TEST_CASE("sampling: Sobol points are Joe and Kuo's, digitally shifted by the seed", "[sampling]") {
+  const auto p = sobol(8, 3, 9);
+  // Joe and Kuo's unshifted points 0..7 in dimensions 1..3 (the point 0 first).
+  const double ref[8][3] = {{0, 0, 0},
+                            {0.5, 0.5, 0.5},
+                            {0.75, 0.25, 0.25},
+                            {0.25, 0.75, 0.75},
+                            {0.375, 0.375, 0.625},
+                            {0.875, 0.875, 0.125},
+                            {0.625, 0.125, 0.875},
+                            {0.125, 0.625, 0.375}};
+  const auto bits = [](double x) { return static_cast<std::uint32_t>(x * 0x1.0p32); };
+  for (int i = 0; i < 8; ++i)
+    for (int d = 0; d < 3; ++d) CHECK((bits(p[i][d]) ^ bits(p[0][d])) == bits(ref[i][d]));
+  CHECK(sobol(8, 3, 9) == p);
+  CHECK(sobol(8, 3, 10) != p);
+  CHECK_THROWS(sobol(4, kSobolMaxDim + 1, 1));
+}
+
+TEST_CASE("sampling: each block of 2^m Sobol points has one point per dyadic interval", "[sampling]") {
+  const int m = 6, n = 1 << m;
+  const auto p = sobol(2 * n, kSobolMaxDim, 3);
+  for (int block = 0; block < 2; ++block)
+    for (int d = 0; d < kSobolMaxDim; ++d) {
+      std::set<int> cells;
+      for (int i = block * n; i < (block + 1) * n; ++i) {
+        CHECK(p[i][d] >= 0);
+        CHECK(p[i][d] < 1);
+        cells.insert(static_cast<int>(p[i][d] * n));
+      }
+      CHECK(cells.size() == static_cast<size_t>(n));
+    }
+  // The first two dimensions form a (0, m, 2)-net: one point in every 2^-a x 2^-(m-a) box.
+  for (int a = 0; a <= m; ++a) {
+    std::set<std::pair<int, int>> boxes;
+    for (int i = 0; i < n; ++i) boxes.insert({int(p[i][0] * (1 << a)), int(p[i][1] * (1 << (m - a)))});
+    CHECK(boxes.size() == static_cast<size_t>(n));
   }
 }
 

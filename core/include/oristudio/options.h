@@ -67,6 +67,14 @@ struct OptionSpec : OptionInfo {
   std::function<bool(const S&)> applies;           ///< empty: always in effect (see `when`)
 };
 
+/// Smallest relative tolerance a solve accepts: below it the roundoff of double precision
+/// (machine epsilon 2.2e-16, summed over many element terms) is larger than the tolerance.
+constexpr double kMinRelativeTolerance = 1e-15;
+/// Largest relative tolerance a solve accepts: a converged state may miss equilibrium by the
+/// tolerance times the force scale, and above 1e-3 the reported reactions could be off by more
+/// than a tenth of a percent (at 1 they were 18 % off).
+constexpr double kMaxRelativeTolerance = 1e-3;
+
 /// The declaration of an options struct S: an ordered list of OptionSpec<S>, built by the calls
 /// below. A field is named by a member pointer (&S::increments) or by a callable S& -> T& (for a
 /// member of a member: [](S& s) -> bool& { return s.bar_areas.enabled; }).
@@ -122,6 +130,18 @@ class OptionSpecList {
     Ref& upper_note(std::string n) {
       o().upper_note = std::move(n);
       return *this;
+    }
+    /// A solver's relative tolerance: in [kMinRelativeTolerance, kMaxRelativeTolerance], with
+    /// the reason for each bound in the message of a value outside.
+    Ref& relative_tolerance() {
+      return at_least(kMinRelativeTolerance)
+          .at_most(kMaxRelativeTolerance)
+          .note(
+              "a relative tolerance below 1e-15 is under the roundoff of double precision (machine epsilon "
+              "2.2e-16) and cannot be reached")
+          .upper_note(
+              "a looser tolerance lets a 'converged' state miss equilibrium by that fraction of the forces "
+              "(its reactions and energies would be wrong by as much)");
     }
     /// A String option's choices are what `names` returns when a value is checked.
     Ref& choices_from(std::function<std::vector<std::string>()> names) {

@@ -15,10 +15,6 @@ namespace oristudio {
 /// Default size (free dofs) up to which stability labels use dense eigen-decompositions.
 constexpr int kDenseEigenMaxDofs = 400;
 
-/// Smallest relative tolerance a solve accepts: below it the roundoff of double precision
-/// (machine epsilon 2.2e-16, summed over many element terms) is larger than the tolerance.
-constexpr double kMinRelativeTolerance = 1e-15;
-
 /// Where a path solve is, reported after every converged increment (for progress displays).
 struct PathProgress {
   int step = 0;            ///< increments converged so far

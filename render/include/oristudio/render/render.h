@@ -36,7 +36,9 @@ std::vector<std::string> write_vtu_series(const std::vector<Frame>& frames, cons
 struct Series {
   std::string name;
   std::vector<double> x, y;
-  std::string style = "line";               ///< "line", "points", "dashed"
+  /// "line", "points", "dashed", or "segments": points 2k and 2k+1 joined, pair by pair (an
+  /// even number of points; e.g. contour lines)
+  std::string style = "line";
   std::array<double, 3> color{-1, -1, -1};  ///< RGB in [0,1]; negative: automatic palette
   std::string marker = "circle";            ///< points: "circle", "diamond", "square", "cross", "plus"
   double marker_size = 0;                   ///< points, pixels at 600 pixels of image; 0: automatic
