@@ -71,6 +71,32 @@ inline void add_support(SceneDescription& d, std::vector<int> ids, std::vector<i
   d.supports.push_back(s);
 }
 
+/// The scaling benchmark's scene: a Miura sheet of n x n cells with the materials and the support
+/// layout of workflows/merlin-miura5x5.yaml generalized to any n (node (0,0) fixed, the even nodes
+/// of the edge x = 0 held in x and z, node (2n,0) in y and z, the even nodes of the edge x = 2n in
+/// z), its centre node pushed down by `displacement`.
+inline SceneDescription pushed_sheet(int n, double displacement) {
+  SceneDescription d = miura_sheet(n, 60.0, 2.0, 2.0, 30.0);
+  add_material(d, "bar", "ogden-bar", {{"E0", 1.0e4}, {"A", 0.1}});
+  add_material(d, "fold", "enhanced-linear-spring", {{"k", 0.1}, {"theta1", 45.0}, {"theta2", 315.0}});
+  add_material(d, "bend", "enhanced-linear-spring", {{"k", 1.0}, {"theta1", 45.0}, {"theta2", 315.0}});
+  const int ny = 2 * n;
+  auto id = [&](int i, int j) { return miura_node(n, i, j); };
+  std::vector<int> left, right;
+  for (int j = 2; j <= ny; j += 2) left.push_back(id(0, j));
+  for (int j = 2; j <= ny; j += 2) right.push_back(id(2 * n, j));
+  add_support(d, {id(0, 0)}, {0, 1, 2});
+  add_support(d, left, {0, 2});
+  add_support(d, {id(2 * n, 0)}, {1, 2});
+  add_support(d, right, {2});
+  DisplacementSpec push;
+  push.nodes.kind = NodeSelector::Kind::Set;
+  push.nodes.set = "centre";
+  push.value[2] = -displacement;
+  d.displacements.push_back(push);
+  return d;
+}
+
 /// User + system CPU time of the process (all threads), seconds: on a loaded machine the
 /// process's own work, where wall time also counts the other processes.
 inline double cpu_seconds() {

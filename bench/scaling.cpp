@@ -87,28 +87,6 @@ Args parse(int argc, char** argv) {
   return a;
 }
 
-SceneDescription miura_scene(int n, double displacement) {
-  SceneDescription d = bench::miura_sheet(n, 60.0, 2.0, 2.0, 30.0);
-  bench::add_material(d, "bar", "ogden-bar", {{"E0", 1.0e4}, {"A", 0.1}});
-  bench::add_material(d, "fold", "enhanced-linear-spring", {{"k", 0.1}, {"theta1", 45.0}, {"theta2", 315.0}});
-  bench::add_material(d, "bend", "enhanced-linear-spring", {{"k", 1.0}, {"theta1", 45.0}, {"theta2", 315.0}});
-  const int ny = 2 * n;
-  auto id = [&](int i, int j) { return bench::miura_node(n, i, j); };
-  std::vector<int> left, right;
-  for (int j = 2; j <= ny; j += 2) left.push_back(id(0, j));
-  for (int j = 2; j <= ny; j += 2) right.push_back(id(2 * n, j));
-  bench::add_support(d, {id(0, 0)}, {0, 1, 2});
-  bench::add_support(d, left, {0, 2});
-  bench::add_support(d, {id(2 * n, 0)}, {1, 2});
-  bench::add_support(d, right, {2});
-  DisplacementSpec push;
-  push.nodes.kind = NodeSelector::Kind::Set;
-  push.nodes.set = "centre";
-  push.value[2] = -displacement;
-  d.displacements.push_back(push);
-  return d;
-}
-
 struct Row {
   int n = 0, nodes = 0, dofs = 0, free = 0;
   long nnz = 0;
@@ -140,7 +118,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     SceneInstance scene;
     try {
-      SceneBuilder builder(loader, miura_scene(n, args.displacement));
+      SceneBuilder builder(loader, bench::pushed_sheet(n, args.displacement));
       scene = builder.build();
     } catch (const std::exception& e) {
       std::fprintf(stderr, "n = %d: cannot build the scene: %s\n", n, e.what());

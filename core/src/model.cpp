@@ -204,21 +204,24 @@ namespace {
 // f_e(X0) U1_e(u, X0), so dE/dX0 gains U1_e df_e/dX0 and dR/dX0 gains g1_e df_e/dX0^T, where
 // df_e/dX0 includes df_e/ds ds/dX0 for the model's length scale s: summed over the elements
 // first, that chain is one rank-one term.
-void add_factor_sensitivities(const Model& m, const Eigen::VectorXd& x, Eigen::VectorXd* gX,
-                              std::vector<Eigen::Triplet<double>>* trip) {
+// `mixed(row, col, value)` receives every entry of dR/dX0 (row = u, column = X0) the factors add,
+// when `with_mixed` (a template, not a std::function: it is called for every element matrix entry).
+template <class Mixed>
+void add_factor_sensitivities(const Model& m, const Eigen::VectorXd& x, Eigen::VectorXd* gX, bool with_mixed,
+                              const Mixed& mixed) {
   Local L;
   double sU = 0;
   Eigen::VectorXd sg;
-  if (trip) sg.setZero(m.num_dofs());
+  if (with_mixed) sg.setZero(m.num_dofs());
   auto add = [&](const FactorGradient& d, double d_scale) {
     for (const auto& [dof, v] : d) {
       if (gX) (*gX)[dof] += L.U1 * v;
-      if (trip)
-        for (int a = 0; a < L.ndof; ++a) trip->emplace_back(L.dofs[a], dof, L.g1[a] * v);
+      if (with_mixed)
+        for (int a = 0; a < L.ndof; ++a) mixed(L.dofs[a], dof, L.g1[a] * v);
     }
     if (d_scale == 0) return;
     sU += L.U1 * d_scale;
-    if (trip)
+    if (with_mixed)
       for (int a = 0; a < L.ndof; ++a) sg[L.dofs[a]] += L.g1[a] * d_scale;
   };
   for (const auto& b : m.bars) {
@@ -233,36 +236,48 @@ void add_factor_sensitivities(const Model& m, const Eigen::VectorXd& x, Eigen::V
   }
   for (const auto& [dof, v] : m.length_scale_dX0) {
     if (gX) (*gX)[dof] += sU * v;
-    if (trip)
+    if (with_mixed)
       for (int r = 0; r < sg.size(); ++r)
-        if (sg[r] != 0) trip->emplace_back(r, dof, sg[r] * v);
+        if (sg[r] != 0) mixed(r, dof, sg[r] * v);
   }
+}
+
+// The element loop of reference_sensitivities: gX and every entry of dR/dX0 through `mixed`.
+template <class Mixed>
+void reference_loop(const Model& m, const Eigen::VectorXd& u, Eigen::VectorXd* gX, bool with_mixed,
+                    const Mixed& mixed) {
+  const Eigen::VectorXd x = m.X0 + u;
+  int want = 0;
+  if (gX) {
+    want |= kRefGrad;
+    gX->setZero(m.num_dofs());
+  }
+  if (with_mixed) want |= kMixed;
+  for_each_element(m, x, want, [&](const Local& L, const Family&) {
+    if (gX)
+      for (int a = 0; a < L.ndof; ++a) (*gX)[L.dofs[a]] += L.gX[a];
+    if (with_mixed)
+      for (int a = 0; a < L.ndof; ++a)
+        for (int b = 0; b < L.ndof; ++b) mixed(L.dofs[a], L.dofs[b], L.KuX(a, b));
+  });
+  add_factor_sensitivities(m, x, gX, with_mixed, mixed);
 }
 }  // namespace
 
 void Model::reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* gX,
                                     Eigen::SparseMatrix<double>* KuX) const {
-  const Eigen::VectorXd x = X0 + u;
-  const int n = num_dofs();
-  int want = 0;
-  if (gX) {
-    want |= kRefGrad;
-    gX->setZero(n);
-  }
   std::vector<Eigen::Triplet<double>> trip;
-  if (KuX) want |= kMixed;
-  for_each_element(*this, x, want, [&](const Local& L, const Family&) {
-    if (gX)
-      for (int a = 0; a < L.ndof; ++a) (*gX)[L.dofs[a]] += L.gX[a];
-    if (KuX)
-      for (int a = 0; a < L.ndof; ++a)
-        for (int b = 0; b < L.ndof; ++b) trip.emplace_back(L.dofs[a], L.dofs[b], L.KuX(a, b));
-  });
-  add_factor_sensitivities(*this, x, gX, KuX ? &trip : nullptr);
+  reference_loop(*this, u, gX, KuX != nullptr, [&trip](int r, int c, double v) { trip.emplace_back(r, c, v); });
   if (KuX) {
-    KuX->resize(n, n);
+    KuX->resize(num_dofs(), num_dofs());
     KuX->setFromTriplets(trip.begin(), trip.end());
   }
+}
+
+Eigen::VectorXd Model::mixed_sensitivity_product(const Eigen::VectorXd& u, const Eigen::VectorXd& w) const {
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(num_dofs());
+  reference_loop(*this, u, nullptr, true, [&](int r, int c, double v) { out[c] += w[r] * v; });
+  return out;
 }
 
 // ---------------------------------------------------------------------------------------------

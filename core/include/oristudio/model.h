@@ -103,6 +103,9 @@ class Model {
   /// Element factors that follow X0 (area_factor_dX0, stiffness_factor_dX0, length_scale_dX0)
   /// are differentiated too.
   void reference_sensitivities(const Eigen::VectorXd& u, Eigen::VectorXd* gX, Eigen::SparseMatrix<double>* KuX) const;
+  /// KuX^T w (size num_dofs()) for a weight w over the dofs (size num_dofs()), without forming
+  /// KuX: the adjoint's lambda^T dR/dX0 in one element loop (adjoint.h).
+  Eigen::VectorXd mixed_sensitivity_product(const Eigen::VectorXd& u, const Eigen::VectorXd& w) const;
 
   /// Sparsity pattern of K (computed from the element connectivity; reusable).
   std::vector<Eigen::Triplet<double>> stiffness_pattern() const;
