@@ -10,9 +10,9 @@
 //
 //   oristudio_bench_shape [--n 10] [--repeat 5] [--increments 5]
 //
-// Timings are the minimum over the repeats (wall clock; the machine is shared).
+// Timings are process CPU times, the minimum over the repeats (the machine is shared).
 #include <algorithm>
-#include <chrono>
+#include <map>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
@@ -30,18 +30,26 @@ using namespace oristudio;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
 [[noreturn]] void usage(const char* why) {
   std::fprintf(stderr, "%s\nusage: oristudio_bench_shape [--n 10] [--repeat 5] [--increments 5]\n", why);
   std::exit(2);
 }
 
+// Process CPU seconds of f() (the machine is shared: wall time counts the other processes too).
+template <class F>
+double cpu(F&& f) {
+  const double c0 = bench::cpu_seconds();
+  f();
+  return bench::cpu_seconds() - c0;
+}
+
 struct Split {
-  double forward = 1e300, gradient = 1e300, partials = 1e300, adjoint = 1e300, geometry = 1e300;
-  double newton = 1e300;  // one Newton iteration of the forward path
-  int iterations = 0;
+  double build = 1e300, path = 1e300, newton = 1e300;             // scene, path, one Newton iteration
+  double partials = 1e300, adjoint = 1e300, chain = 1e300;        // the gradient's parts
+  double fresh = 1e300, matrix = 1e300;                            // the same without the path's factorization
+  AdjointStats stats;
+  int iterations = 0, free = 0;
+  double gradient() const { return partials + adjoint + chain; }
 };
 
 void keep_min(double& a, double b) { a = std::min(a, b); }
@@ -97,52 +105,68 @@ int main(int argc, char** argv) {
   };
   std::printf("OriStudio shape design at scale: Miura %dx%d, centre pushed down by 1 in %d increments\n", n, n,
               increments);
-  std::printf("design: z of every interior node, %zu variables; minimum of %d runs (wall seconds)\n\n", vars.size(),
+  std::printf("design: z of every interior node, %zu variables; minimum of %d runs (process CPU time)\n\n", vars.size(),
               repeat);
-  std::printf("%-32s %6s %7s %10s %10s %10s %10s %10s %10s %8s\n", "objective", "free", "Newton", "forward ms",
-              "iter ms", "grad ms", "partial ms", "adjoint ms", "dX0/dp ms", "grad/it");
+  std::printf("%-32s %5s %6s %8s %8s %8s | %8s %8s %8s %8s %7s | %8s %8s\n", "objective", "free", "Newton", "scene", "path",
+              "iter", "grad", "partial", "adjoint", "dJ/dp", "grad/it", "fresh", "dX0/dp");
   for (const auto& [label, objectives] : cases) {
     Split s;
-    int free = 0;
     for (int r = 0; r < repeat; ++r) {
-      auto t0 = Clock::now();
-      const DesignEvaluation f = evaluate_design(builder, vars, objectives, po, p, false);
-      keep_min(s.forward, since(t0));
-      t0 = Clock::now();
-      const DesignEvaluation g = evaluate_design(builder, vars, objectives, po, p, true);
-      keep_min(s.gradient, since(t0) - s.forward);
-      if (!f.ok || !g.ok) {
-        std::fprintf(stderr, "%s: %s\n", label.c_str(), (f.ok ? g : f).message.c_str());
+      std::map<std::string, double> over;
+      std::vector<CoordinateAssignment> coords;
+      design_to_scene(vars, p, &over, &coords);
+      SceneInstance scene;
+      keep_min(s.build, cpu([&] { scene = builder.build(over, coords); }));
+      PathOptions kept = po;
+      kept.keep_factorization = true;
+      PathResult path;
+      const double t_path = cpu([&] { path = solve_path(scene.model, scene.bc, kept); });
+      if (!path.summary.ok()) {
+        std::fprintf(stderr, "%s: %s\n", label.c_str(), path.summary.message.c_str());
         return 3;
       }
-      s.iterations = g.path.timings.newton_iterations;
-      free = g.path.timings.free_dofs;
-      keep_min(s.newton, g.path.timings.total_seconds / std::max(1, s.iterations));
-      // The same gradient piece by piece.
-      ObjectiveContext ctx{g.scene.model, g.scene.bc, g.path};
-      double partials = 0, adjoint = 0;
-      for (const auto& wo : objectives) {
-        t0 = Clock::now();
-        const ObjectiveValue v = wo.objective->evaluate(ctx, true);
-        partials += since(t0);
-        t0 = Clock::now();
-        const AdjointResult a = adjoint_gradient(ctx, v);
-        adjoint += since(t0);
-        if (!a.ok) return 3;
-      }
-      keep_min(s.partials, partials);
-      keep_min(s.adjoint, adjoint);
-      t0 = Clock::now();
-      const Eigen::MatrixXd J = geometry_jacobian(builder, vars, p, nullptr);
-      keep_min(s.geometry, since(t0));
+      keep_min(s.path, t_path);
+      s.iterations = path.timings.newton_iterations;
+      s.free = path.timings.free_dofs;
+      keep_min(s.newton, t_path / std::max(1, s.iterations));
+      const ObjectiveContext ctx{scene.model, scene.bc, path};
+      std::vector<ObjectiveValue> values;
+      keep_min(s.partials, cpu([&] {
+                 for (const auto& wo : objectives) values.push_back(wo.objective->evaluate(ctx, true));
+               }));
+      // As evaluate_design does: all objectives' terms in one adjoint.
+      ObjectiveValue all;
+      Eigen::VectorXd dJdX;
+      AdjointSolver adjoint(ctx);
+      keep_min(s.adjoint, cpu([&] {
+                 for (size_t k = 0; k < values.size(); ++k) add_weighted_terms(values[k], objectives[k].weight, &all);
+                 dJdX = adjoint.gradient(all).dJ_dX0;
+               }));
+      s.stats = adjoint.stats();
+      bool numerical = false;
+      Eigen::VectorXd g;
+      keep_min(s.chain, cpu([&] { g = design_gradient(builder, vars, p, scene, dJdX, &numerical); }));
+      // Without the path's factorization (a new pattern, analysis and factorization per design).
+      PathResult plain = path;
+      plain.factorization.reset();
+      const ObjectiveContext fresh_ctx{scene.model, scene.bc, plain};
+      keep_min(s.fresh, cpu([&] {
+                 AdjointSolver fresh(fresh_ctx);
+                 fresh.gradient(all);
+               }));
+      keep_min(s.matrix, cpu([&] { geometry_jacobian(builder, vars, p, nullptr).transpose() * dJdX; }));
     }
-    std::printf("%-32s %6d %7d %10.2f %10.3f %10.3f %10.3f %10.3f %10.3f %8.2f\n", label.c_str(), free, s.iterations,
-                1e3 * s.forward, 1e3 * s.newton, 1e3 * s.gradient, 1e3 * s.partials, 1e3 * s.adjoint,
-                1e3 * s.geometry, s.gradient / s.newton);
+    std::printf("%-32s %5d %6d %8.2f %8.2f %8.3f | %8.3f %8.3f %8.3f %8.3f %7.2f | %8.3f %8.3f\n", label.c_str(), s.free,
+                s.iterations, 1e3 * s.build, 1e3 * s.path, 1e3 * s.newton, 1e3 * s.gradient(), 1e3 * s.partials, 1e3 * s.adjoint,
+                1e3 * s.chain, s.gradient() / s.newton, 1e3 * s.fresh, 1e3 * s.matrix);
+    std::printf("%-32s adjoint: %d solves, %d with the path's factorization (%d refinement steps), %d factorizations\n",
+                "", s.stats.solves, s.stats.reused, s.stats.refinement_steps, s.stats.factorizations);
   }
   std::printf(
-      "\n(forward = one analysis of the design: scene + path; iter = the path's time per Newton iteration;\n"
-      " grad = evaluate_design with the gradient minus without; partial = the objectives' dJ/du, dJ/dX0;\n"
-      " adjoint = adjoint_gradient (the solves and lambda^T dR/dX0); dX0/dp = geometry_jacobian.)\n");
+      "\n(process CPU ms, minimum of the runs. scene = its build; path = the analysis; iter = path / Newton\n"
+      " iterations; grad = partial (the objectives' dJ/du, dJ/dX0) + adjoint (AdjointSolver from the path's\n"
+      " factorization: the solves and lambda^T dR/dX0) + dJ/dp (design_gradient); grad/it = the issue's ratio,\n"
+      " goal <= 1.5. fresh = the adjoint without the path's factorization; dX0/dp = the dense\n"
+      " geometry_jacobian route to dJ/dp.)\n");
   return 0;
 }

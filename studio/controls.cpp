@@ -25,6 +25,9 @@ std::string selection_label(const NodeSelector& s) {
     case NodeSelector::Kind::Boundary:
       m << "the boundary nodes";
       break;
+    case NodeSelector::Kind::Interior:
+      m << "the interior nodes";
+      break;
     case NodeSelector::Kind::Nearest:
       m << "the node nearest (" << s.point[0] << ", " << s.point[1] << ", " << s.point[2] << ")";
       break;

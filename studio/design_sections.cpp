@@ -2,6 +2,7 @@
 // schedule.
 #include <algorithm>
 #include <map>
+#include <set>
 
 #include <oristudio/text.h>
 
@@ -87,6 +88,78 @@ std::optional<std::vector<CoordinateLink>> read_links(LoadState& s, const YAML::
   return out;
 }
 
+// lower and upper of a design entry, lower < upper; false: reported.
+bool read_bounds(LoadState& s, const YAML::Node& e, const std::string& path, double* lower, double* upper) {
+  auto lo = s.r.real(e["lower"], path + ".lower");
+  auto hi = s.r.real(e["upper"], path + ".upper");
+  if (!lo || !hi) return false;
+  if (!(*lo < *hi)) {
+    s.r.error(e, path, "lower must be smaller than upper");
+    return false;
+  }
+  *lower = *lo;
+  *upper = *hi;
+  return true;
+}
+
+// A design[].nodes entry: the selection, its component, the bounds (move, or lower and upper) and
+// the mirrors, kept for expand_node_designs.
+void read_node_group(LoadState& s, const YAML::Node& e, const std::string& path) {
+  NodeDesignGroup g;
+  g.position = s.w.design.size();
+  g.node = e;
+  g.path = path;
+  for (const char* key : {"initial", "name"})
+    if (e[key]) {
+      s.r.error(e[key], path + "." + key,
+                std::string(key) + " does not go with nodes: each variable starts at its node's coordinate and is "
+                "named nodeN.c");
+      return;
+    }
+  if (!e["component"]) {
+    s.r.error(e, path + ".component", "missing required key 'component' (x, y or z)");
+    return;
+  }
+  auto sel = read_nodes(s, e["nodes"], path + ".nodes");
+  auto comp = s.r.component(e["component"], path + ".component");
+  if (!sel || !comp) return;
+  g.nodes = *sel;
+  g.component = *comp;
+  if (static_cast<bool>(e["move"]) == (e["lower"] || e["upper"])) {
+    s.r.error(e, path, "bound the variables of nodes by move (each coordinate -/+ move) or by lower and upper");
+    return;
+  }
+  if (e["move"]) {
+    auto m = s.r.real(e["move"], path + ".move");
+    if (!m) return;
+    if (!(*m > 0)) {
+      s.r.error(e["move"], path + ".move", "move must be positive");
+      return;
+    }
+    g.move = *m;
+  } else if (!read_bounds(s, e, path, &g.lower, &g.upper)) {
+    return;
+  }
+  if (const YAML::Node m = e["mirror"]) {
+    if (!m.IsSequence() || m.size() == 0) {
+      s.r.error(m, path + ".mirror", "expected a list of axes (x, y or z), got " + Reader::shown(m));
+      return;
+    }
+    for (size_t j = 0; j < m.size(); ++j) {
+      auto a = s.r.component(m[j], path + ".mirror[" + std::to_string(j) + "]");
+      if (!a) return;
+      if (*a == g.component) {
+        s.r.error(m[j], path + ".mirror[" + std::to_string(j) + "]",
+                  "a mirror normal to the designed component maps X to 2c - X, which one variable times a factor "
+                  "cannot express: mirror about the other axes");
+        return;
+      }
+      if (std::find(g.mirror.begin(), g.mirror.end(), *a) == g.mirror.end()) g.mirror.push_back(*a);
+    }
+  }
+  s.node_designs.push_back(g);
+}
+
 // What a variable drives, for "listed twice": "h0", or "node 4 z" per coordinate.
 std::vector<std::string> driven(const DesignVariable& v, const std::vector<IndexRef>& indices, size_t first_index) {
   if (!v.is_coordinate()) return {"parameter " + v.name};
@@ -105,17 +178,31 @@ void read_design(LoadState& s) {
   std::map<std::string, std::string> owner;  // what a variable drives -> where it was given
   for_entries(s, s.root["design"], "design", [&](const YAML::Node& e, const std::string& path) {
     DesignVariable v;
-    const int forms = (e["param"] ? 1 : 0) + (e["node"] ? 1 : 0) + (e["coordinates"] ? 1 : 0);
+    const int forms = (e["param"] ? 1 : 0) + (e["node"] ? 1 : 0) + (e["coordinates"] ? 1 : 0) + (e["nodes"] ? 1 : 0);
     if (forms != 1) {
       s.r.error(e, path,
                 "give exactly one of: param (a pattern parameter), node + component (one coordinate), "
-                "coordinates (linked coordinates)");
+                "coordinates (linked coordinates), nodes + component (a coordinate of every node of a selection)");
+      return;
+    }
+    if (e["nodes"]) {
+      read_node_group(s, e, path);
       return;
     }
     if (e["component"] && !e["node"]) {
-      s.r.error(e["component"], path + ".component", "component goes with node");
+      s.r.error(e["component"], path + ".component", "component goes with node or nodes");
       return;
     }
+    for (const char* key : {"move", "mirror"})
+      if (e[key]) {
+        s.r.error(e[key], path + "." + key, std::string(key) + " goes with nodes");
+        return;
+      }
+    for (const char* key : {"lower", "upper"})
+      if (!e[key]) {
+        s.r.error(e, path + "." + key, std::string("missing required key '") + key + "'");
+        return;
+      }
     const size_t first_index = s.indices.size();
     if (e["param"]) {
       auto name = s.r.string(e["param"], path + ".param");
@@ -139,19 +226,11 @@ void read_design(LoadState& s) {
       if (!label) return;
       v.name = *label;
     }
-    auto lo = s.r.real(e["lower"], path + ".lower");
-    auto hi = s.r.real(e["upper"], path + ".upper");
-    if (!lo || !hi) return;
-    if (!(*lo < *hi)) {
-      s.r.error(e, path, "lower must be smaller than upper");
-      return;
-    }
-    v.lower = *lo;
-    v.upper = *hi;
+    if (!read_bounds(s, e, path, &v.lower, &v.upper)) return;
     v.initial = std::nan("");
     if (!v.is_coordinate() && s.w.scene.pattern_params.has(v.name)) v.initial = s.w.scene.pattern_params.real(v.name);
     if (e["initial"])
-      if (auto x = s.r.real(e["initial"], path + ".initial", *lo, *hi)) v.initial = *x;
+      if (auto x = s.r.real(e["initial"], path + ".initial", v.lower, v.upper)) v.initial = *x;
     if (!std::isnan(v.initial) && (v.initial < v.lower || v.initial > v.upper))
       s.r.error(e, path,
                 "the initial value " + std::to_string(v.initial) + " (from pattern.params) is outside [lower, upper]");
@@ -166,7 +245,91 @@ void read_design(LoadState& s) {
     if (twice) return;
     s.w.design.push_back(v);
     s.design_nodes.push_back(e);
+    s.design_paths.push_back(path);
   });
+}
+
+namespace {
+
+// The orbit of `node` under the mirrors of g among the selected nodes (first: node itself); empty
+// with *why when a mirror image is not a selected node.
+std::vector<int> mirror_orbit(const NodeDesignGroup& g, const Pattern& p, const std::vector<int>& selected, int node,
+                              double tol, std::string* why) {
+  std::vector<int> orbit = {node};
+  for (int axis : g.mirror) {
+    const double lo = p.nodes.col(axis).minCoeff(), hi = p.nodes.col(axis).maxCoeff(), c = 0.5 * (lo + hi);
+    const size_t members = orbit.size();
+    for (size_t k = 0; k < members; ++k) {
+      Eigen::RowVectorXd image = p.nodes.row(orbit[k]);
+      image[axis] = 2 * c - image[axis];
+      int found = -1;
+      for (int q : selected)
+        if ((p.nodes.row(q) - image).lpNorm<Eigen::Infinity>() <= tol) found = q;
+      if (found < 0) {
+        *why = "node " + std::to_string(orbit[k]) + " has no mirror image among the selected nodes about the plane " +
+               std::string(1, "xyz"[axis]) + " = " + std::to_string(c) + " (the pattern's mid-plane)";
+        return {};
+      }
+      if (std::find(orbit.begin(), orbit.end(), found) == orbit.end()) orbit.push_back(found);
+    }
+  }
+  return orbit;
+}
+
+}  // namespace
+
+void expand_node_designs(LoadState& s, const Pattern& pattern) {
+  std::set<std::pair<int, int>> driven_coords;
+  for (const auto& v : s.w.design)
+    for (const auto& l : v.coordinates) driven_coords.insert({l.node, l.component});
+  const double tol = 1e-9 * std::max(1.0, (pattern.nodes.colwise().maxCoeff() - pattern.nodes.colwise().minCoeff()).norm());
+  // From the last group: the positions of the earlier ones stay valid.
+  for (auto g = s.node_designs.rbegin(); g != s.node_designs.rend(); ++g) {
+    std::vector<int> selected;
+    try {
+      selected = select_nodes(pattern, g->nodes);
+    } catch (const std::exception& e) {
+      s.r.raw(e.what());
+      continue;
+    }
+    if (g->component >= pattern.dim) {
+      s.r.error(g->node["component"], g->path + ".component", "the pattern's nodes are " +
+                std::to_string(pattern.dim) + "D: no component " + std::string(1, "xyz"[g->component]));
+      continue;
+    }
+    std::vector<DesignVariable> vars;
+    std::set<int> done;
+    for (int node : selected) {
+      if (done.count(node)) continue;
+      std::string why;
+      const std::vector<int> orbit = mirror_orbit(*g, pattern, selected, node, tol, &why);
+      const double x = pattern.nodes(node, g->component);
+      for (int q : orbit)
+        if (why.empty() && std::abs(pattern.nodes(q, g->component) - x) > tol)
+          why = "nodes " + std::to_string(node) + " and " + std::to_string(q) + " are mirror images but their " +
+                std::string(1, "xyz"[g->component]) + " differ: the pattern is not symmetric";
+      for (int q : orbit)
+        if (why.empty() && !driven_coords.insert({q, g->component}).second)
+          why = "node " + std::to_string(q) + " " + std::string(1, "xyz"[g->component]) +
+                " is already a design variable: list each once";
+      if (!why.empty()) {
+        s.r.error(g->node, g->path, why);
+        break;
+      }
+      DesignVariable v;
+      v.name = "node" + std::to_string(node) + "." + std::string(1, "xyz"[g->component]);
+      for (int q : orbit) v.coordinates.push_back({q, g->component, 1.0});
+      done.insert(orbit.begin(), orbit.end());
+      v.initial = x;
+      v.lower = g->move > 0 ? x - g->move : g->lower;
+      v.upper = g->move > 0 ? x + g->move : g->upper;
+      vars.push_back(v);
+    }
+    s.w.design.insert(s.w.design.begin() + g->position, vars.begin(), vars.end());
+    s.design_nodes.insert(s.design_nodes.begin() + g->position, vars.size(), g->node);
+    s.design_paths.insert(s.design_paths.begin() + g->position, vars.size(), g->path);
+  }
+  s.node_designs.clear();
 }
 
 void read_constraints(LoadState& s) {

@@ -110,8 +110,6 @@ void read_materials(LoadState& s) {
   }
 }
 
-namespace {
-
 std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const std::string& path) {
   NodeSelector sel;
   sel.where = s.r.where(n, path);
@@ -128,6 +126,7 @@ std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const 
     const std::string v = n.Scalar();
     sel.kind = v == "all"        ? NodeSelector::Kind::All
                : v == "boundary" ? NodeSelector::Kind::Boundary
+               : v == "interior" ? NodeSelector::Kind::Interior
                                  : NodeSelector::Kind::Set;
     sel.set = v;  // a named set of the pattern
     return sel;
@@ -135,7 +134,7 @@ std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const 
   if (!n.IsMap()) {
     s.r.error(
         n, path,
-        "expected a node selection (a node set, a list of ids, all, boundary, or a mapping), got " + Reader::shown(n));
+        "expected a node selection (a node set, a list of ids, all, boundary, interior, or a mapping), got " + Reader::shown(n));
     return std::nullopt;
   }
   const auto keys = s.r.keys(n, path, {"ids", "set", "nearest", "below", "above", "axis"});
@@ -146,7 +145,7 @@ std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const 
   if (forms.size() != 1) {
     s.r.error(n, path,
               "a node selection needs exactly one of: ids, set, nearest, below, above (or a list of ids, or "
-              "'all' / 'boundary')");
+              "'all' / 'boundary' / 'interior')");
     return std::nullopt;
   }
   const std::string form = forms[0], fpath = path + "." + form;
@@ -193,6 +192,8 @@ std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const 
   }
   return sel;
 }
+
+namespace {
 
 // {x: 1, y: 2}: a value per component (NaN where none is given).
 std::optional<std::array<double, 3>> read_components(LoadState& s, const YAML::Node& n, const std::string& path,

@@ -62,7 +62,7 @@ void check_combinations(LoadState& s) {
   Workflow& w = s.w;
   Reader& r = s.r;
   const YAML::Node& root = s.root;
-  w.optimize = !w.design.empty();
+  w.optimize = !w.design.empty() || !s.node_designs.empty();
   if (drive(w) == PathDrive::Displacements && root["loads"] && !w.scene.loads.empty())
     w.warnings.push_back(r.where(root["loads"], "loads") +
                          ": loads have no effect under displacement control (analysis.control: load uses them)");
@@ -106,6 +106,8 @@ void check_scene(LoadState& s) {
     if (!r.ok()) return;  // nothing below may meet an index that does not exist
     check_displacements(s, pattern);
     const SceneInstance inst = sb.build();
+    expand_node_designs(s, inst.pattern);
+    if (!r.ok()) return;
     w.pattern_report = inst.pattern.report;  // an importer's summary: validate prints it, run writes it
     for (const auto& m : inst.pattern.report.warnings)
       w.warnings.push_back(r.where(root["pattern"], "pattern") + ": " + m);
@@ -124,7 +126,7 @@ void check_scene(LoadState& s) {
     }
     for (size_t k = 0; k < w.design.size(); ++k) {
       auto& v = w.design[k];
-      const std::string path = "design[" + std::to_string(k) + "]";
+      const std::string& path = s.design_paths[k];
       for (const auto& l : v.coordinates)
         if (l.component >= inst.pattern.dim)
           r.error(s.design_nodes[k], path,

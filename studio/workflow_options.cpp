@@ -166,7 +166,7 @@ const OptionSpecList<Workflow>& workflow_options() {
 
 const std::vector<StructuredKey>& structured_keys() {
   static const char* nodes =
-      "node selection: a node set of the pattern, [ids], all, boundary, {ids: [...]}, {set: NAME}, "
+      "node selection: a node set of the pattern, [ids], all, boundary, interior, {ids: [...]}, {set: NAME}, "
       "{nearest: [x, y, z]}, {below: V, axis: z}, {above: V, axis: z}";
   static const std::vector<StructuredKey> k = {
       {"name", "string", false, "the workflow's name (default: the file name without its extension)"},
@@ -200,9 +200,14 @@ const std::vector<StructuredKey>& structured_keys() {
       {"design[].coordinates[].node", "integer", true, "a node of the pattern"},
       {"design[].coordinates[].component", "x, y or z", true, "its component"},
       {"design[].coordinates[].factor", "real, non-zero", false, "X = factor * value (default 1)"},
+      {"design[].nodes", nodes, false,
+       "... or one variable per node of a selection (with component; e.g. interior): the node's coordinate"},
+      {"design[].mirror", "list of x, y, z", false,
+       "nodes: one variable per orbit of the mirrors about the pattern's mid-planes normal to these axes"},
+      {"design[].move", "real > 0", false, "nodes: each variable bounded to its coordinate -/+ move (or lower, upper)"},
       {"design[].name", "string", false, "a label for a coordinate variable (default nodeN.c)"},
-      {"design[].lower", "real", true, "lower bound"},
-      {"design[].upper", "real", true, "upper bound (greater than lower)"},
+      {"design[].lower", "real", false, "lower bound (required unless nodes with move)"},
+      {"design[].upper", "real", false, "upper bound (greater than lower; required unless nodes with move)"},
       {"design[].initial", "real", false, "initial value (default: the pattern's value)"},
       {"constraints", "list of {kind, ...}", false, "geometric constraints of a design, with analytic gradients"},
       {"constraints[].kind", "developability, kawasaki or reach", true,

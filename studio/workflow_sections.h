@@ -21,6 +21,18 @@ struct IndexRef {
   std::string path;
 };
 
+/// A design entry over a node selection (design[].nodes), expanded into one coordinate variable
+/// per node (or per mirror orbit) once the pattern is known (expand_node_designs).
+struct NodeDesignGroup {
+  size_t position = 0;  ///< where its variables go in Workflow::design
+  NodeSelector nodes;
+  int component = 2;
+  double lower = 0, upper = 0, move = 0;  ///< move > 0: bounds are the coordinate -/+ move
+  std::vector<int> mirror;                ///< axes of the mirror planes
+  YAML::Node node;
+  std::string path;
+};
+
 /// What the section parsers share while one workflow is read.
 struct LoadState {
   Reader& r;
@@ -30,6 +42,8 @@ struct LoadState {
   std::vector<IndexRef> indices;                 ///< to check against the pattern
   std::vector<std::string> pattern_real_params;  ///< real parameters of the pattern plugin
   std::vector<YAML::Node> design_nodes;          ///< the YAML entry of each design variable
+  std::vector<std::string> design_paths;         ///< its key path ("design[3]")
+  std::vector<NodeDesignGroup> node_designs;     ///< design[].nodes entries, to expand
 
   /// An index (>= 0, 64-bit), remembered for check_indices(); the value to store in an int
   /// field (a value beyond int is refused by check_indices before anything uses it).
@@ -54,6 +68,9 @@ void for_entries(LoadState& s, const YAML::Node& list, const std::string& key, R
   }
 }
 
+/// A node selection (the `nodes` of supports, loads, displacements, design); nullopt: reported.
+std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const std::string& path);
+
 void read_plugin_paths(LoadState& s);
 void read_pattern(LoadState& s);
 void read_materials(LoadState& s);
@@ -66,6 +83,8 @@ void read_calibration(LoadState& s);
 void read_merlin2_steps(LoadState& s);
 void read_objective(LoadState& s);
 void read_design(LoadState& s);
+/// The design[].nodes entries as coordinate variables of `pattern`, in place in Workflow::design.
+void expand_node_designs(LoadState& s, const Pattern& pattern);
 void read_constraints(LoadState& s);
 /// stages.schedule
 void read_schedule(LoadState& s);

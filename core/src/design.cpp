@@ -81,6 +81,76 @@ Eigen::MatrixXd geometry_jacobian(const SceneBuilder& scene, const std::vector<D
   return J;
 }
 
+Eigen::VectorXd design_gradient(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
+                                const Eigen::VectorXd& p, const SceneInstance& built, const Eigen::VectorXd& dJdX,
+                                bool* numerical) {
+  const bool direct = built.model.num_nodes() == built.pattern.num_nodes() &&
+                      std::all_of(vars.begin(), vars.end(), [](const DesignVariable& v) { return v.is_coordinate(); });
+  *numerical = false;
+  if (!direct) return geometry_jacobian(scene, vars, p, numerical).transpose() * dJdX;
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(vars.size());
+  const int dim = built.model.dim;
+  for (size_t k = 0; k < vars.size(); ++k)
+    for (const auto& l : vars[k].coordinates) g[k] += l.factor * dJdX[l.node * dim + l.component];
+  return g;
+}
+
+namespace {
+
+// The rest of evaluate_design once the path is solved: J, dJ/dX0 by the adjoint (one
+// AdjointSolver for all objectives, from the path's factorization), dJ/dp. False with ev.message.
+bool objective_and_gradient(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
+                            const std::vector<WeightedObjective>& objectives, const Eigen::VectorXd& p,
+                            bool with_gradient, DesignEvaluation& ev) {
+  if (!ev.path.summary.ok()) {
+    ev.message = "analysis failed: " + ev.path.summary.message;
+    return false;
+  }
+  ObjectiveContext ctx{ev.scene.model, ev.scene.bc, ev.path};
+  // All objectives' terms in one adjoint (weighted): one system per state, whichever objective
+  // its terms come from.
+  ObjectiveValue all;
+  std::string names;
+  ev.objective = 0;
+  for (const auto& wo : objectives) {
+    ObjectiveValue v = wo.objective->evaluate(ctx, with_gradient);
+    if (!v.ok()) {
+      ev.objective_error = v.status == ObjectiveStatus::Error;
+      ev.message = (ev.objective_error && !wo.where.empty() ? wo.where + ": " : std::string()) + "objective '" +
+                   wo.name + (ev.objective_error ? "': " : "' is undefined at this design: ") + v.message;
+      return false;
+    }
+    ev.objective += wo.weight * v.value;
+    add_weighted_terms(std::move(v), wo.weight, &all);
+    names += (names.empty() ? "'" : ", '") + wo.name + "'";
+  }
+  if (with_gradient) {
+    AdjointSolver adjoint(ctx);
+    const AdjointResult a = adjoint.gradient(all);
+    if (!a.ok) {
+      ev.message = (objectives.size() == 1 ? "objective " : "objectives ") + names + ": " + a.message;
+      return false;
+    }
+    const Eigen::VectorXd& dJdX = a.dJ_dX0;
+    bool numerical = false;
+    ev.gradient = design_gradient(scene, vars, p, ev.scene, dJdX, &numerical);
+    ev.numerical_geometry_jacobian = numerical;
+    ev.dJ_dX0 = dJdX;
+  }
+  if (!std::isfinite(ev.objective)) {
+    ev.message = "objective is not finite";
+    return false;
+  }
+  // A gradient that overflowed would reach NLopt and the history as NaN: a failed evaluation.
+  if (with_gradient && !ev.gradient.allFinite()) {
+    ev.message = "the objective's design gradient is not finite";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
                                  const std::vector<WeightedObjective>& objectives, const PathOptions& path_options,
                                  const Eigen::VectorXd& p, bool with_gradient) {
@@ -95,49 +165,12 @@ DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<De
     ev.message = std::string("infeasible design: ") + e.what();
     return ev;
   }
-  ev.path = solve_path(ev.scene.model, ev.scene.bc, path_options);
-  if (!ev.path.summary.ok()) {
-    ev.ok = false;
-    ev.message = "analysis failed: " + ev.path.summary.message;
-    return ev;
-  }
-  ObjectiveContext ctx{ev.scene.model, ev.scene.bc, ev.path};
-  Eigen::VectorXd dJdX = Eigen::VectorXd::Zero(ev.scene.model.num_dofs());
-  ev.objective = 0;
-  for (const auto& wo : objectives) {
-    ObjectiveValue v = wo.objective->evaluate(ctx, with_gradient);
-    if (!v.ok()) {
-      ev.ok = false;
-      ev.objective_error = v.status == ObjectiveStatus::Error;
-      ev.message = (ev.objective_error && !wo.where.empty() ? wo.where + ": " : std::string()) + "objective '" +
-                   wo.name + (ev.objective_error ? "': " : "' is undefined at this design: ") + v.message;
-      return ev;
-    }
-    ev.objective += wo.weight * v.value;
-    if (with_gradient) {
-      AdjointResult a = adjoint_gradient(ctx, v);
-      if (!a.ok) {
-        ev.ok = false;
-        ev.message = "objective '" + wo.name + "': " + a.message;
-        return ev;
-      }
-      dJdX += wo.weight * a.dJ_dX0;
-    }
-  }
-  if (with_gradient) {
-    bool numerical = false;
-    const Eigen::MatrixXd J = geometry_jacobian(scene, vars, p, &numerical);
-    ev.numerical_geometry_jacobian = numerical;
-    ev.gradient = J.transpose() * dJdX;
-    ev.dJ_dX0 = dJdX;
-  }
-  ev.ok = std::isfinite(ev.objective);
-  if (!ev.ok) ev.message = "objective is not finite";
-  // A gradient that overflowed would reach NLopt and the history as NaN: a failed evaluation.
-  if (ev.ok && with_gradient && !ev.gradient.allFinite()) {
-    ev.ok = false;
-    ev.message = "the objective's design gradient is not finite";
-  }
+  PathOptions po = path_options;
+  po.keep_factorization = with_gradient;  // the adjoint starts from the path's factorization
+  ev.path = solve_path(ev.scene.model, ev.scene.bc, po);
+  ev.ok = objective_and_gradient(scene, vars, objectives, p, with_gradient, ev);
+  // The kept factorization refers to ev.scene.model where it is now: not past this function.
+  ev.path.factorization.reset();
   return ev;
 }
 

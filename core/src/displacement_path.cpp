@@ -93,7 +93,7 @@ PathResult DisplacementPath::run() {
   }
   std::ostringstream m;
   m << "path completed: " << res_.states.size() - 1 << " increments, " << total_newton_ << " Newton iterations";
-  c_.finish(res_, Termination::Converged, m.str(), total_newton_);
+  c_.finish(res_, Termination::Converged, m.str(), total_newton_, opt_.keep_factorization);
   return std::move(res_);
 }
 

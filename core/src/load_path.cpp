@@ -305,7 +305,8 @@ PathResult LoadPath::run() {
     if (opt_.max_displacement > 0 && std::abs(U[monitored_]) >= opt_.max_displacement) break;
   }
   c_.finish(res_, Termination::Converged,
-            "load path completed: " + std::to_string(res_.states.size() - 1) + " increments", total_);
+            "load path completed: " + std::to_string(res_.states.size() - 1) + " increments", total_,
+            opt_.keep_factorization);
   return std::move(res_);
 }
 

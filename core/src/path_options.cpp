@@ -42,9 +42,28 @@ bool parse_stability_labels(const std::string& name, StabilityLabels* labels) {
   return false;
 }
 
+const OptionSpecList<NewtonAcceleration>& NewtonAcceleration::Declared() {
+  static const OptionSpecList<NewtonAcceleration> d = [] {
+    OptionSpecList<NewtonAcceleration> o;
+    o.boolean("predicted_stop", &NewtonAcceleration::predicted_stop,
+              "stop an increment once the residual has converged and the predicted next correction "
+              "|du_k|^2 / |du_k-1| is below the correction tolerance (one factorization fewer per increment)");
+    o.real("reuse_below", &NewtonAcceleration::reuse_below,
+           "re-use the last factorization (chord steps) while |du| < this * size and each step contracts the "
+           "correction by half; 0: off")
+        .at_least(0)
+        .less_than(1);
+    o.boolean("secant_predictor", &NewtonAcceleration::secant_predictor,
+              "start an increment from the secant through the last two converged states (falls back to the "
+              "tangent predictor)");
+    return o;
+  }();
+  return d;
+}
+
 bool NewtonAcceleration::IsValid(std::string* error) const {
-  if (reuse_below >= 0 && reuse_below < 1) return true;
-  if (error) *error = "acceleration.reuse_below must be in [0, 1)";
+  if (Declared().check(*this, error)) return true;
+  if (error) *error = "acceleration." + *error;
   return false;
 }
 
@@ -70,6 +89,7 @@ const OptionSpecList<NewtonOptions>& NewtonOptions::Declared() {
     o.integer("max_line_search", &NewtonOptions::max_line_search, "halvings of a step by the line search")
         .at_least(0)
         .at_most(1000);
+    o.include("acceleration.", &NewtonOptions::acceleration, NewtonAcceleration::Declared());
     return o;
   }();
   return d;
@@ -168,6 +188,7 @@ const OptionSpecList<LoadControlOptions>& LoadControlOptions::Declared() {
     o.real("max_displacement", &LoadControlOptions::max_displacement,
            "stop once |monitored displacement| reaches this (0: no limit)")
         .at_least(0);
+    o.include("acceleration.", &LoadControlOptions::acceleration, NewtonAcceleration::Declared());
     return o;
   }();
   return d;

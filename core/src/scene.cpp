@@ -74,6 +74,12 @@ std::vector<int> select_nodes(const Pattern& p, const NodeSelector& s) {
     case NodeSelector::Kind::Boundary:
       out = boundary_nodes(p);
       break;
+    case NodeSelector::Kind::Interior: {
+      const std::vector<int> b = boundary_nodes(p);
+      for (int n = 0; n < nn; ++n)
+        if (!std::binary_search(b.begin(), b.end(), n)) out.push_back(n);
+      break;
+    }
     case NodeSelector::Kind::Nearest: {
       int best = -1;
       double bd = 0;

@@ -2,6 +2,9 @@
 #include "solve_context.h"
 
 #include <limits>
+#include <memory>
+
+#include "oristudio/adjoint.h"
 
 namespace oristudio {
 namespace detail {
@@ -26,6 +29,22 @@ void SolveContext::report(PathTimings& t) const {
   t.free_dofs = static_cast<int>(A.free_dofs().size());
   t.tangent_nonzeros = A.Kff().nonZeros();
   t.linear_solver = S.backend();
+}
+
+void SolveContext::finish(PathResult& res, Termination termination, const std::string& message, int iterations,
+                          bool keep) {
+  res.summary.termination = termination;
+  res.summary.message = message;
+  res.summary.iterations = iterations;
+  report(res.timings);
+  res.timings.newton_iterations = iterations;
+  if (keep && termination == Termination::Converged) {
+    auto f = std::make_shared<PathFactorization>();
+    f->assembler = std::make_unique<Assembler>(std::move(A));
+    f->solver = std::move(S);
+    f->holds_factorization = holds_tangent();
+    res.factorization = std::move(f);
+  }
 }
 
 Eval evaluate(SolveContext& c, const Eigen::VectorXd& u, bool hessian) {

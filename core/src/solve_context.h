@@ -52,13 +52,9 @@ struct SolveContext {
   /// Where the time went so far (everything but newton_iterations).
   void report(PathTimings& t) const;
   /// Ends a path: its summary (termination, message, iterations) and timings.
-  void finish(PathResult& res, Termination termination, const std::string& message, int iterations) const {
-    res.summary.termination = termination;
-    res.summary.message = message;
-    res.summary.iterations = iterations;
-    report(res.timings);
-    res.timings.newton_iterations = iterations;
-  }
+  /// A completed path with `keep` hands A and S over to res.factorization (this context is done).
+  void finish(PathResult& res, Termination termination, const std::string& message, int iterations,
+              bool keep = false);
 
  private:
   long factorized_ = -1;  // A.hessian_evaluations() of the tangent S holds (-1: none)

@@ -68,6 +68,13 @@ void design_to_scene(const std::vector<DesignVariable>& vars, const Eigen::Vecto
 Eigen::MatrixXd geometry_jacobian(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
                                   const Eigen::VectorXd& p, bool* numerical);
 
+/// dJ/dp from dJ/dX0 (size #model dofs) at the design p, whose scene is `built`: node-coordinate
+/// variables on the pattern's own nodes read dJ/dX0 directly (no #dofs x #variables matrix for
+/// hundreds of node coordinates); any other variable goes through geometry_jacobian.
+Eigen::VectorXd design_gradient(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,
+                                const Eigen::VectorXd& p, const SceneInstance& built, const Eigen::VectorXd& dJdX,
+                                bool* numerical);
+
 /// Evaluates the design p (values of `vars` in order): J and, if with_gradient, dJ/dp by the
 /// adjoint (adjoint.h) chained with d(X0)/dp.
 DesignEvaluation evaluate_design(const SceneBuilder& scene, const std::vector<DesignVariable>& vars,

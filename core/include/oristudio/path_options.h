@@ -60,6 +60,8 @@ struct NewtonAcceleration {
   /// Start each increment from the secant through the last two converged states (scaled to
   /// the step) instead of the tangent predictor, when its residual is the smaller.
   bool secant_predictor = false;
+
+  static const OptionSpecList<NewtonAcceleration>& Declared();
   bool IsValid(std::string* error) const;
 };
 
@@ -74,7 +76,7 @@ struct NewtonOptions {
   /// Backtracking line search on the energy (Armijo) when a full step increases it.
   bool line_search = true;
   int max_line_search = 30;
-  /// Fewer factorizations (off by default; not declared).
+  /// Fewer factorizations (off by default: docs/solver.md, "Fewer factorizations").
   NewtonAcceleration acceleration;
 
   static const OptionSpecList<NewtonOptions>& Declared();
@@ -107,6 +109,10 @@ struct PathCommonOptions {
   int threads = 0;
   /// Called after every converged increment; may be empty. (Not an option: not declared.)
   PathProgressCallback progress;
+  /// A completed path hands its assembly pattern, symbolic analysis and last factorization of
+  /// K_ff to PathResult::factorization, for the adjoint (adjoint.h) to start from. (Not an
+  /// option: evaluate_design sets it.)
+  bool keep_factorization = false;
 
   static const OptionSpecList<PathCommonOptions>& Declared();
 };
@@ -132,7 +138,7 @@ struct LoadControlOptions {
   /// Dof reported as `displacement`; -1: the largest |F| entry. (Not declared: a workflow names
   /// a node and a component, analysis.load.monitor, which the studio turns into this dof.)
   int monitored_dof = -1;
-  /// Fewer factorizations (off by default; not declared).
+  /// Fewer factorizations (off by default: docs/solver.md, "Fewer factorizations").
   NewtonAcceleration acceleration;
 
   static const OptionSpecList<LoadControlOptions>& Declared();

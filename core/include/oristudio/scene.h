@@ -21,7 +21,8 @@ namespace oristudio {
 
 /// Selects nodes of a pattern.
 struct NodeSelector {
-  enum class Kind { Ids, Set, All, Boundary, Nearest, Below, Above };
+  /// Boundary: the nodes on edges of one face only; Interior: all the other nodes.
+  enum class Kind { Ids, Set, All, Boundary, Interior, Nearest, Below, Above };
   Kind kind = Kind::Ids;
   std::vector<int> ids;                             ///< Ids
   std::string set;                                  ///< Set: a pattern node set name

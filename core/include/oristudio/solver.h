@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -75,12 +76,19 @@ struct PathTimings {
   std::string linear_solver;  ///< backend of the last factorization
 };
 
+/// The linear algebra a completed path leaves for the adjoint (adjoint.h, PathOptions::
+/// keep_factorization): defined there.
+struct PathFactorization;
+
 struct PathResult {
   std::vector<PathState> states;  ///< states[0] is the undeformed state
   std::vector<PathEvent> events;
   Summary summary;
   std::vector<int> free_dofs;
   PathTimings timings;
+  /// With PathOptions::keep_factorization, on a completed path: bound to the model the path was
+  /// solved on (valid while that model lives where it was); else null.
+  std::shared_ptr<PathFactorization> factorization;
 };
 
 /// Solves R_free(u) = 0 by Newton from the initial guess u (prescribed/fixed entries of u are
