@@ -53,9 +53,9 @@ TEST_CASE("design nodes: one z variable per interior node, or per mirror orbit",
     nodes.insert(l.node);
   }
   CHECK(nodes.size() == 25);
-  // Mirrored about both mid-planes: orbits of 4 (1 at the centre, 2 on the mid-lines): 9 variables.
-  const Workflow m = load(loader, small_sheet({"design.0.mirror=[x, y]"}));
-  REQUIRE(m.design.size() == 9);
+  // Mirrored about the mid-plane x = c: pairs (2 columns each) and the middle column: 15 variables.
+  const Workflow m = load(loader, small_sheet({"design.0.mirror=[x]"}));
+  REQUIRE(m.design.size() == 15);
   size_t links = 0;
   for (const auto& v : m.design) {
     links += v.coordinates.size();
@@ -64,10 +64,13 @@ TEST_CASE("design nodes: one z variable per interior node, or per mirror orbit",
   CHECK(links == 25);
 }
 
-TEST_CASE("design nodes: a mirror along the designed component, no bounds, a second claim are refused",
+TEST_CASE("design nodes: a mirror along the designed component or without images, no bounds, a second claim "
+          "are refused",
           "[design][nodes]") {
   PluginLoader loader;
   CHECK_THROWS_WITH(load(loader, small_sheet({"design.0.mirror=[z]"})), Catch::Contains("design[0].mirror[0]"));
+  // The Miura zigzag is not symmetric about its mid-plane normal to y.
+  CHECK_THROWS_WITH(load(loader, small_sheet({"design.0.mirror=[x, y]"})), Catch::Contains("no mirror image"));
   CHECK_THROWS_WITH(load(loader, small_sheet({"design.0.move=-1"})), Catch::Contains("move must be positive"));
   CHECK_THROWS_WITH(load(loader, small_sheet({"design.0.lower=0"})), Catch::Contains("by move"));
   CHECK_THROWS_WITH(load(loader, small_sheet({"design=[{nodes: interior, component: z, move: 0.5}, "
