@@ -43,7 +43,7 @@ endif()
 # Node-coordinate shape design at scale: the adjoint gradient's cost against a Newton iteration
 # (issue 11, docs/performance.md).
 add_executable(oristudio_bench_shape shape_at_scale.cpp)
-target_link_libraries(oristudio_bench_shape PRIVATE oristudio_core)
+target_link_libraries(oristudio_bench_shape PRIVATE oristudio_core_internal)
 foreach(_p ori-miura ori-ogden-bar ori-enhanced-linear-spring ori-stored-energy ori-energy-barrier)
   if(TARGET ${_p})
     add_dependencies(oristudio_bench_shape ${_p})
