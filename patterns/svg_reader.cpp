@@ -133,6 +133,32 @@ class ShapeContext : public BaseContext {
   void path_cubic_bezier_to(double x1, double y1, double x2, double y2, double x, double y, tag::coordinate::absolute) {
     current().pieces.push_back(Piece{true, Vec2(x1, y1), Vec2(x2, y2), Vec2(x, y)});
   }
+  // SVG 1.1, F.6.2: an arc whose ends coincide is omitted, one with a zero radius is a line,
+  // the radii are taken as absolute values. SVG++'s own conversion skips these rules and, with
+  // coincident ends, divides zero by zero (NaN angles, then an undefined NaN-to-int cast in its
+  // arc_to_bezier: found by fuzz_svg), so arcs come here and use its two utilities after them.
+  void path_elliptical_arc_to(double rx, double ry, double rotation, bool large_arc, bool sweep, double x, double y,
+                              tag::coordinate::absolute) {
+    const Vec2 from = current_point(), to(x, y);
+    if (from == to) return;
+    rx = std::fabs(rx);
+    ry = std::fabs(ry);
+    if (rx == 0 || ry == 0) return path_line_to(x, y, tag::coordinate::absolute());
+    const double phi = rotation * M_PI / 180;
+    double cx, cy, theta1, theta2;
+    svgpp::arc_endpoint_to_center(from.x(), from.y(), x, y, rx, ry, phi, large_arc, sweep, cx, cy, theta1, theta2);
+    if (sweep && theta2 < theta1) theta2 += 2 * M_PI;
+    if (!sweep && theta2 > theta1) theta2 -= 2 * M_PI;
+    if (!std::isfinite(cx) || !std::isfinite(cy) || !std::isfinite(theta1) || !std::isfinite(theta2) ||
+        !std::isfinite(rx) || !std::isfinite(ry))
+      throw std::invalid_argument(
+          "an elliptical arc to (" + std::to_string(x) + ", " + std::to_string(y) +
+          ") has no finite centre (radii or coordinates too large); draw it with smaller values");
+    using A2B = svgpp::arc_to_bezier<double>;
+    A2B a2b(cx, cy, rx, ry, phi, A2B::circle_angle_tag(), theta1, theta2, A2B::max_angle_tag(), M_PI / 2);
+    for (A2B::iterator it(a2b); !it.eof(); it.advance())
+      path_cubic_bezier_to(it.p1x(), it.p1y(), it.p2x(), it.p2y(), it.p3x(), it.p3y(), tag::coordinate::absolute());
+  }
   void path_close_subpath() {
     if (!subpaths_.empty()) subpaths_.back().closed = true;
   }
@@ -161,6 +187,12 @@ class ShapeContext : public BaseContext {
     bool closed;
   };
 
+  // Where the next drawing command starts (current() without opening a subpath).
+  Vec2 current_point() const {
+    if (subpaths_.empty()) return Vec2::Zero();
+    const Subpath& sp = subpaths_.back();
+    return sp.closed || sp.pieces.empty() ? sp.start : sp.pieces.back().end;
+  }
   // After a closepath, a drawing command without a moveto starts at the closed subpath's start.
   Subpath& current() {
     if (subpaths_.empty() || subpaths_.back().closed) {
@@ -254,10 +286,15 @@ typedef boost::mpl::fold<svgpp::traits::shapes_attributes_by_element,
                                          tag::attribute::stroke_opacity, tag::attribute::opacity>::type,
                          boost::mpl::insert<boost::mpl::_1, boost::mpl::_2>>::type processed_attributes_t;
 
-typedef svgpp::document_traversal<svgpp::processed_elements<processed_elements_t>,
-                                  svgpp::processed_attributes<processed_attributes_t>,
-                                  svgpp::context_factories<ChildContextFactories>,
-                                  svgpp::path_policy<svgpp::policy::path::minimal>, svgpp::error_policy<ErrorPolicy>>
+// Absolute coordinates and cubic Beziers only, as SVG++'s `minimal`, but elliptical arcs are
+// passed to ShapeContext::path_elliptical_arc_to (SVG's rules for degenerate arcs).
+struct ArcsKept : svgpp::policy::path::minimal {
+  static const bool arc_as_cubic_bezier = false;
+};
+
+typedef svgpp::document_traversal<
+    svgpp::processed_elements<processed_elements_t>, svgpp::processed_attributes<processed_attributes_t>,
+    svgpp::context_factories<ChildContextFactories>, svgpp::path_policy<ArcsKept>, svgpp::error_policy<ErrorPolicy>>
     document_traversal_t;
 
 const std::set<std::string> kShapes = {"path", "line", "rect", "polygon", "polyline"};

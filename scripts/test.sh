@@ -1,17 +1,17 @@
 #!/usr/bin/env bash
 # Sets up the machine (Debian packages), then runs the stages named by ORISTUDIO_TEST_STAGES
-# (default "1": what CI runs), each only if the one before passed (the first failure ends the
+# (default "1 2 3": what CI runs), each only if the one before passed (the first failure ends the
 # script with its exit code and names the stage):
 #   1. the normal build (Release, build/) and the whole test suite (ctest);
 #   2. the sanitizer subset: the clang ASan + UBSan build of the tests labelled `sanitize` and
 #      those tests (scripts/sanitize.sh --subset, build-asan/);
 #   3. each libFuzzer harness for 10 000 executions (scripts/fuzz.sh, the same build-asan/).
 # README.md ("Build and test") and docs/reliability.md ("What CI runs") give the times.
-# ORISTUDIO_TEST_STAGES="1 2 3" runs all three; stages 2 and 3 are not in CI until they have
-# run to the end here (docs/reliability.md, "What CI runs").
+# ORISTUDIO_TEST_STAGES=1 runs the normal suite alone (a fresh 2-core machine: ~18 minutes of
+# the ~37 for all three, docs/reliability.md, "What CI runs").
 set -euo pipefail
 cd "$(dirname "$0")/.."
-STAGES="${ORISTUDIO_TEST_STAGES:-1}"
+STAGES="${ORISTUDIO_TEST_STAGES:-1 2 3}"
 bash scripts/setup-deps.sh
 
 stage() {  # number, name, command...

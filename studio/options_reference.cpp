@@ -74,8 +74,8 @@ std::string markdown() {
        "A key `a.b` is written `a: {b: ...}`; `--set a.b=...` changes it. A boolean key that is also\n"
        "the group of other keys (`output.png`, `optimizer.move_limit`, `stages`, `bifurcation`,\n"
        "`model.bar_areas`) is true or false, or the mapping of its keys, which turns it on. *When*\n"
-       "says when a key has an effect (summary.json's `settings` lists exactly the keys in force).\n"
-       "Keys with `[]` are keys of each entry of a list.\n";
+       "says when a key has an effect (summary.json's `settings` lists exactly the keys in force;\n"
+       "a key given where it has none is a warning). Keys with `[]` are keys of each entry of a list.\n";
   std::string current;
   for (const auto& x : rows()) {
     if (x.group != current) {

@@ -11,6 +11,7 @@
 #include <fstream>
 
 #include <oristudio/constraints.h>
+#include <oristudio/model_builder.h>
 
 #include "output_folder.h"
 #include "workflow_options.h"
@@ -118,7 +119,9 @@ void check_scene(LoadState& s) {
         r.error(root["materials"], "materials." + f,
                 "missing material for element family '" + f + "' of pattern '" + w.scene.pattern + "'");
     }
-    if (const std::string note = panel_scheme_note(inst.pattern, w.scene.model_options); !note.empty()) {
+    // Without panels model.panels has no effect at all: warn_options_without_effect says so.
+    if (const std::string note = panel_scheme_note(inst.pattern, w.scene.model_options);
+        w.has_panels && !note.empty()) {
       const bool in_model = root["model"] && root["model"].IsMap() && root["model"]["panels"];
       w.warnings.push_back(
           r.where(in_model ? root["model"]["panels"] : root["fidelity"], in_model ? "model.panels" : "fidelity") +
@@ -168,16 +171,16 @@ void check_scene(LoadState& s) {
       else
         w.path.load.monitored_dof = w.monitor_node * inst.model.dim + w.monitor_component;
     }
+  } catch (const ModelOptionError& e) {
+    // At the key when the workflow gives it, else at the model block (set by a calibration).
+    const YAML::Node model = root["model"];
+    const bool given = model.IsMap() && model[e.key()];
+    r.error(given ? model[e.key()] : model ? model : root["pattern"], "model." + e.key(), e.detail());
   } catch (const std::exception& e) {
+    // Messages from node selections and materials already carry their location.
     const std::string m = e.what();
-    // Messages from node selections and materials already carry their location; the model
-    // builder's about a model option start with its key ("model.bend_rest_angles: ...").
-    const size_t colon = m.find(": ");
-    const std::string key = m.rfind("model.", 0) == 0 && colon != std::string::npos ? m.substr(6, colon - 6) : "";
     if (m.rfind(w.file + ":", 0) == 0)
       r.raw(m);
-    else if (!key.empty() && root["model"].IsMap() && root["model"][key])
-      r.error(root["model"][key], "model." + key, m.substr(colon + 2));
     else
       r.error(root["pattern"], "pattern", m);
   }
@@ -196,7 +199,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
     if (const auto n = apply_override(root, o, file)) r.mark_overridden(*n);
 
   LoadState s{r, loader, w, root, {}, {}, {}};
-  read_declared_options(r, root, w);
+  const std::vector<GivenOption> given = read_declared_options(r, root, w);
   if (root["name"])
     if (auto v = r.string(root["name"], "name")) w.name = *v;
   if (w.name.empty()) w.name = std::filesystem::path(file).stem().string();
@@ -215,6 +218,7 @@ Workflow load_workflow(const std::string& file, const std::vector<std::string>& 
   if (!r.ok()) throw WorkflowError(r.errors());
   check_scene(s);
   if (!r.ok()) throw WorkflowError(r.errors());
+  warn_options_without_effect(r, given, w);
   return w;
 }
 

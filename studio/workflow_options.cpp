@@ -303,6 +303,7 @@ class Walker {
       const bool group = is_group(full);
       if (o && group && n.IsMap()) {  // a switch given as the mapping of its settings
         o->set(w_, ParamValue(true));
+        given_.push_back({o, n});
         mapping(n, full + ".");
       } else if (o) {
         leaf(n, full, *o);
@@ -318,6 +319,7 @@ class Walker {
     const auto v = r_.value(n, key, o);
     if (!v) return;
     o.set(w_, *v);
+    given_.push_back({&o, n});
     // A switch turned on by `true` still needs the settings it cannot do without.
     if (o.spec.type != ParamType::Boolean || !std::get<bool>(*v)) return;
     std::vector<std::string> required;
@@ -331,6 +333,7 @@ class Walker {
   }
 
   void skip(const std::string& key) { done_.insert(key); }
+  std::vector<GivenOption> given() const { return given_; }
 
  private:
   bool is_group(const std::string& full) const {
@@ -354,11 +357,12 @@ class Walker {
   Workflow& w_;
   const OptionSpecList<Workflow>& d_;
   std::set<std::string> done_;
+  std::vector<GivenOption> given_;
 };
 
 }  // namespace
 
-void read_declared_options(Reader& r, const YAML::Node& root, Workflow& w) {
+std::vector<GivenOption> read_declared_options(Reader& r, const YAML::Node& root, Workflow& w) {
   Walker walker(r, w);
   // The preset first, so that every key the workflow gives overrides it.
   if (root.IsMap() && root["fidelity"]) {
@@ -370,6 +374,19 @@ void read_declared_options(Reader& r, const YAML::Node& root, Workflow& w) {
     walker.skip("fidelity");
   }
   walker.mapping(root, "");
+  return walker.given();
+}
+
+void warn_options_without_effect(const Reader& r, const std::vector<GivenOption>& given, Workflow& w) {
+  const auto& d = workflow_options();
+  for (const auto& g : given) {
+    const OptionSpec<Workflow>& o = *g.option;
+    if (d.in_force(w, o)) continue;
+    const auto* sw = d.off_switch(w, o);
+    const std::string needs = sw ? sw->key() + " on" : o.when.empty() ? "other settings" : o.when;
+    w.warnings.push_back(r.where(g.node, o.key()) + ": has no effect: it applies only with " + needs +
+                         " (remove it, or give what it needs)");
+  }
 }
 
 }  // namespace oristudio::studio

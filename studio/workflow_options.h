@@ -38,10 +38,22 @@ const std::vector<StructuredKey>& structured_keys();
 /// The keys of one entry or mapping of a structured key: entry_keys("supports[]") = {nodes, fix}.
 std::vector<std::string> entry_keys(const std::string& parent, bool required_only = false);
 
+/// A declared option the workflow gives (its YAML node, for locations).
+struct GivenOption {
+  const OptionSpec<Workflow>* option;
+  YAML::Node node;
+};
+
 /// Reads every declared option of the workflow `root` into `w` (the fidelity preset first, then
 /// the keys given), reporting unknown keys, wrong types and values out of range; structured keys
-/// are left to their parsers.
-void read_declared_options(Reader& r, const YAML::Node& root, Workflow& w);
+/// are left to their parsers. Returns the options given, in the order read.
+std::vector<GivenOption> read_declared_options(Reader& r, const YAML::Node& root, Workflow& w);
+
+/// Adds to w.warnings one "file:line:col: key: has no effect ..." for each option in `given` that
+/// is not in force in the finished `w` (its switch is off or its condition, OptionSpec::when, does
+/// not hold: `model.bend_rest_angles` without `bend_rest: list`). Call once everything the
+/// conditions read is known (the pattern's panels, the design, the ensemble).
+void warn_options_without_effect(const Reader& r, const std::vector<GivenOption>& given, Workflow& w);
 
 /// summary.json's `settings`: every option in force in `w`, full key -> value (`output.dir` is
 /// `output_dir` when that is not empty: the folder actually written).

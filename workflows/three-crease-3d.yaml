@@ -12,7 +12,6 @@ name: three-crease-3d
 pattern:
   name: three-crease-3d
   params: {theta10: 0.5236, theta20: 0.6236, l1: 8.0, l2: 8.0, symmetric: true, width: 0.02}
-model: {panels: N4B5, bend_rest: flat}
 materials:
   bar:     {law: linear-bar, k: 0.40000083}    # K_b = 1.2: 1.2 / (2 + cos^2 a)
   spring1: {law: linear-spring, k: 40.0}       # K_spr1 = 0.8: 0.8 / 0.02

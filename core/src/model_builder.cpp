@@ -125,10 +125,11 @@ std::map<EdgeKey, double> calibrated_areas(const Triangulation& tri, const std::
     const Eigen::VectorXd a = G.completeOrthogonalDecomposition().solve(rhs);
     for (size_t i = 0; i < edges.size(); ++i) {
       if (!(a[i] > 0))
-        throw std::invalid_argument("bar_areas: the calibrated area of bar " + std::to_string(edges[i].first) + "-" +
-                                    std::to_string(edges[i].second) + " in face " + std::to_string(f) + " is " +
-                                    std::to_string(a[i]) + " (not positive: the panel is too elongated for nu = " +
-                                    std::to_string(nu) + "); lower nu or give the bar law's area instead");
+        throw ModelOptionError("bar_areas", "the calibrated area of bar " + std::to_string(edges[i].first) + "-" +
+                                                std::to_string(edges[i].second) + " in face " + std::to_string(f) +
+                                                " is " + std::to_string(a[i]) +
+                                                " (not positive: the panel is too elongated for nu = " +
+                                                std::to_string(nu) + "); lower nu or give the bar law's area instead");
       area[edges[i]] += a[i];
     }
   }
@@ -278,9 +279,9 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
       if (it != areas.end()) {
         const double law_area = m.families[f].bar_law->area();
         if (!(law_area > 0))
-          throw std::invalid_argument("bar_areas: the law '" + m.families[f].law_name + "' of family '" +
-                                      m.families[f].name +
-                                      "' has no cross-section area to calibrate (use a law such as ogden-bar)");
+          throw ModelOptionError("bar_areas",
+                                 "the law '" + m.families[f].law_name + "' of family '" + m.families[f].name +
+                                     "' has no cross-section area to calibrate (use a law such as ogden-bar)");
         bar.area_factor = it->second / law_area;
       }
     }
@@ -308,9 +309,10 @@ Model build_model(const Pattern& pattern, const std::map<std::string, FamilyLaw>
     m.hinges.push_back(e);
   }
   if (options.bend_rest == BendRest::List && bends != options.bend_rest_angles.size())
-    throw std::invalid_argument("model.bend_rest_angles: lists " + std::to_string(options.bend_rest_angles.size()) +
-                                " angles, the model has " + std::to_string(bends) +
-                                " bending hinges (one angle per bending hinge, in the model's order)");
+    throw ModelOptionError("bend_rest_angles",
+                           "lists " + std::to_string(options.bend_rest_angles.size()) + " angles, the model has " +
+                               std::to_string(bends) +
+                               " bending hinges (one angle per bending hinge, in the model's order)");
   m.tangent_shift = options.tangent_shift;
   m.update_rest_state();
   std::string err;

@@ -323,3 +323,24 @@ TEST_CASE("svg-file: SVG -> pattern -> FOLD -> fold-file gives the same graph", 
   }
   fs::remove_all(dir);
 }
+
+TEST_CASE("svg-file: degenerate elliptical arcs follow SVG's rules (coincident ends: omitted; a zero radius: a line)", "[svg-file]") {
+  const Pattern p = svg("degenerate_arcs.svg");
+  for (int v = 0; v < p.num_nodes(); ++v) REQUIRE(p.nodes.row(v).allFinite());
+  node_at(p, 0, 0);
+  node_at(p, 100, 0);
+  node_at(p, 0, 100);
+  node_at(p, 100, 100);
+  CHECK(p.faces.size() == 3);
+  int below = 0;  // the half circle of radius 50 about (50, 100), on the side y > 100
+  for (int v = 0; v < p.num_nodes(); ++v) {
+    const Eigen::Vector3d x = p.nodes.row(v).transpose();
+    if (x.y() >= -100 - 1e-9) continue;
+    ++below;
+    CHECK((x - Eigen::Vector3d(50, -100, 0)).norm() == Approx(50).margin(0.5));
+  }
+  CHECK(below >= 4);
+  const auto n = edges_by_assignment(p);
+  CHECK(n.at('V') == 1);
+  CHECK(n.at('M') == 1);
+}

@@ -164,3 +164,30 @@ TEST_CASE("calibration: the shortest MERLIN2 workflow (pattern, model, displacem
   CHECK(w.output.dir == "out");
   std::filesystem::remove(file);
 }
+
+TEST_CASE("loader: a key given where it has no effect is a warning naming the key and its condition",
+          "[calibration][loader]") {
+  PluginLoader loader;
+  // bend_rest_angles without bend_rest: list (the model's rest angles stay as they were).
+  const Workflow w = load_workflow(kUnitCell, {"model.bend_rest_angles=[180]"}, loader);
+  REQUIRE(w.warnings.size() == 1);
+  CHECK_THAT(w.warnings[0], Catch::EndsWith(":(--set): model.bend_rest_angles: has no effect: it applies only with a "
+                                            "pattern with panels, bend_rest: list (remove it, or give what it needs)"));
+  // In force, the same key is no warning.
+  std::string list = "model.bend_rest_angles=[";
+  for (int k = 0; k < 16; ++k) list += (k ? ",180" : "180");
+  CHECK(load_workflow(kUnitCell, {"model.bend_rest=list", list + "]"}, loader).warnings.empty());
+  // A model key on a pattern without panels (bars and hinges only).
+  const std::string bars = std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/three-crease-3d.yaml";
+  const Workflow b = load_workflow(bars, {"model.panels=N5B8"}, loader);
+  REQUIRE(b.warnings.size() == 1);
+  CHECK_THAT(b.warnings[0], Catch::Contains("model.panels: has no effect: it applies only with a pattern with panels"));
+}
+
+TEST_CASE("loader: a model option the model builder refuses is reported at its key", "[calibration][loader]") {
+  // bar_areas on bars whose law has no cross-section area (linear-bar): ModelOptionError.
+  const auto m = refusals(kOneCrease3d, {"design=~", "objective=~", "model.bar_areas.thickness=0.1"});
+  REQUIRE(m.size() == 1);
+  CHECK_THAT(m[0], Catch::Contains(":(--set): model.bar_areas: the law 'linear-bar' of family 'bar' has no "
+                                   "cross-section area to calibrate"));
+}

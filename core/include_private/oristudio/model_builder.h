@@ -4,6 +4,7 @@
 #include <array>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,20 @@ namespace oristudio {
 enum class PanelScheme {
   N4B5,  ///< shorter diagonal as bar + one bending hinge per quad (MERLIN v1)
   N5B8   ///< centre node, 4 spokes, 4 bending hinges per quad (MERLIN2 default)
+};
+
+/// A model option (ModelOptions::Declared()) whose value does not fit the pattern or the laws:
+/// `key` is the option's name ("bend_rest_angles", "bar_areas"), detail() says why without it.
+/// what() is "key: detail". The workflow loader reports it at the option's line.
+class ModelOptionError : public std::invalid_argument {
+ public:
+  ModelOptionError(const std::string& key, const std::string& detail)
+      : std::invalid_argument(key + ": " + detail), key_(key), detail_(detail) {}
+  const std::string& key() const { return key_; }
+  const std::string& detail() const { return detail_; }
+
+ private:
+  std::string key_, detail_;
 };
 
 /// Bar areas calibrated from the sheet (MERLIN2's 'auto', after Filipov et al., IJSS 2017):
