@@ -109,7 +109,10 @@ int main(int argc, char** argv) {
               repeat);
   std::printf("%-32s %5s %6s %8s %8s %8s | %8s %8s %8s %8s %7s | %8s %8s\n", "objective", "free", "Newton", "scene", "path",
               "iter", "grad", "partial", "adjoint", "dJ/dp", "grad/it", "fresh", "dX0/dp");
-  for (const auto& [label, objectives] : cases) {
+  for (const auto& c : cases) {
+    // Named copies, not structured bindings: lambdas below capture them (C++17, clang 14).
+    const auto& label = c.first;
+    const auto& objectives = c.second;
     Split s;
     for (int r = 0; r < repeat; ++r) {
       std::map<std::string, double> over;
