@@ -26,6 +26,12 @@ if [ "${1:-}" = --subset ]; then
 fi
 bash scripts/sanitizers/configure.sh "$B"
 cmake --build "$B" -j2 "${targets[@]}"
+if [ ${#targets[@]} -eq 0 ]; then
+  # The whole suite renders: keep GL drivers mapped so their leaks can be named
+  # (scripts/sanitizers/keep_libraries.c says why).
+  cc -shared -fPIC -O2 -o "$B/libkeep_libraries.so" scripts/sanitizers/keep_libraries.c
+  export LD_PRELOAD="$B/libkeep_libraries.so${LD_PRELOAD:+:$LD_PRELOAD}"
+fi
 export SANITIZER_LOG_DIR="$B/sanitizer-logs"
 rm -rf "$SANITIZER_LOG_DIR"
 source scripts/sanitizers/env.sh
