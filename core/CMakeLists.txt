@@ -15,6 +15,12 @@ target_include_directories(oristudio_core PUBLIC
 # through oristudio_core_internal; not installed, not on a plugin's include path.
 target_include_directories(oristudio_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include_private)
 target_link_libraries(oristudio_core PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt ${CMAKE_DL_LIBS} Threads::Threads)
+# A sanitized core calls the sanitizers' run-time, which only an executable's link brings in: a
+# consumer of the exported package (examples/pattern-plugin's checker, an installed core) links
+# with the same -fsanitize list, or its link fails on undefined __asan_* symbols.
+if(ORISTUDIO_SANITIZE)
+  target_link_options(oristudio_core INTERFACE -fsanitize=${ORISTUDIO_SANITIZE})
+endif()
 add_library(oristudio_core_internal INTERFACE)
 target_include_directories(oristudio_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include_private)
 target_link_libraries(oristudio_core_internal INTERFACE oristudio_core)

@@ -11,6 +11,14 @@ add_library(oristudio_import STATIC ${ORISTUDIO_IMPORT_SOURCES})
 set_target_properties(oristudio_import PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
 target_include_directories(oristudio_import PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(oristudio_import PUBLIC oristudio_core PRIVATE CGAL::CGAL Boost::headers)
+# UBSan's vptr check fails on every downcast CGAL's arrangement iterators make from their DCEL
+# base records (scripts/sanitizers/ubsan.supp says why it is CGAL's design, not a bug). A failed
+# check is never cached, so each such cast paid the slow path (a pipe(2) probe of the vtable per
+# check, over half of fuzz_svg's time): the one file that instantiates the arrangement is built
+# without the vptr check; every other check of ORISTUDIO_SANITIZE stays on there.
+if(ORISTUDIO_SANITIZE MATCHES "undefined|vptr")
+  set_source_files_properties(crease_graph.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)
+endif()
 find_package(tinyobjloader REQUIRED)
 
 set(_patterns

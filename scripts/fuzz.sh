@@ -12,7 +12,10 @@
 # harness with the executions done and their rate.
 # Environment: ORISTUDIO_FUZZ_SECONDS=T also stops each harness after T seconds (libFuzzer's
 # -max_total_time; the line then says how many executions were done); ORISTUDIO_FUZZ_NO_BUILD=1
-# uses the harnesses as built (for a run beside a build of other targets in the same folder).
+# uses the harnesses as built (for a run beside a build of other targets in the same folder);
+# ORISTUDIO_FUZZ_JOBS=N runs N worker processes on one shared corpus (libFuzzer's -fork=N; the N
+# executions are counted over all of them), each stopping the run on a crash, leak, timeout or
+# out-of-memory as a single process does (fork mode ignores the last two unless told not to).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS="${1:-10000}"
@@ -28,6 +31,8 @@ if [ -z "${ORISTUDIO_FUZZ_NO_BUILD:-}" ]; then
 fi
 limit=()
 [ -n "${ORISTUDIO_FUZZ_SECONDS:-}" ] && limit=(-max_total_time="$ORISTUDIO_FUZZ_SECONDS")
+[ -n "${ORISTUDIO_FUZZ_JOBS:-}" ] &&
+  limit+=(-fork="$ORISTUDIO_FUZZ_JOBS" -ignore_crashes=0 -ignore_timeouts=0 -ignore_ooms=0)
 
 # Seeds per harness (folders; libFuzzer reads them recursively and writes only to the first).
 seeds() {
@@ -68,9 +73,15 @@ for h in "${HARNESSES[@]}"; do
     result="FAILED (see $log)"
     status=1
   fi
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
-  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || echo "?")
-  echo "fuzz: $h: $runs executions in $(( $(date +%s) - start )) s ($rate exec/s): $result"
+  secs=$(( $(date +%s) - start ))
+  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
+  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
+  if [ -z "$runs" ]; then  # fork mode: the parent prints the workers' total, no stat:: lines
+    runs=$(grep -o 'INFO: fuzzed for [0-9]* iterations' "$log" | tail -1 | grep -o '[0-9][0-9]*' || true)
+    [ -z "$runs" ] && runs=$(grep -o '^#[0-9]*:' "$log" | tail -1 | tr -d '#:' || true)
+    [ -n "$runs" ] && rate=$(( runs / (secs > 0 ? secs : 1) ))
+  fi
+  echo "fuzz: $h: ${runs:-?} executions in $secs s (${rate:-?} exec/s): $result"
   [ "$result" = clean ] || tail -40 "$log"
 done
 exit "$status"

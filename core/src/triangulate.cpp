@@ -39,6 +39,13 @@ namespace {
 using Vec3 = Eigen::Vector3d;
 using Vec2 = Eigen::Vector2d;
 
+// The most vertices one face (panel) may have. Splitting a face along its shortest admissible
+// diagonals costs about the cube of its vertex count (measured in a Release build: 0.29 s for
+// a convex 800-gon, 3.0 s for 1600); beyond this a face is refused before any work, so that no
+// file (an SVG arc flattened into tens of thousands of points, found by fuzz_svg) can make the
+// triangulation run for hours.
+constexpr int kMaxFaceVertices = 1000;
+
 std::string face_name(size_t f) { return "face " + std::to_string(f); }
 
 [[noreturn]] void fail_face(size_t f, const std::string& why) {
@@ -264,6 +271,10 @@ Triangulation triangulate(const Pattern& pattern, PanelScheme scheme, PanelCentr
     const std::vector<int>& face = pattern.faces[f];
     const int n = static_cast<int>(face.size());
     if (n < 3) fail_face(f, "has " + std::to_string(n) + " vertices (needs at least 3)");
+    if (n > kMaxFaceVertices)
+      fail_face(f, "has " + std::to_string(n) + " vertices, more than the " + std::to_string(kMaxFaceVertices) +
+                       " a panel may have (its triangulation's cost grows with the cube of the count): split it "
+                       "into smaller panels (from an SVG file's curves: a larger curve_tolerance gives fewer)");
     for (int v : face)
       if (v < 0 || v >= num_nodes)
         fail_face(f, "node id " + std::to_string(v) + " out of range [0, " + std::to_string(num_nodes) + ")");

@@ -106,8 +106,10 @@ long lock_owner(int n) {
   return owner;
 }
 
-// After a SIGKILL, removes the lock and socket of display `n` if they are still `pid`'s, so
-// the number is reusable.
+// Once `pid` is reaped, removes the lock and socket of display `n` if they are still `pid`'s,
+// so the number is reusable. Needed after a SIGKILL, and also after a SIGTERM: under heavy load
+// an Xvfb that exited on SIGTERM was seen to leave its lock behind (the render test
+// "DisplayGuard starts a private Xvfb and stops it again" caught it).
 void remove_stale_lock(int n, pid_t pid) {
   const std::string lock = "/tmp/.X" + std::to_string(n) + "-lock";
   if (lock_owner(n) != pid) return;
@@ -246,7 +248,8 @@ DisplayGuard::DisplayGuard() {
     const std::string out = tail_of_file(log, 400);
     ::unlink(log.c_str());
     if (!died) {
-      if (!stop(pid)) remove_stale_lock(n, pid);
+      stop(pid);
+      remove_stale_lock(n, pid);
       message_ = "Xvfb on " + disp + " did not accept connections within 10 s" + (out.empty() ? "" : ": " + out);
       return;
     }
@@ -260,7 +263,8 @@ DisplayGuard::~DisplayGuard() {
   if (pid_ > 0) {
     const char* d = std::getenv("DISPLAY");
     const int n = d ? local_display_number(d) : -1;
-    if (!stop(pid_) && n >= 0) remove_stale_lock(n, pid_);
+    stop(pid_);
+    if (n >= 0) remove_stale_lock(n, pid_);
     pid_ = -1;
     if (had_display_)
       ::setenv("DISPLAY", old_display_.c_str(), 1);

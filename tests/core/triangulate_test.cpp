@@ -551,3 +551,37 @@ TEST_CASE("pattern_families: all-triangle panels have no bend family, and N5B8 c
   CHECK(oristudio::panel_scheme_note(unit_cell_from_reference(), n5b8).empty());
   CHECK(oristudio::triangulate(p, PanelScheme::N5B8).nodes.rows() == 4);  // indeed no centre node
 }
+
+// A regular n-gon in z = 0, one face.
+static Pattern polygon_pattern(int n) {
+  Pattern p;
+  p.dim = 3;
+  p.nodes.resize(n, 3);
+  std::vector<int> face(n);
+  for (int k = 0; k < n; ++k) {
+    const double t = 2 * M_PI * k / n;
+    p.nodes.row(k) << std::cos(t), std::sin(t), 0;
+    face[k] = k;
+  }
+  p.faces = {face};
+  return p;
+}
+
+TEST_CASE("a face of more than 1000 vertices is refused before it is split", "[triangulate]") {
+  // fuzz_svg found an SVG file (fuzz/regressions/fuzz_svg/huge-arc-face-timeout.svg) whose arc
+  // flattened into a face of tens of thousands of vertices: splitting it ran past the fuzzer's
+  // 20 s limit. The limit is checked first, so the refusal itself is immediate.
+  const Pattern big = polygon_pattern(1001);  // core/src/triangulate.cpp, kMaxFaceVertices
+  try {
+    oristudio::triangulate(big, PanelScheme::N4B5);
+    FAIL("a face of " << big.faces[0].size() << " vertices was triangulated");
+  } catch (const std::invalid_argument& e) {
+    const std::string m = e.what();
+    CHECK(m.find("face 0: has 1001 vertices, more than the 1000 a panel may have") != std::string::npos);
+    CHECK(m.find("curve_tolerance") != std::string::npos);
+  }
+  // Below the limit a polygon is split as before: n - 2 triangles, n - 3 diagonals.
+  const Triangulation tr = oristudio::triangulate(polygon_pattern(64), PanelScheme::N4B5);
+  CHECK(tr.triangles.size() == 62);
+  CHECK(tr.bars.size() == 64 + 61);
+}

@@ -155,7 +155,8 @@ struct Triangulation {
 /// every face edge and triangulation diagonal becomes a bar; every interior edge shared by two
 /// triangles becomes a hinge (fold if it is a crease M/V/U/C/J of the pattern's edges, bend if
 /// it is a diagonal inside a panel or an 'F' edge). Throws std::invalid_argument naming the face
-/// on degenerate input.
+/// on degenerate input, and on a face of more than 1000 vertices (core/src/triangulate.cpp,
+/// kMaxFaceVertices, says why).
 Triangulation triangulate(const Pattern& pattern, PanelScheme scheme,
                           PanelCentre centre = PanelCentre::DiagonalCrossing);
 
