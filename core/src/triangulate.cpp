@@ -42,8 +42,8 @@ using Vec2 = Eigen::Vector2d;
 // The most vertices one face (panel) may have. Splitting a face along its shortest admissible
 // diagonals costs about the cube of its vertex count (measured in a Release build: 0.29 s for
 // a convex 800-gon, 3.0 s for 1600); beyond this a face is refused before any work, so that no
-// file (an SVG arc flattened into tens of thousands of points, found by fuzz_svg) can make the
-// triangulation run for hours.
+// file (an SVG arc flattened into a face of 12 291 vertices, found by fuzz_svg) can make the
+// triangulation run for about an hour (extrapolated from the figures above).
 constexpr int kMaxFaceVertices = 1000;
 
 std::string face_name(size_t f) { return "face " + std::to_string(f); }

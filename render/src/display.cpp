@@ -83,19 +83,18 @@ bool reaped(pid_t pid, int* status) {
   return false;
 }
 
-// Returns false when SIGKILL was needed (Xvfb then leaves its lock file behind).
-bool stop(pid_t pid) {
-  if (pid <= 0) return true;
+// SIGTERM, then SIGKILL after 5 s; reaps the child either way (callers then remove a stale lock).
+void stop(pid_t pid) {
+  if (pid <= 0) return;
   ::kill(pid, SIGTERM);
   int status = 0;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (std::chrono::steady_clock::now() < deadline) {
-    if (reaped(pid, &status)) return true;
+    if (reaped(pid, &status)) return;
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ::kill(pid, SIGKILL);
   ::waitpid(pid, &status, 0);
-  return false;
 }
 
 // The pid written in display `n`'s lock file, -1 if none.

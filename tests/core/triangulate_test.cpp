@@ -569,7 +569,7 @@ static Pattern polygon_pattern(int n) {
 
 TEST_CASE("a face of more than 1000 vertices is refused before it is split", "[triangulate]") {
   // fuzz_svg found an SVG file (fuzz/regressions/fuzz_svg/huge-arc-face-timeout.svg) whose arc
-  // flattened into a face of tens of thousands of vertices: splitting it ran past the fuzzer's
+  // flattened into a face of 12 291 vertices: splitting it ran past the fuzzer's
   // 20 s limit. The limit is checked first, so the refusal itself is immediate.
   const Pattern big = polygon_pattern(1001);  // core/src/triangulate.cpp, kMaxFaceVertices
   try {
