@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <map>
 #include <set>
@@ -32,6 +33,20 @@ using Matrix = boost::array<double, 6>;  // SVG's [a b c d e f]: x' = a x + c y 
 
 const char* const kSvgNamespace = "http://www.w3.org/2000/svg";
 
+// Flattening is bounded per Bezier piece (16 halvings, 2^16 points), but not by the file's size:
+// an arc drawn to a far end is scaled up to reach it (SVG 1.1, F.6.6), so a few bytes of path
+// data can ask for up to 2^18 points and a long path for hundreds of millions. The whole
+// drawing gets this many inner points, far more than any crease pattern needs at a sensible
+// tolerance (a panel may have 1 000 vertices: core/src/triangulate.cpp); the element that goes
+// beyond is named.
+constexpr size_t kMaxCurvePoints = 100000;
+
+std::string format_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 Matrix compose(const Matrix& m, const Matrix& n) {  // m * n (n applied first)
   return {{m[0] * n[0] + m[2] * n[1], m[1] * n[0] + m[3] * n[1], m[0] * n[2] + m[2] * n[3], m[1] * n[2] + m[3] * n[3],
            m[0] * n[4] + m[2] * n[5] + m[4], m[1] * n[4] + m[3] * n[5] + m[5]}};
@@ -54,6 +69,7 @@ struct Document {
   std::vector<size_t> line_starts;  // offsets of line starts in the text
   std::map<XmlNode, int> number;    // per element: its 1-based count among its tag
   double tolerance = 0;
+  size_t curve_points = 0;  // inner points flattening has made so far, in the whole drawing
   std::vector<SvgStroke>* out = nullptr;
   std::string current;  // the element being read, for messages
 
@@ -237,6 +253,10 @@ class ShapeContext : public BaseContext {
     const Vec2 p01 = 0.5 * (p0 + p1), p12 = 0.5 * (p1 + p2), p23 = 0.5 * (p2 + p3);
     const Vec2 p012 = 0.5 * (p01 + p12), p123 = 0.5 * (p12 + p23), mid = 0.5 * (p012 + p123);
     subdivide(p0, p01, p012, mid, depth + 1, pl);
+    if (++doc_->curve_points > kMaxCurvePoints)
+      throw std::invalid_argument("its curves need more than " + std::to_string(kMaxCurvePoints) +
+                                  " polyline points within curve_tolerance " + format_number(doc_->tolerance) +
+                                  " (the limit for one drawing): give a larger curve_tolerance, or scale the drawing");
     pl->points.push_back(mid);
     pl->curve.push_back(true);
     subdivide(mid, p123, p23, p3, depth + 1, pl);

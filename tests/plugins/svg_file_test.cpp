@@ -190,6 +190,19 @@ TEST_CASE("svg-file: curves become polylines within the curve tolerance", "[svg-
   CHECK(svg("curves.svg", {{"curve_tolerance", 0.1}}).num_nodes() > svg("curves.svg").num_nodes());
 }
 
+TEST_CASE("svg-file: flattening is bounded by a budget of points for the whole drawing, naming the element", "[svg-file]") {
+  // The circle of radius 50 at 1e-9 would take its four cubic pieces to the depth limit (2^18
+  // points); the budget is 1e5, so the circle is refused by name before its points are made.
+  CHECK_THAT(svg_error("curves.svg", {{"curve_tolerance", 1e-9}}),
+             Contains("curves.svg: <path id=\"circle\"> (line 7): its curves need more than 100000 polyline points") &&
+                 Contains("curve_tolerance 1e-09") && Contains("larger curve_tolerance"));
+  // Well inside the budget, the same curves import (both pieces of paper, three faces).
+  CHECK(svg("curves.svg", {{"curve_tolerance", 1e-4}}).faces.size() == 3);
+  // Hundreds of arcs drawn to far ends (scaled up to reach them, SVG 1.1 F.6.6), thousands of
+  // points each, are refused at the budget, not after millions of polyline points.
+  CHECK_THAT(svg_error("far_arcs.svg"), Contains("<path id=\"far\"> (line 6): its curves need more than 100000"));
+}
+
 TEST_CASE("svg-file: a hole joined to the outline by creases is not a face", "[svg-file]") {
   const Pattern p = svg("hole.svg");
   CHECK(p.num_nodes() == 8);
