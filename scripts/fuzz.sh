@@ -15,7 +15,8 @@
 # uses the harnesses as built (for a run beside a build of other targets in the same folder);
 # ORISTUDIO_FUZZ_JOBS=N runs N worker processes on one shared corpus (libFuzzer's -fork=N; the N
 # executions are counted over all of them), each stopping the run on a crash, leak, timeout or
-# out-of-memory as a single process does (fork mode ignores the last two unless told not to).
+# out-of-memory as a single process does (fork mode ignores the last two unless told not to);
+# its workers skip LeakSanitizer's exit-time check (below).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 RUNS="${1:-10000}"
@@ -56,6 +57,12 @@ seeds() {
 # libFuzzer reports problems itself, on stderr, and keeps the input: no SANITIZER_LOG_DIR.
 unset SANITIZER_LOG_DIR
 source scripts/sanitizers/env.sh
+# Fork mode: a worker's exit-time leak check is off. Twice (sessions 7 and 8, after 0.9e6 and
+# 0.44e6 executions) LeakSanitizer's own tracer took a segmentation fault in that check as a
+# worker exited ("Tracer caught signal 11"; the saved unit is empty and replays clean), which
+# ends the run as a crash. Leaks an input causes are still found: libFuzzer checks for them
+# after any input whose mallocs and frees do not balance (-detect_leaks, on by default).
+[ -n "${ORISTUDIO_FUZZ_JOBS:-}" ] && export LSAN_OPTIONS="$LSAN_OPTIONS:leak_check_at_exit=0"
 status=0
 for h in "${HARNESSES[@]}"; do
   corpus="$B/fuzz-corpus/$h"
