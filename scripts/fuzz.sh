@@ -81,11 +81,12 @@ for h in "${HARNESSES[@]}"; do
     status=1
   fi
   secs=$(( $(date +%s) - start ))
-  runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
-  rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
-  if [ -z "$runs" ]; then  # fork mode: the parent prints the workers' total, no stat:: lines
-    runs=$(grep -o 'INFO: fuzzed for [0-9]* iterations' "$log" | tail -1 | grep -o '[0-9][0-9]*' || true)
-    [ -z "$runs" ] && runs=$(grep -o '^#[0-9]*:' "$log" | tail -1 | tr -d '#:' || true)
+  if [ -z "${ORISTUDIO_FUZZ_JOBS:-}" ]; then
+    runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
+    rate=$(grep -o 'stat::average_exec_per_sec: *[0-9]*' "$log" | tail -1 | grep -o '[0-9]*$' || true)
+  else  # fork mode: the stat:: lines are one worker's; the parent's "#N:" lines count them all
+    runs=$(grep -a -o 'INFO: fuzzed for [0-9]* iterations' "$log" | tail -1 | grep -o '[0-9][0-9]*' || true)
+    [ -z "$runs" ] && runs=$(grep -a -o '^#[0-9]*: cov' "$log" | tail -1 | grep -o '[0-9][0-9]*' || true)
     [ -n "$runs" ] && rate=$(( runs / (secs > 0 ? secs : 1) ))
   fi
   echo "fuzz: $h: ${runs:-?} executions in $secs s (${rate:-?} exec/s): $result"
