@@ -59,9 +59,9 @@ unset SANITIZER_LOG_DIR
 source scripts/sanitizers/env.sh
 # Fork mode: a worker's exit-time leak check is off. Three times (sessions 7 and 8, after 0.9e6,
 # 0.44e6 and 0.75e6 executions) LeakSanitizer's own tracer took a segmentation fault in that
-# check as a worker exited ("Tracer caught signal 11"; the saved unit is empty and replays clean), which
-# ends the run as a crash. Leaks an input causes are still found: libFuzzer checks for them
-# after any input whose mallocs and frees do not balance (-detect_leaks, on by default).
+# check as a worker exited ("Tracer caught signal 11"; the saved unit is empty and replays
+# clean), which ends the run as a crash. Leaks an input causes are still found: libFuzzer checks
+# for them after any input whose mallocs and frees do not balance (-detect_leaks, on by default).
 [ -n "${ORISTUDIO_FUZZ_JOBS:-}" ] && export LSAN_OPTIONS="$LSAN_OPTIONS:leak_check_at_exit=0"
 status=0
 for h in "${HARNESSES[@]}"; do
