@@ -91,4 +91,10 @@ std::pair<size_t, size_t> line_column(const std::string& text, size_t offset) {
   return {line, col};
 }
 
+std::string message_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 }  // namespace oristudio::patterns

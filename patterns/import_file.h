@@ -21,4 +21,7 @@ std::string read_import_file(const std::string& file, std::uintmax_t max_bytes =
 /// Line and column (1-based) of a 0-based byte offset into `text`.
 std::pair<size_t, size_t> line_column(const std::string& text, size_t offset);
 
+/// A coordinate or tolerance for a message: six significant digits ("%.6g": 1e-09, 77777100).
+std::string message_number(double v);
+
 }  // namespace oristudio::patterns

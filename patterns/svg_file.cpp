@@ -25,14 +25,10 @@
 namespace {
 
 using oristudio::patterns::CreaseSegment;
+using oristudio::patterns::message_number;
 using oristudio::patterns::SvgStroke;
 using Vec2 = Eigen::Vector2d;
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 std::string hex(const SvgStroke& s) {
   char buf[8];
@@ -78,7 +74,7 @@ class SvgImport {
     in.segments = segments_;
     in.sources = sources_;
     in.merge_tolerance = o_.merge_tolerance;
-    in.show = [](const Vec2& p) { return "(" + num(p.x()) + ", " + num(-p.y()) + ")"; };
+    in.show = [](const Vec2& p) { return "(" + message_number(p.x()) + ", " + message_number(-p.y()) + ")"; };
     if (segments_.empty())
       fail("no crease line found: " +
            std::string(drawing.strokes.empty() ? "the file has no path, line, rect, polygon or "

@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <map>
 #include <set>
@@ -40,12 +39,6 @@ const char* const kSvgNamespace = "http://www.w3.org/2000/svg";
 // tolerance (a panel may have 1 000 vertices: core/src/triangulate.cpp); the element that goes
 // beyond is named.
 constexpr size_t kMaxCurvePoints = 100000;
-
-std::string format_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 Matrix compose(const Matrix& m, const Matrix& n) {  // m * n (n applied first)
   return {{m[0] * n[0] + m[2] * n[1], m[1] * n[0] + m[3] * n[1], m[0] * n[2] + m[2] * n[3], m[1] * n[2] + m[3] * n[3],
@@ -255,7 +248,7 @@ class ShapeContext : public BaseContext {
     subdivide(p0, p01, p012, mid, depth + 1, pl);
     if (++doc_->curve_points > kMaxCurvePoints)
       throw std::invalid_argument("its curves need more than " + std::to_string(kMaxCurvePoints) +
-                                  " polyline points within curve_tolerance " + format_number(doc_->tolerance) +
+                                  " polyline points within curve_tolerance " + message_number(doc_->tolerance) +
                                   " (the limit for one drawing): give a larger curve_tolerance, or scale the drawing");
     pl->points.push_back(mid);
     pl->curve.push_back(true);
