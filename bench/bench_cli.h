@@ -6,7 +6,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
-#include <oristudio/linear_solver.h>
+#include "linalg/linear_solver.h"
 
 #include "miura_sheet.h"
 

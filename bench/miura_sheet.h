@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include <oristudio/scene.h>
+#include "model/scene.h"
 
 namespace oristudio {
 namespace bench {

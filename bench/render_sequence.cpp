@@ -20,10 +20,10 @@
 #include <vector>
 
 #include <oristudio/plugin_loader.h>
-#include <oristudio/scene.h>
+#include "model/scene.h"
 
 #include "miura_sheet.h"
-#include "render_writers.h"
+#include "outputs/render_writers.h"
 
 using namespace oristudio;
 

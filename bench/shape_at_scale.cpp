@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/adjoint.h>
-#include <oristudio/design.h>
+#include "design/adjoint.h"
+#include "design/design.h"
 #include <oristudio/plugin_loader.h>
 
 #include "miura_sheet.h"

@@ -32,14 +32,14 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/design.h>
-#include <oristudio/linear_solver.h>
+#include "design/design.h"
+#include "linalg/linear_solver.h"
 #include <oristudio/plugin_loader.h>
-#include <oristudio/scene.h>
-#include <oristudio/solver.h>
-#include <oristudio/stages.h>
+#include "model/scene.h"
+#include "path/solver.h"
+#include "design/stages.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 #ifdef ORISTUDIO_BENCH_HAVE_RENDER
 #include <oristudio/render/render.h>

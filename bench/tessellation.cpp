@@ -18,10 +18,10 @@
 #include <cstdio>
 #include <string>
 
-#include <oristudio/linear_solver.h>
+#include "linalg/linear_solver.h"
 #include <oristudio/plugin_loader.h>
-#include <oristudio/scene.h>
-#include <oristudio/solver.h>
+#include "model/scene.h"
+#include "path/solver.h"
 
 #include "bench_cli.h"
 #include "miura_sheet.h"

@@ -1,19 +1,23 @@
 # The core: mechanics, solvers, optimization and the plugin API. Knows nothing of VTK, YAML or the CLI.
 find_package(NLopt REQUIRED)
-# Every core/src/*.cpp is part of the core; ORISTUDIO_CORE_EXTRA_SOURCES adds more (development only).
-file(GLOB _core_src CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
-list(APPEND _core_src ${ORISTUDIO_CORE_EXTRA_SOURCES})
-
-add_library(oristudio_core SHARED ${_core_src})
+# The core's folders (docs/architecture.md, "Layers"), lowest first: a folder may include only the
+# folders before it in this list (tests/arch/folders.sh). Each folder's CMakeLists.txt adds its
+# sources; ORISTUDIO_CORE_EXTRA_SOURCES adds more (development only).
+set(ORISTUDIO_CORE_FOLDERS base linalg plugin model path design)
+add_library(oristudio_core SHARED ${ORISTUDIO_CORE_EXTRA_SOURCES})
+foreach(_folder ${ORISTUDIO_CORE_FOLDERS})
+  add_subdirectory(src/${_folder})
+endforeach()
 add_library(OriStudio::core ALIAS oristudio_core)
 set_target_properties(oristudio_core PROPERTIES OUTPUT_NAME oristudio_core EXPORT_NAME core)
 target_include_directories(oristudio_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # include/: the public API, what a plugin sees and what is installed (docs/plugins.md).
-# include_private/: the core's API for the in-tree layers (render, studio, tests, bench, fuzz),
-# through oristudio_core_internal; not installed, not on a plugin's include path.
-target_include_directories(oristudio_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include_private)
+# src/: the implementation, each folder's private headers beside its sources ("model/model.h"):
+# the core's API for the in-tree layers (render, studio, tests, bench, fuzz) through
+# oristudio_core_internal; not installed, not on a plugin's include path.
+target_include_directories(oristudio_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(oristudio_core PUBLIC Eigen3::Eigen PRIVATE NLopt::nlopt ${CMAKE_DL_LIBS} Threads::Threads)
 # A sanitized core calls the sanitizers' run-time, which only an executable's link brings in: a
 # consumer of the exported package (examples/pattern-plugin's checker, an installed core) links
@@ -22,7 +26,7 @@ if(ORISTUDIO_SANITIZE)
   target_link_options(oristudio_core INTERFACE -fsanitize=${ORISTUDIO_SANITIZE})
 endif()
 add_library(oristudio_core_internal INTERFACE)
-target_include_directories(oristudio_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include_private)
+target_include_directories(oristudio_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(oristudio_core_internal INTERFACE oristudio_core)
 target_compile_definitions(oristudio_core PRIVATE
   ORISTUDIO_BUILD_PLUGIN_DIR="${ORISTUDIO_BUILD_PLUGIN_DIR}"
@@ -76,5 +80,5 @@ install(TARGETS oristudio_core EXPORT OriStudioTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-# Only the public headers (include/oristudio), never include_private.
+# Only the public headers (include/oristudio), never src/.
 install(DIRECTORY include/oristudio DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

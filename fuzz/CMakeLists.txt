@@ -27,7 +27,7 @@ if(ORISTUDIO_FUZZ)
     endif()
   endforeach()
   # ... and, of the core, the one file a harness is about: the manifest reader.
-  set_source_files_properties("${CMAKE_SOURCE_DIR}/core/src/plugin_manifest.cpp"
+  set_source_files_properties("${CMAKE_SOURCE_DIR}/core/src/plugin/plugin_manifest.cpp"
     DIRECTORY "${CMAKE_SOURCE_DIR}/core" PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
 
@@ -87,7 +87,7 @@ foreach(_imp fold:fold-file:.fold svg:svg-file:.svg obj:obj-file:.obj)
     SEEDS "${CMAKE_SOURCE_DIR}/tests/data/${_short}")
 endforeach()
 # Seeds: the small plugin libraries of the loader tests (a good one, a bad version, a non-plugin,
-# a text file named .so; tests/loader/CMakeLists.txt).
+# a text file named .so; tests/unit/core/plugin/CMakeLists.txt).
 set(_manifest_seeds)
 foreach(_dir good badver noentry broken)
   list(APPEND _manifest_seeds "${CMAKE_BINARY_DIR}/test-plugins/${_dir}")

@@ -7,7 +7,7 @@
 // pattern the core accepts or refuses with std::invalid_argument. Anything else aborts.
 // Options vary with the input's size: bit 0 sets rest_angles = fold-angle, (size / 2) % 3 picks
 // frame -1, 0 or 1, where the plugin has those parameters.
-#include <oristudio/model_builder.h>
+#include "model/model_builder.h"
 #include <oristudio/plugin_loader.h>
 
 #include <memory>

@@ -1,4 +1,4 @@
-// libFuzzer harness for the plugin manifest reader (core/src/plugin_manifest.cpp), the one file
+// libFuzzer harness for the plugin manifest reader (core/src/plugin/plugin_manifest.cpp), the one file
 // reader that runs on every plugin library before it is opened: the input is a would-be
 // ori-*.so. The contract: a manifest, or a PluginError naming the file; nothing read outside
 // the input (ASan), nothing else thrown.

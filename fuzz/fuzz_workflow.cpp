@@ -12,7 +12,7 @@
 #include <typeinfo>
 
 #include "fuzz_support.h"
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 

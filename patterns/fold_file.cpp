@@ -19,7 +19,7 @@
 //     edge per face, as the spec asks of mechanical models;
 //   * rest_angles = geometry: fold rest angles from the coordinates (EdgeSpec.fold_angle_deg
 //     left NaN); fold-angle: EdgeSpec.fold_angle_deg = edges_foldAngle, which triangulate()
-//     turns into theta0 = pi - foldAngle (its hinge orientation, core/src/triangulate.cpp).
+//     turns into theta0 = pi - foldAngle (its hinge orientation, core/src/model/triangulate.cpp).
 // Every problem is a std::invalid_argument "<file>: <field>[index]...: what is wrong".
 #include <oristudio/pattern_plugin.h>
 

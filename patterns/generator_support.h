@@ -7,7 +7,7 @@
 //   template <class T> Eigen::Matrix<T, Eigen::Dynamic, 3> place(const std::vector<T>& p) const;
 // over its real parameters p (in declaration order); generate() calls it with T = double and
 // jacobian() with T = Dual, seeded with one derivative direction per requested parameter. The
-// derivatives are exact (no step size), and tests/plugins/generators_test.cpp checks them
+// derivatives are exact (no step size), and tests/unit/patterns/generators_test.cpp checks them
 // against central finite differences of generate().
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>

@@ -36,7 +36,7 @@ const char* const kSvgNamespace = "http://www.w3.org/2000/svg";
 // an arc drawn to a far end is scaled up to reach it (SVG 1.1, F.6.6), so a few bytes of path
 // data can ask for up to 2^18 points and a long path for hundreds of millions. The whole
 // drawing gets this many inner points, far more than any crease pattern needs at a sensible
-// tolerance (a panel may have 1 000 vertices: core/src/triangulate.cpp); the element that goes
+// tolerance (a panel may have 1 000 vertices: core/src/model/triangulate.cpp); the element that goes
 // beyond is named.
 constexpr size_t kMaxCurvePoints = 100000;
 

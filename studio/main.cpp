@@ -7,13 +7,13 @@
 #include <oristudio/plugin_loader.h>
 #include <oristudio/version.h>
 
-#include "ensemble.h"
-#include "mpi_session.h"
-#include "output_folder.h"
-#include "pattern_report.h"
-#include "run.h"
-#include "workflow.h"
-#include "workflow_options.h"
+#include "ensemble/ensemble.h"
+#include "ensemble/mpi_session.h"
+#include "common/output_folder.h"
+#include "common/pattern_report.h"
+#include "run/run.h"
+#include "workflow/workflow.h"
+#include "workflow/workflow_options.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -5,7 +5,7 @@
 # bars stretched; the optimum puts the second stable state where the press ends, h2* close to
 # 0.6 (not exactly: the folds pull a little), where only the creases store energy.
 # The gradient is the exact adjoint chained with the generator's exact node Jacobian
-# (tests/studio/generators_test.cpp checks it against finite differences).
+# (tests/regression/generators_test.cpp checks it against finite differences).
 name: kresling-design
 pattern: {name: kresling, params: {n: 6, storeys: 1, radius: 1.0, height: 1.5, second_height: 0.5}}
 model: {panels: N4B5}

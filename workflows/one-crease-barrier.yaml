@@ -9,7 +9,7 @@
 # barrier, until the second stable state moves past the end of the stroke (h0 ~ 0.82): there the
 # barrier is undefined and the optimizer treats the design as infeasible. The optimum is the
 # tallest truss whose second stable state the stroke still reaches: h0* = 0.8207, barrier 0.00838,
-# its second stable state at the end of the stroke (tests/studio/barrier_test.cpp checks it
+# its second stable state at the end of the stroke (tests/regression/barrier_test.cpp checks it
 # against a sweep of h0). Counting the last state as a valley, as energy-barrier once did, sends
 # the optimizer to the upper bound, to profiles that only fall after the peak.
 name: one-crease-barrier

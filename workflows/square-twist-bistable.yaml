@@ -8,7 +8,7 @@
 # 180 - 2 * twist = 120 degrees against them. The pattern has no rigid folding motion: between the folded and
 # the unfolded state the panels must bend, and that bending is the energy barrier. Releasing
 # the corners near the end finds the second stable state, the unfolded sheet (summary.json:
-# bistable); the folded start is itself a stable state (tests/studio/square_twist_test.cpp).
+# bistable); the folded start is itself a stable state (tests/regression/square_twist_test.cpp).
 name: square-twist-bistable
 pattern: {name: square-twist, params: {size: 4, twist: 30, width: 1, rest_fold: 90, folded: true, gap: 0.02}}
 model: {panels: N4B5, bend_rest: flat}

@@ -6,7 +6,7 @@
 # length), the bending hinges keep the panels flat. The planar half's symmetry supports become:
 # the auxiliary node fixed, joint 2's crease line held on the symmetry plane (x), every crease
 # line held in its plane (y). Expected: the planar energy and reaction along the path
-# (tests/studio/three_crease_3d_test.cpp; the 3D reaction is per unit of the prescribed vector
+# (tests/regression/three_crease_3d_test.cpp; the 3D reaction is per unit of the prescribed vector
 # of both joint-2 nodes: multiply by sqrt(2) for the planar one).
 name: three-crease-3d
 pattern:

@@ -1,6 +1,6 @@
 #pragma once
 // The linear laws, by stiffness: what the linear-bar and linear-spring plugins evaluate, and the
-// linear laws the core tests build models with (tests/core/test_laws.h), so the formulas stand
+// linear laws the core tests build models with (tests/support/test_laws.h), so the formulas stand
 // once. Header-only, on the public law API.
 #include <oristudio/law.h>
 

@@ -9,7 +9,7 @@
 
 #include <stdexcept>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 
 namespace oristudio::render::detail {
 

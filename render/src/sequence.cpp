@@ -32,7 +32,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 
 #include "camera.h"
 #include "chart.h"

@@ -16,7 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 #include "frame_check.h"
 #include "oristudio/render/render.h"
 

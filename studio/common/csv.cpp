@@ -1,6 +1,6 @@
-#include "csv.h"
+#include "common/csv.h"
 
-#include "finite.h"
+#include "common/finite.h"
 
 namespace oristudio::studio {
 

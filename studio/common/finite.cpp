@@ -1,4 +1,4 @@
-#include "finite.h"
+#include "common/finite.h"
 
 #include <cmath>
 #include <cstdio>

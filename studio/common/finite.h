@@ -14,9 +14,9 @@
 
 #include <Eigen/Dense>
 
-#include <oristudio/design.h>
-#include <oristudio/scene.h>
-#include <oristudio/solver.h>
+#include "design/design.h"
+#include "model/scene.h"
+#include "path/solver.h"
 
 namespace oristudio::studio {
 

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <string>
 
-#include <oristudio/solver.h>
+#include "path/solver.h"
 
 namespace oristudio::studio {
 

@@ -1,4 +1,4 @@
-#include "output_folder.h"
+#include "common/output_folder.h"
 
 #include <fcntl.h>
 #include <stdio.h>
@@ -13,7 +13,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 
 namespace oristudio::studio {
 

@@ -1,4 +1,4 @@
-#include "pattern_report.h"
+#include "common/pattern_report.h"
 
 #include <cmath>
 #include <sstream>

@@ -1,4 +1,4 @@
-#include "sampling.h"
+#include "common/sampling.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "contours.h"
+#include "ensemble/contours.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,6 +1,6 @@
 // oristudio sweep (ensemble.h): the ensemble's folder, resume, progress, the cases on one or many
 // ranks (mpi_session.h), and the ensemble's table and summary.
-#include "ensemble.h"
+#include "ensemble/ensemble.h"
 
 #include <chrono>
 #include <cstdio>
@@ -9,16 +9,16 @@
 #include <iostream>
 #include <memory>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 #include <oristudio/version.h>
 
-#include "checkpoint.h"
-#include "interrupt.h"
-#include "log.h"
-#include "mpi_session.h"
-#include "output_folder.h"
-#include "run.h"
-#include "summary_json.h"
+#include "run/checkpoint.h"
+#include "common/interrupt.h"
+#include "common/log.h"
+#include "ensemble/mpi_session.h"
+#include "common/output_folder.h"
+#include "run/run.h"
+#include "outputs/summary_json.h"
 
 namespace oristudio::studio {
 

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::studio {
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "ensemble.h"
-#include "sampling.h"
+#include "ensemble/ensemble.h"
+#include "common/sampling.h"
 
 namespace oristudio::studio {
 

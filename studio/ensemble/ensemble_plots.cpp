@@ -10,8 +10,8 @@
 #include <map>
 #include <numeric>
 
-#include "contours.h"
-#include "ensemble.h"
+#include "ensemble/contours.h"
+#include "ensemble/ensemble.h"
 
 namespace oristudio::studio {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ensemble.h"
-#include "finite.h"
+#include "ensemble/ensemble.h"
+#include "common/finite.h"
 
 namespace oristudio::studio {
 

@@ -4,7 +4,7 @@
 // same functions: the sequential MUMPS that the core may link (libmumps_common_seq) defines
 // MPI_Init, MPI_Comm_rank, MPI_Finalize and MPI_Wtime stubs of its own, and whichever library the
 // dynamic linker meets first would answer an MPI_* call. OpenMPI defines PMPI_*, the stub does not.
-#include "mpi_session.h"
+#include "ensemble/mpi_session.h"
 
 #include <algorithm>
 #include <cstdlib>

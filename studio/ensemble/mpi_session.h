@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "ensemble.h"
+#include "ensemble/ensemble.h"
 
 namespace oristudio::studio {
 

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "render_writers.h"
+#include "outputs/render_writers.h"
 
 namespace oristudio::studio {
 

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "csv.h"
-#include "finite.h"
-#include "outputs.h"
-#include "summary_json.h"
+#include "common/csv.h"
+#include "common/finite.h"
+#include "outputs/outputs.h"
+#include "outputs/summary_json.h"
 
 namespace oristudio::studio {
 

@@ -1,5 +1,5 @@
 // Exports: sheet meshes (OBJ, binary STL, thick solids) and FOLD documents (export_mesh.h).
-#include "export_mesh.h"
+#include "outputs/export_mesh.h"
 
 #include <cmath>
 #include <cstdint>
@@ -7,7 +7,7 @@
 #include <map>
 #include <sstream>
 
-#include <oristudio/elements.h>
+#include "model/elements.h"
 #include <oristudio/version.h>
 
 namespace oristudio::studio {

@@ -11,9 +11,9 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
-#include <oristudio/model_builder.h>
-#include <oristudio/scene.h>
-#include <oristudio/solver.h>
+#include "model/model_builder.h"
+#include "model/scene.h"
+#include "path/solver.h"
 
 namespace oristudio::studio {
 
@@ -61,7 +61,7 @@ std::string stl_binary(const TriangleMesh& mesh, const std::string& header);
 std::vector<EdgeSpec> fold_edges(const Pattern& pattern);
 
 /// Fold angle of every edge of `edges` at coordinates X (#model nodes x 3), in degrees, FOLD's
-/// sign (+ valley, - mountain: 180 - the hinge's dihedral angle, core/src/triangulate.cpp);
+/// sign (+ valley, - mountain: 180 - the hinge's dihedral angle, core/src/model/triangulate.cpp);
 /// 0 on edges without a hinge (boundary edges).
 std::vector<double> fold_angles_deg(const SheetSurface& sheet, const std::vector<EdgeSpec>& edges,
                                     const Eigen::MatrixXd& X);

@@ -6,9 +6,9 @@
 
 #include <oristudio/version.h>
 
-#include "export_mesh.h"
-#include "finite.h"
-#include "outputs.h"
+#include "outputs/export_mesh.h"
+#include "common/finite.h"
+#include "outputs/outputs.h"
 
 namespace oristudio::studio {
 

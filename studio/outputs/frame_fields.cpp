@@ -4,9 +4,9 @@
 #include <cmath>
 #include <map>
 
-#include <oristudio/element_energies.h>
+#include "model/element_energies.h"
 
-#include "render_writers.h"
+#include "outputs/render_writers.h"
 
 namespace oristudio::studio {
 

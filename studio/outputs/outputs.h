@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/bifurcation.h>
-#include <oristudio/design.h>
-#include <oristudio/stages.h>
+#include "path/bifurcation.h"
+#include "design/design.h"
+#include "design/stages.h"
 
-#include "controls.h"
-#include "log.h"
-#include "workflow.h"
+#include "workflow/controls.h"
+#include "common/log.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::studio {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <set>
 
-#include "render_writers.h"
+#include "outputs/render_writers.h"
 
 namespace oristudio::studio {
 

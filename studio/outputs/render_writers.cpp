@@ -1,14 +1,14 @@
 // The writers backed by the render layer: VTU/PVD series and PNG frames (plots: plot_writer.cpp),
 // and their registration. This file is compiled only when the render layer is built.
-#include "render_writers.h"
+#include "outputs/render_writers.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <sstream>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 
-#include "finite.h"
+#include "common/finite.h"
 
 namespace oristudio::studio {
 

@@ -4,7 +4,7 @@
 
 #include <oristudio/render/render.h>
 
-#include "outputs.h"
+#include "outputs/outputs.h"
 
 namespace oristudio::studio {
 

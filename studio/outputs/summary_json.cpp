@@ -1,5 +1,5 @@
-#include "summary_json.h"
-#include "workflow_options.h"
+#include "outputs/summary_json.h"
+#include "workflow/workflow_options.h"
 
 namespace oristudio::studio {
 

@@ -2,11 +2,11 @@
 // The pieces of summary.json (docs/summary-json.md), built from core results.
 #include <nlohmann/json.hpp>
 
-#include <oristudio/design.h>
-#include <oristudio/solver.h>
+#include "design/design.h"
+#include "path/solver.h"
 
-#include "outputs.h"
-#include "workflow.h"
+#include "outputs/outputs.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::studio {
 

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <cstdio>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 
-#include "outputs.h"
+#include "outputs/outputs.h"
 
 namespace oristudio::studio {
 

@@ -1,4 +1,4 @@
-#include "checkpoint.h"
+#include "run/checkpoint.h"
 
 #include <cstdio>
 #include <cstdlib>

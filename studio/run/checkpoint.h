@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/design.h>
+#include "design/design.h"
 #include <oristudio/plugin_loader.h>
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::studio {
 

@@ -1,16 +1,16 @@
 // A run: the output folder's life cycle (output_folder.h) around the workflow's steps (steps.h).
-#include "run.h"
+#include "run/run.h"
 
 #include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
 
-#include "interrupt.h"
-#include "output_folder.h"
-#include "run_context.h"
-#include "steps.h"
-#include "summary_json.h"
+#include "common/interrupt.h"
+#include "common/output_folder.h"
+#include "run/run_context.h"
+#include "run/steps.h"
+#include "outputs/summary_json.h"
 
 namespace oristudio::studio {
 

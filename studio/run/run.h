@@ -4,7 +4,7 @@
 // into a fresh folder that replaces the output folder when the run ends (output_folder.h).
 #include <string>
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::studio {
 

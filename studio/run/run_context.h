@@ -5,10 +5,10 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 
-#include "checkpoint.h"
-#include "log.h"
-#include "outputs.h"
-#include "run.h"
+#include "run/checkpoint.h"
+#include "common/log.h"
+#include "outputs/outputs.h"
+#include "run/run.h"
 
 namespace oristudio::studio {
 

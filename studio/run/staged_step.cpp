@@ -3,11 +3,11 @@
 #include <cstdio>
 #include <sstream>
 
-#include "finite.h"
-#include "interrupt.h"
-#include "output_folder.h"
-#include "steps.h"
-#include "summary_json.h"
+#include "common/finite.h"
+#include "common/interrupt.h"
+#include "common/output_folder.h"
+#include "run/steps.h"
+#include "outputs/summary_json.h"
 
 namespace oristudio::studio {
 

@@ -1,19 +1,19 @@
 // The steps of a run (steps.h), except the staged continuation (staged_step.cpp).
-#include "steps.h"
+#include "run/steps.h"
 
 #include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 #include <oristudio/version.h>
 
-#include "finite.h"
-#include "interrupt.h"
-#include "output_folder.h"
-#include "pattern_report.h"
-#include "summary_json.h"
+#include "common/finite.h"
+#include "common/interrupt.h"
+#include "common/output_folder.h"
+#include "common/pattern_report.h"
+#include "outputs/summary_json.h"
 
 namespace oristudio::studio {
 

@@ -4,7 +4,7 @@
 // summarise. Each step says whether it applies to the workflow and what has been computed.
 #include <vector>
 
-#include "run_context.h"
+#include "run/run_context.h"
 
 namespace oristudio::studio {
 

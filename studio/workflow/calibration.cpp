@@ -1,10 +1,10 @@
-#include "calibration.h"
+#include "workflow/calibration.h"
 
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
 
-#include "merlin2_auto.h"
+#include "model/merlin2_auto.h"
 #include <cmath>
 
 namespace oristudio::studio {

@@ -1,7 +1,7 @@
 #pragma once
 // `model.calibration`: a material model calibrated from the sheet, chosen in one line of a
 // workflow (docs/merlin.md). Two presets:
-//  * merlin2-auto: MERLIN2's default model, number for number (studio/merlin2_auto.h, a SheetCalibrator): N5B8
+//  * merlin2-auto: MERLIN2's default model, number for number (core/src/model/merlin2_auto.h, a SheetCalibrator): N5B8
 //    with MERLIN2's centre nodes, bending hinges at rest as is, 1e-8 I added to the tangent,
 //    ogden-bar (E0 = E), enhanced-linear-spring folds (45, 315 degrees) and superlinear-bend
 //    bends, every area and stiffness from E, nu, t and Ls;
@@ -10,10 +10,10 @@
 #include <functional>
 #include <string>
 
-#include <oristudio/options.h>
+#include "base/options.h"
 #include <oristudio/plugin_loader.h>
-#include <oristudio/scene.h>
-#include <oristudio/solver.h>
+#include "model/scene.h"
+#include "path/solver.h"
 
 namespace oristudio::studio {
 

@@ -1,4 +1,4 @@
-#include "controls.h"
+#include "workflow/controls.h"
 
 #include <cmath>
 #include <sstream>

@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/scene.h>
-#include <oristudio/solver.h>
+#include "model/scene.h"
+#include "path/solver.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::studio {
 

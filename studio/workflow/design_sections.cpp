@@ -4,10 +4,10 @@
 #include <map>
 #include <set>
 
-#include <oristudio/text.h>
+#include "base/text.h"
 
-#include "workflow_options.h"
-#include "workflow_sections.h"
+#include "workflow/workflow_options.h"
+#include "workflow/workflow_sections.h"
 
 namespace oristudio::studio {
 

@@ -1,11 +1,11 @@
 // The ensemble block's and the imperfection block's declarations, the parser of
 // ensemble.parameters, and the imperfection's node offsets (ensemble_options.h).
-#include "ensemble_options.h"
+#include "workflow/ensemble_options.h"
 
 #include <cmath>
 
-#include "sampling.h"
-#include "workflow_sections.h"
+#include "common/sampling.h"
+#include "workflow/workflow_sections.h"
 
 namespace oristudio::studio {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/options.h>
+#include "base/options.h"
 
 namespace oristudio::studio {
 

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <map>
 
-#include "workflow_options.h"
-#include "workflow_sections.h"
+#include "workflow/workflow_options.h"
+#include "workflow/workflow_sections.h"
 
 namespace oristudio::studio {
 

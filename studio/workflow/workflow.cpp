@@ -1,7 +1,7 @@
 // load_workflow: the file, the --set edits, the declared options (a generic walker,
 // workflow_options.cpp), the structured sections (scene_sections.cpp, design_sections.cpp), and
 // the checks that need the pattern and the model.
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
@@ -10,12 +10,12 @@
 #include <filesystem>
 #include <fstream>
 
-#include <oristudio/constraints.h>
-#include <oristudio/model_builder.h>
+#include "design/constraints.h"
+#include "model/model_builder.h"
 
-#include "output_folder.h"
-#include "workflow_options.h"
-#include "workflow_sections.h"
+#include "common/output_folder.h"
+#include "workflow/workflow_options.h"
+#include "workflow/workflow_sections.h"
 
 namespace oristudio::studio {
 

@@ -8,15 +8,15 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/bifurcation.h>
-#include <oristudio/design.h>
+#include "path/bifurcation.h"
+#include "design/design.h"
 #include <oristudio/plugin_loader.h>
-#include <oristudio/scene.h>
-#include <oristudio/solver.h>
-#include <oristudio/stages.h>
+#include "model/scene.h"
+#include "path/solver.h"
+#include "design/stages.h"
 
-#include "calibration.h"
-#include "ensemble_options.h"
+#include "workflow/calibration.h"
+#include "workflow/ensemble_options.h"
 
 namespace oristudio::studio {
 
@@ -58,7 +58,7 @@ struct OutputOptions {
   std::string mesh_states = "final";  ///< final | ends | every
   int mesh_every = 10;
   double mesh_thickness = 0;
-  /// Declared in studio/workflow_options.cpp, with the same machinery as the core's options.
+  /// Declared in studio/workflow/workflow_options.cpp, with the same machinery as the core's options.
   static const OptionSpecList<OutputOptions>& Declared();
   bool IsValid(std::string* error) const { return Declared().check(*this, error); }
 };

@@ -1,11 +1,11 @@
 // The workflow's declared options and the generic walker that reads them (workflow_options.h).
-#include "workflow_options.h"
+#include "workflow/workflow_options.h"
 
 #include <algorithm>
 #include <map>
 #include <set>
 
-#include <oristudio/text.h>
+#include "base/text.h"
 
 namespace oristudio::studio {
 

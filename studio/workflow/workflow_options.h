@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "workflow.h"
-#include "yaml_reader.h"
+#include "workflow/workflow.h"
+#include "workflow/yaml_reader.h"
 
 namespace oristudio::studio {
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "workflow.h"
-#include "workflow_options.h"
-#include "yaml_reader.h"
+#include "workflow/workflow.h"
+#include "workflow/workflow_options.h"
+#include "workflow/yaml_reader.h"
 
 namespace oristudio::studio {
 

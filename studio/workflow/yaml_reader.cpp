@@ -1,4 +1,4 @@
-#include "yaml_reader.h"
+#include "workflow/yaml_reader.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -6,9 +6,9 @@
 #include <regex>
 #include <sstream>
 
-#include <oristudio/text.h>
+#include "base/text.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::studio {
 

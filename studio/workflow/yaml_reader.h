@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/options.h>
+#include "base/options.h"
 #include <oristudio/plugin_loader.h>
 
 namespace oristudio::studio {

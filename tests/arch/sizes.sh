@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The size rules of docs/architecture.md ("readable in one sitting"), checked on a source tree:
-#   every .cpp/.h file in core/, studio/ and render/ has at most MAX_FILE lines (default 600);
+#   every .cpp/.h file in core/, studio/, render/ and patterns/ has at most MAX_FILE lines (default 600);
 #   every function body there (a brace block opened at namespace, class or file scope after a
 #   closing parenthesis, lambdas at that scope included) has at most MAX_FUNCTION lines (150).
 # The scan is lexical: comments, string and character literals are blanked before braces are
@@ -13,8 +13,8 @@ max_file="${2:-600}"
 max_function="${3:-150}"
 cd "$root" || exit 2
 status=0
-files=$(find core studio render -type f \( -name '*.cpp' -o -name '*.h' \) 2>/dev/null | sort)
-[ -n "$files" ] || { echo "sizes.sh: no sources under $root/{core,studio,render}"; exit 2; }
+files=$(find core studio render patterns -type f \( -name '*.cpp' -o -name '*.h' \) 2>/dev/null | sort)
+[ -n "$files" ] || { echo "sizes.sh: no sources under $root/{core,studio,render,patterns}"; exit 2; }
 for f in $files; do
   awk -v file="$f" -v max_file="$max_file" -v max_fn="$max_function" '
     # Blanks comments and literals of one line; `in_comment` carries a /* ... */ across lines.

@@ -1,4 +1,4 @@
-// The oristudio CLI on bad input (studio/main.cpp, studio/workflow.cpp): every workflow below is
+// The oristudio CLI on bad input (studio/main.cpp, studio/workflow/workflow.cpp): every workflow below is
 // derived from workflows/one-crease.yaml with one defect, written to a scratch folder, and run
 // with `oristudio run FILE -o OUT`. Each must
 //   * exit with 2 (bad input),
@@ -23,7 +23,7 @@
 
 #include <oristudio/version.h>
 
-#include "cli_defects.h"
+#include "support/cli_defects.h"
 
 using namespace cli_test;
 
@@ -147,7 +147,7 @@ TEST_CASE("cli: missing required parameter", "[cli][errors]") {
 }
 
 TEST_CASE("cli: missing required parameter of a plugin without its params block", "[cli][errors]") {
-  // test-good (tests/loader/plugins/good.cpp) declares a required `length`.
+  // test-good (tests/unit/core/plugin/plugins/good.cpp) declares a required `length`.
   const std::string good = std::string(ORISTUDIO_TEST_PLUGIN_DIR) + "/good";
   INFO("the loader test plugins are built by tests/loader (target ori-test-good)");
   REQUIRE(fs::exists(good + "/ori-test-good.so"));

@@ -3,7 +3,7 @@
 // internal error (6), contradictions (7), quoted numbers and booleans (8), misleading messages
 // (11), an empty objective list (4). Every case is exit 2 with a `file:...: key.path: message`
 // line, and nothing written.
-#include "cli_defects.h"
+#include "support/cli_defects.h"
 
 using namespace cli_test;
 

@@ -1,4 +1,4 @@
-// The output folder's life cycle (studio/output_folder.h, docs/reliability.md), through the CLI:
+// The output folder's life cycle (studio/common/output_folder.h, docs/reliability.md), through the CLI:
 // each example of issue 10, item 3, as a regression test. Runs are spawned as child processes;
 // signals are sent by the test (or, where the moment matters, by the run itself at a named
 // point, ORISTUDIO_TEST_SIGNAL, so that nothing depends on timing).
@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "cli_util.h"
+#include "support/cli_util.h"
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;

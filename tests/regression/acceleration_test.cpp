@@ -3,9 +3,9 @@
 // tolerance with fewer factorizations.
 #include <catch2/catch.hpp>
 
-#include <oristudio/solver.h>
+#include "path/solver.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include <oristudio/design.h>
-#include <oristudio/stages.h>
+#include "design/design.h"
+#include "design/stages.h"
 
-#include "workflow.h"
-#include "workflow_problem.h"
+#include "workflow/workflow.h"
+#include "support/workflow_problem.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include <oristudio/adjoint.h>
-#include <oristudio/design.h>
-#include <oristudio/stages.h>
+#include "design/adjoint.h"
+#include "design/design.h"
+#include "design/stages.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;
@@ -372,7 +372,7 @@ TEST_CASE("a staged run whose stages stop on the evaluation budget does not repo
 }
 
 TEST_CASE("an exception thrown during an evaluation stops NLopt and comes out of optimize_design", "[design]") {
-  // The cancellation hook of a run (studio/interrupt.h): a progress or iteration callback throws
+  // The cancellation hook of a run (studio/common/interrupt.h): a progress or iteration callback throws
   // at a boundary; the exception must cross NLopt's C code (kept and rethrown, never unwound
   // through it), with the iterations before it recorded.
   struct Stop {

@@ -6,9 +6,9 @@
 
 #include <algorithm>
 
-#include <oristudio/solver.h>
+#include "path/solver.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -8,10 +8,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include <oristudio/linear_solver.h>
-#include <oristudio/solver.h>
+#include "linalg/linear_solver.h"
+#include "path/solver.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -13,11 +13,11 @@
 #include <algorithm>
 #include <cmath>
 
-#include <oristudio/design.h>
-#include <oristudio/solver.h>
+#include "design/design.h"
+#include "path/solver.h"
 
-#include "design_fd.h"
-#include "workflow.h"
+#include "support/design_fd.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

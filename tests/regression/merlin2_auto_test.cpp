@@ -11,14 +11,14 @@
 #include <fstream>
 #include <regex>
 
-#include <oristudio/design.h>
-#include <oristudio/solver.h>
+#include "design/design.h"
+#include "path/solver.h"
 
-#include <oristudio/elements.h>
+#include "model/elements.h"
 
-#include "../reference_csv.h"
-#include "design_fd.h"
-#include "workflow.h"
+#include "support/reference_csv.h"
+#include "support/design_fd.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

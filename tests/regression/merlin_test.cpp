@@ -6,10 +6,10 @@
 #include <fstream>
 #include <sstream>
 
-#include <oristudio/design.h>
-#include <oristudio/elements.h>
+#include "design/design.h"
+#include "model/elements.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

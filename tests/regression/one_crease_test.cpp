@@ -4,12 +4,12 @@
 
 #include <cmath>
 
-#include <oristudio/design.h>
-#include <oristudio/solver.h>
-#include <oristudio/stages.h>
+#include "design/design.h"
+#include "path/solver.h"
+#include "design/stages.h"
 
-#include "one_crease_closed_form.h"
-#include "workflow.h"
+#include "support/one_crease_closed_form.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

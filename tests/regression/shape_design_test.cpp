@@ -6,11 +6,11 @@
 
 #include <set>
 
-#include <oristudio/adjoint.h>
-#include <oristudio/design.h>
+#include "design/adjoint.h"
+#include "design/design.h"
 
-#include "design_fd.h"
-#include "workflow.h"
+#include "support/design_fd.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -18,11 +18,11 @@
 #include <cmath>
 #include <sstream>
 
-#include <oristudio/elements.h>
-#include <oristudio/solver.h>
-#include <oristudio/stages.h>
+#include "model/elements.h"
+#include "path/solver.h"
+#include "design/stages.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -3,10 +3,10 @@
 
 #include <cmath>
 
-#include <oristudio/stages.h>
+#include "design/stages.h"
 
-#include "workflow.h"
-#include "workflow_problem.h"
+#include "workflow/workflow.h"
+#include "support/workflow_problem.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

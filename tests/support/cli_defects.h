@@ -22,7 +22,7 @@
 #error "ORISTUDIO_SOURCE_DIR must be the repository root"
 #endif
 
-#include "cli_util.h"
+#include "support/cli_util.h"
 
 namespace cli_test {
 

@@ -58,7 +58,7 @@ struct Child {
 };
 
 // Starts `oristudio ARGS` in `cwd`, without the caller's ORISTUDIO_PLUGIN_PATH; `signal_spec`,
-// when not empty, is its ORISTUDIO_TEST_SIGNAL (studio/interrupt.h).
+// when not empty, is its ORISTUDIO_TEST_SIGNAL (studio/common/interrupt.h).
 inline Child spawn(const std::vector<std::string>& args, const fs::path& cwd, const std::string& signal_spec = "") {
   Child c;
   c.dir = cwd;

@@ -3,7 +3,7 @@
 // against in the studio tests: component i from the designs p +- h[i] e_i (both must evaluate).
 #include <catch2/catch.hpp>
 
-#include <oristudio/design.h>
+#include "design/design.h"
 
 namespace oristudio::test {
 

@@ -1,7 +1,7 @@
 #pragma once
 // The one-crease truss in closed form: the paper's eq. (5)-(9) read geometrically, shared by the
-// one-crease test (tests/studio/one_crease_test.cpp) and the scale extremes
-// (tests/extremes/scale_extremes_test.cpp).
+// one-crease test (tests/regression/one_crease_test.cpp) and the scale extremes
+// (tests/regression/extremes/scale_extremes_test.cpp).
 #include <cmath>
 
 namespace oristudio::test {

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <string>
 
-#include "cli_util.h"
+#include "support/cli_util.h"
 
 namespace clitest {
 

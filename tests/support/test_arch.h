@@ -5,9 +5,9 @@
 #include <vector>
 
 #include <oristudio/boundary.h>
-#include <oristudio/model.h>
+#include "model/model.h"
 
-#include "test_laws.h"
+#include "support/test_laws.h"
 
 namespace oristudio::test {
 

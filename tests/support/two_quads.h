@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "oristudio/model_builder.h"
-#include "test_laws.h"
+#include "model/model_builder.h"
+#include "support/test_laws.h"
 
 namespace oristudio::test {
 

@@ -1,11 +1,11 @@
 #pragma once
-// The design problem a workflow states, as studio/run.cpp builds it: variables, constraints,
+// The design problem a workflow states, as studio/run/run.cpp builds it: variables, constraints,
 // path and optimizer options, and the objectives made by the loader (with their locations).
 #include <memory>
 
-#include <oristudio/design.h>
+#include "design/design.h"
 
-#include "workflow.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::studio::test {
 

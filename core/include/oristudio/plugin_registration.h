@@ -51,7 +51,7 @@ std::unique_ptr<Base> make_plugin(const ParamSet& p) {
 
 /// The ELF note records of the plugin manifest (owner "OriStudio"), laid out as the ELF
 /// specification lays out a note: namesz, descsz, type, the owner name and the descriptor, each
-/// padded to 4 bytes. core/src/plugin_manifest.cpp reads them.
+/// padded to 4 bytes. core/src/plugin/plugin_manifest.cpp reads them.
 constexpr std::uint32_t kNoteApiVersion = 1;  ///< descriptor: uint32 API version
 constexpr std::uint32_t kNotePlugin = 2;      ///< descriptor: uint32 PluginKind, then the name (NUL-terminated)
 struct ApiVersionNote {

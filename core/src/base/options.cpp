@@ -1,8 +1,8 @@
-#include "oristudio/options.h"
+#include "base/options.h"
 
 #include <cmath>
 
-#include "oristudio/text.h"
+#include "base/text.h"
 
 namespace oristudio {
 

@@ -1,4 +1,4 @@
-#include "oristudio/text.h"
+#include "base/text.h"
 
 #include <algorithm>
 

@@ -1,10 +1,10 @@
-#include "oristudio/adjoint.h"
+#include "design/adjoint.h"
 
 #include <Eigen/SparseLU>
 #include <map>
 #include <vector>
 
-#include "oristudio/solver.h"
+#include "path/solver.h"
 
 namespace oristudio {
 

@@ -9,22 +9,12 @@
 #include <Eigen/Dense>
 #include <memory>
 
-#include "oristudio/linear_solver.h"
-#include "oristudio/model.h"
+#include "linalg/linear_solver.h"
+#include "model/model.h"
 #include "oristudio/objective.h"
-#include "oristudio/solver.h"
+#include "path/solver.h"
 
 namespace oristudio {
-
-/// What a completed path leaves for the adjoint (PathOptions::keep_factorization): the assembly
-/// pattern of K_ff (bound to the path's model), the solver with its symbolic analysis and, if
-/// holds_factorization, the last factorization of the path, of the tangent at its last Newton
-/// iterate or at the final state (not necessarily at the state an adjoint term refers to).
-struct PathFactorization {
-  std::unique_ptr<Assembler> assembler;
-  SymmetricSolver solver;
-  bool holds_factorization = false;
-};
 
 struct AdjointResult {
   Eigen::VectorXd dJ_dX0;  ///< total derivative with respect to the undeformed coordinates

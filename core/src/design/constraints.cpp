@@ -1,4 +1,4 @@
-#include "oristudio/constraints.h"
+#include "design/constraints.h"
 
 #include <cmath>
 #include <map>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "oristudio/scene.h"
+#include "model/scene.h"
 
 namespace oristudio {
 

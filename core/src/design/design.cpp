@@ -1,14 +1,14 @@
 // Nested shape optimization (paper eq. 10, 17, 32), the analysis of one design: every design
 // evaluation rebuilds the scene, follows the prescribed path to its end and differentiates the
 // objective by the adjoint. The optimizer that drives it is in optimize_design.cpp.
-#include "oristudio/design.h"
+#include "design/design.h"
 
 #include <algorithm>
 #include <exception>
 #include <cmath>
 #include <limits>
 
-#include "oristudio/adjoint.h"
+#include "design/adjoint.h"
 
 namespace oristudio {
 

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "oristudio/constraints.h"
+#include "design/constraints.h"
 #include "oristudio/objective.h"
-#include "oristudio/scene.h"
-#include "oristudio/solver.h"
-#include "oristudio/summary.h"
+#include "model/scene.h"
+#include "path/solver.h"
+#include "base/summary.h"
 
 namespace oristudio {
 

@@ -2,8 +2,8 @@
 
 #include <Eigen/Sparse>
 
-#include "oristudio/model.h"
-#include "oristudio/solver.h"
+#include "model/model.h"
+#include "path/solver.h"
 
 namespace oristudio {
 

@@ -10,7 +10,7 @@
 #include <limits>
 #include <sstream>
 
-#include "oristudio/design.h"
+#include "design/design.h"
 
 namespace oristudio {
 

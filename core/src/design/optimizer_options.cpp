@@ -2,7 +2,7 @@
 // lines are stated.
 #include <nlopt.h>
 
-#include "oristudio/design.h"
+#include "design/design.h"
 
 namespace oristudio {
 

@@ -1,10 +1,10 @@
-#include "oristudio/stages.h"
+#include "design/stages.h"
 
 #include <chrono>
 #include <cmath>
 #include <sstream>
 
-#include "newton.h"
+#include "path/newton.h"
 
 namespace oristudio {
 

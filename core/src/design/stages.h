@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "oristudio/design.h"
+#include "design/design.h"
 
 namespace oristudio {
 

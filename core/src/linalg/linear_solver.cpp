@@ -1,5 +1,5 @@
 // Symmetric factorization backends behind one interface (linear_solver.h).
-#include "oristudio/linear_solver.h"
+#include "linalg/linear_solver.h"
 
 #include <Eigen/SparseCholesky>
 #include <chrono>
@@ -10,7 +10,7 @@
 #ifdef ORISTUDIO_HAVE_CHOLMOD
 #include <cholmod.h>
 #endif
-#include "mumps_ldlt.h"
+#include "linalg/mumps_ldlt.h"
 
 namespace oristudio {
 

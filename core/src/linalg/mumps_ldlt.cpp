@@ -1,6 +1,6 @@
 // MUMPS LDL' with inertia (mumps_ldlt.h). Compiled only when the core is built with MUMPS.
 #ifdef ORISTUDIO_HAVE_MUMPS
-#include "mumps_ldlt.h"
+#include "linalg/mumps_ldlt.h"
 
 #include <dmumps_c.h>
 

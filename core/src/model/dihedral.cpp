@@ -20,7 +20,7 @@
 // The wrap of theta at 0/2pi is a jump of the value only: J and H are continuous there.
 #include <cmath>
 
-#include "oristudio/elements.h"
+#include "model/elements.h"
 
 namespace oristudio {
 

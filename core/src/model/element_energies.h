@@ -3,7 +3,7 @@
 // maps of panels and creases, docs/outputs.md).
 #include <Eigen/Dense>
 
-#include "oristudio/model.h"
+#include "model/model.h"
 
 namespace oristudio {
 

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "oristudio/elements.h"
-#include "oristudio/model.h"
+#include "model/elements.h"
+#include "model/model.h"
 
 namespace oristudio {
 namespace {

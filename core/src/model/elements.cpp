@@ -1,7 +1,7 @@
 // Geometric kernels of bars and planar springs (dihedral hinges: dihedral.cpp).
 #include <cmath>
 
-#include "oristudio/elements.h"
+#include "model/elements.h"
 
 namespace oristudio {
 

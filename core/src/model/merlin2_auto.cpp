@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "merlin2_auto.h"
+#include "model/merlin2_auto.h"
 
-namespace oristudio::studio {
+namespace oristudio {
 
 namespace {
 
@@ -236,4 +236,4 @@ SheetCalibration Merlin2Auto::calibrate(const Triangulation& tri, const std::vec
   return out;
 }
 
-}  // namespace oristudio::studio
+}  // namespace oristudio

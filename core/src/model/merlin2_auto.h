@@ -1,7 +1,7 @@
 #pragma once
 // MERLIN2's 'auto' material model (PrepareData.m with MaterCalib = 'auto', MERLIN2 v1.1) as a
-// SheetCalibrator (core/include_private/oristudio/model_builder.h): the studio's MERLIN2 compatibility,
-// chosen by `model: {calibration: merlin2-auto, ...}` (studio/calibration.h, docs/merlin.md).
+// SheetCalibrator (model/model_builder.h): MERLIN2 compatibility,
+// chosen by `model: {calibration: merlin2-auto, ...}` (studio/workflow/calibration.h, docs/merlin.md).
 // With the plate modulus G = E t^3 / (12 (1 - nu^2)):
 //  * bar areas (Filipov et al., IJSS 2017, as MERLIN2 applies them): a quad with edges 1..4 (in
 //    face order, edge k from vertex k to k+1), W = (L1 + L3)/2, H = (L2 + L4)/2, gives edges 1
@@ -23,9 +23,9 @@
 // Every value is differentiated in the undeformed coordinates (shape design).
 #include <string>
 
-#include <oristudio/model_builder.h>
+#include "model/model_builder.h"
 
-namespace oristudio::studio {
+namespace oristudio {
 
 struct Merlin2AutoOptions {
   double E = 0;               ///< ModElastic
@@ -51,4 +51,4 @@ class Merlin2Auto : public SheetCalibrator {
   Merlin2AutoOptions o_;
 };
 
-}  // namespace oristudio::studio
+}  // namespace oristudio

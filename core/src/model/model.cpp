@@ -1,7 +1,7 @@
 // Assembly of the bar-and-hinge energy, internal force, tangent stiffness and the shape
 // sensitivities (paper Section 4.2, eq. 33-36, in their exact general form).
-#include "oristudio/model.h"
-#include "oristudio/element_energies.h"
+#include "model/model.h"
+#include "model/element_energies.h"
 
 #include <algorithm>
 #include <chrono>
@@ -11,8 +11,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "element_local.h"
-#include "oristudio/elements.h"
+#include "model/element_local.h"
+#include "model/elements.h"
 
 namespace oristudio {
 

@@ -1,10 +1,10 @@
-#include "oristudio/model_builder.h"
+#include "model/model_builder.h"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "oristudio/elements.h"
+#include "model/elements.h"
 
 namespace oristudio {
 

@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "oristudio/law.h"
-#include "oristudio/model.h"
-#include "oristudio/options.h"
+#include "model/model.h"
+#include "base/options.h"
 #include "oristudio/pattern.h"
 
 namespace oristudio {
@@ -90,7 +90,7 @@ struct ModelOptions;
 struct Triangulation;
 
 /// A material model calibrated from the sheet: bar areas and hinge stiffnesses computed from the
-/// triangulated geometry (MERLIN2's 'auto' model is one: studio/merlin2_auto.h). build_model
+/// triangulated geometry (MERLIN2's 'auto' model is one: core/src/model/merlin2_auto.h). build_model
 /// scales each element's family law by value / BarLaw::area() or value / SpringLaw::stiffness()
 /// and keeps the derivatives, so a shape design differentiates them (the values are recomputed
 /// whenever the model is rebuilt from a new geometry; Model::reference_sensitivities).
@@ -155,7 +155,7 @@ struct Triangulation {
 /// every face edge and triangulation diagonal becomes a bar; every interior edge shared by two
 /// triangles becomes a hinge (fold if it is a crease M/V/U/C/J of the pattern's edges, bend if
 /// it is a diagonal inside a panel or an 'F' edge). Throws std::invalid_argument naming the face
-/// on degenerate input, and on a face of more than 1000 vertices (core/src/triangulate.cpp,
+/// on degenerate input, and on a face of more than 1000 vertices (core/src/model/triangulate.cpp,
 /// kMaxFaceVertices, says why).
 Triangulation triangulate(const Pattern& pattern, PanelScheme scheme,
                           PanelCentre centre = PanelCentre::DiagonalCrossing);

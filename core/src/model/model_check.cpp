@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "oristudio/model.h"
+#include "model/model.h"
 
 namespace oristudio {
 

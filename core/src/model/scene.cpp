@@ -1,11 +1,11 @@
-#include "oristudio/scene.h"
+#include "model/scene.h"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <stdexcept>
 
-#include "oristudio/text.h"
+#include "base/text.h"
 
 namespace oristudio {
 

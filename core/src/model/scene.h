@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "oristudio/boundary.h"
-#include "oristudio/model.h"
-#include "oristudio/model_builder.h"
+#include "model/model.h"
+#include "model/model_builder.h"
 #include "oristudio/params.h"
 #include "oristudio/pattern.h"
 #include "oristudio/plugin_loader.h"

@@ -29,8 +29,8 @@
 #include <string>
 #include <utility>
 
-#include "oristudio/elements.h"
-#include "oristudio/model_builder.h"
+#include "model/elements.h"
+#include "model/model_builder.h"
 
 namespace oristudio {
 

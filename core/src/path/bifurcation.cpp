@@ -1,7 +1,7 @@
 // Deflated continuation for bifurcation diagrams (see bifurcation.h). The Newton iteration is
 // the core's shared one (newton.h) with a deflated step, and the stability labels follow the
 // core's one rule (stability.h).
-#include "oristudio/bifurcation.h"
+#include "path/bifurcation.h"
 
 #include <Eigen/SparseLU>
 #include <algorithm>
@@ -11,10 +11,10 @@
 #include <optional>
 #include <sstream>
 
-#include "newton.h"
-#include "oristudio/solver.h"
-#include "solve_context.h"
-#include "stability.h"
+#include "path/newton.h"
+#include "path/solver.h"
+#include "path/solve_context.h"
+#include "path/stability.h"
 
 namespace oristudio {
 

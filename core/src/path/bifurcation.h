@@ -33,9 +33,9 @@
 #include <vector>
 
 #include "oristudio/boundary.h"
-#include "oristudio/model.h"
-#include "oristudio/options.h"
-#include "oristudio/summary.h"
+#include "model/model.h"
+#include "base/options.h"
+#include "base/summary.h"
 
 namespace oristudio {
 

@@ -1,7 +1,7 @@
 // Declaration of the bifurcation tracer's options (bifurcation.h): the one place their keys,
 // ranges and doc lines are stated.
-#include "oristudio/bifurcation.h"
-#include "oristudio/path_options.h"
+#include "path/bifurcation.h"
+#include "path/path_options.h"
 
 namespace oristudio {
 

@@ -5,7 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "oristudio/bifurcation.h"
+#include "path/bifurcation.h"
 
 namespace oristudio {
 

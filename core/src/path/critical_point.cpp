@@ -1,8 +1,8 @@
 // Critical points along a path: detection, linear interpolation and the Illinois search that
 // both path methods use to locate them (critical_point.h).
-#include "critical_point.h"
+#include "path/critical_point.h"
 
-#include "stability.h"
+#include "path/stability.h"
 
 #include <algorithm>
 #include <cmath>

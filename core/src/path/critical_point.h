@@ -4,8 +4,8 @@
 #include <functional>
 #include <string>
 
-#include "oristudio/solver.h"
-#include "solve_context.h"
+#include "path/solver.h"
+#include "path/solve_context.h"
 
 namespace oristudio {
 namespace detail {

@@ -6,12 +6,12 @@
 #include <limits>
 #include <string>
 
-#include "critical_point.h"
-#include "newton.h"
-#include "oristudio/path_method.h"
-#include "oristudio/solver.h"
-#include "solve_context.h"
-#include "stability.h"
+#include "path/critical_point.h"
+#include "path/newton.h"
+#include "path/path_method.h"
+#include "path/solver.h"
+#include "path/solve_context.h"
+#include "path/stability.h"
 
 namespace oristudio {
 namespace detail {

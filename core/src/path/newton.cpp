@@ -1,6 +1,6 @@
 // The Newton iteration shared by every equilibrium solve (newton.h), the path's residual and
 // descent steps, and solve_equilibrium.
-#include "newton.h"
+#include "path/newton.h"
 
 #include <algorithm>
 #include <cmath>

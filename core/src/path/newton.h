@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "oristudio/solver.h"
-#include "solve_context.h"
+#include "path/solver.h"
+#include "path/solve_context.h"
 
 namespace oristudio {
 namespace detail {

@@ -1,11 +1,11 @@
 // The registry of path methods and solve_path() (path_method.h).
-#include "oristudio/path_method.h"
+#include "path/path_method.h"
 
 #include <map>
 #include <mutex>
 #include <stdexcept>
 
-#include "oristudio/solver.h"
+#include "path/solver.h"
 
 namespace oristudio {
 

@@ -1,6 +1,6 @@
 // Declarations of the path solvers' options (path_options.h): the one place their keys, ranges
 // and doc lines are stated.
-#include "oristudio/path_options.h"
+#include "path/path_options.h"
 
 namespace oristudio {
 

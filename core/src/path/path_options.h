@@ -6,9 +6,9 @@
 #include <functional>
 #include <string>
 
-#include "oristudio/linear_solver.h"
-#include "oristudio/options.h"
-#include "oristudio/path_method.h"
+#include "linalg/linear_solver.h"
+#include "base/options.h"
+#include "path/path_method.h"
 
 namespace oristudio {
 

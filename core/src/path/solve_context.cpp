@@ -1,10 +1,10 @@
 // What the path solves share (solve_context.h).
-#include "solve_context.h"
+#include "path/solve_context.h"
 
 #include <limits>
 #include <memory>
 
-#include "oristudio/adjoint.h"
+#include "path/solver.h"
 
 namespace oristudio {
 namespace detail {

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "oristudio/boundary.h"
-#include "oristudio/linear_solver.h"
-#include "oristudio/model.h"
-#include "oristudio/solver.h"
+#include "linalg/linear_solver.h"
+#include "model/model.h"
+#include "path/solver.h"
 
 namespace oristudio {
 namespace detail {

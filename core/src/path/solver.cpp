@@ -2,7 +2,7 @@
 // their own units (docs/solver.md): newton.cpp (the Newton iteration), stability.cpp (eigenpairs and the
 // stability rule), path_method.cpp (the registry of path methods, solve_path),
 // displacement_path.cpp, load_path.cpp (MGDCM), stable_tracking.cpp and critical_point.cpp.
-#include "oristudio/solver.h"
+#include "path/solver.h"
 
 #include <algorithm>
 #include <cmath>

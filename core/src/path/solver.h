@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "oristudio/boundary.h"
-#include "oristudio/linear_solver.h"
-#include "oristudio/model.h"
-#include "oristudio/path_options.h"
-#include "oristudio/path_method.h"
-#include "oristudio/summary.h"
+#include "linalg/linear_solver.h"
+#include "model/model.h"
+#include "path/path_options.h"
+#include "path/path_method.h"
+#include "base/summary.h"
 
 namespace oristudio {
 
@@ -78,9 +78,16 @@ struct PathTimings {
   std::string linear_solver;  ///< backend of the last factorization
 };
 
-/// The linear algebra a completed path leaves for the adjoint (adjoint.h, PathOptions::
-/// keep_factorization): defined there.
-struct PathFactorization;
+/// What a completed path leaves for the adjoint (design/adjoint.h; PathOptions::keep_factorization): the assembly
+/// pattern of K_ff (bound to the path's model), the solver with its symbolic analysis and, if
+/// holds_factorization, the last factorization of the path, of the tangent at its last Newton
+/// iterate or at the final state (not necessarily at the state an adjoint term refers to).
+struct PathFactorization {
+  std::unique_ptr<Assembler> assembler;
+  SymmetricSolver solver;
+  bool holds_factorization = false;
+};
+
 
 struct PathResult {
   std::vector<PathState> states;  ///< states[0] is the undeformed state

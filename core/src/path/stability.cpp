@@ -1,6 +1,6 @@
 // Lowest eigenpairs of the free-dof tangent (dense, or shift-invert Lanczos on the sparse
 // factorization) and the one stability rule (stability.h).
-#include "stability.h"
+#include "path/stability.h"
 
 #include <Spectra/MatOp/SparseSymShiftSolve.h>
 #include <Spectra/SymEigsShiftSolver.h>

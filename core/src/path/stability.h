@@ -8,7 +8,7 @@
 // BifurcationOptions::stability_tolerance; a state without free dofs is stable).
 #include <Eigen/Dense>
 
-#include "solve_context.h"
+#include "path/solve_context.h"
 
 namespace oristudio {
 namespace detail {

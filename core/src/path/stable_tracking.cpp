@@ -1,13 +1,13 @@
 // Branch switches of the displacement path: stable tracking, descent from ended branches and
 // jumps (stable_tracking.h).
-#include "stable_tracking.h"
+#include "path/stable_tracking.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "newton.h"
-#include "stability.h"
+#include "path/newton.h"
+#include "path/stability.h"
 
 namespace oristudio {
 namespace detail {

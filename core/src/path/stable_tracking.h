@@ -4,8 +4,8 @@
 // branch, and telling a jump to another branch from a continuous step.
 #include <string>
 
-#include "oristudio/solver.h"
-#include "solve_context.h"
+#include "path/solver.h"
+#include "path/solve_context.h"
 
 namespace oristudio {
 namespace detail {

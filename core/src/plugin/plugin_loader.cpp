@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "oristudio/text.h"
+#include "base/text.h"
 
 #ifndef ORISTUDIO_BUILD_PLUGIN_DIR
 #define ORISTUDIO_BUILD_PLUGIN_DIR ""

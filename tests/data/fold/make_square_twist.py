@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes square_twist_flat.fold and square_twist_folded.fold (tests/plugins/fold_file_test.cpp).
+"""Writes square_twist_flat.fold and square_twist_folded.fold (tests/unit/patterns/fold_file_test.cpp).
 
 Square twist on the sheet [-2, 2]^2: central square [-0.5, 0.5]^2, four pleats whose creases
 leave the central square's corners at 20 degrees to the sides' normals (flat-foldable:

@@ -2,7 +2,7 @@
 # with a Newton limit of 20. Approaching the fold, each failure halved the step and each converged
 # tiny step reset the cut counter: the path crept towards the fold for ever (> 10 min). Now steps
 # stop halving at nominal / 2^max_cuts and, at that size, the path leaves the fold downhill.
-# tests/studio/fold_test.cpp.
+# tests/regression/fold_test.cpp.
 name: miura-unit-fold-creep
 pattern:
   name: miura-unit

@@ -2,7 +2,7 @@
 # non-developable centre node (raised to z = 13). At the fold of the displacement-controlled path
 # (d ~ 13.79) Newton from the predictor used to converge to a distant, high-energy state
 # (E 6.17 -> 120, ending at 1452) and the solver accepted it. Now the jump is caught and the path
-# leaves the fold downhill (E 6.17 -> 5.62, ending at 2.681). tests/studio/fold_test.cpp.
+# leaves the fold downhill (E 6.17 -> 5.62, ending at 2.681). tests/regression/fold_test.cpp.
 name: miura-unit-fold-jump
 pattern:
   name: miura-unit

@@ -1,10 +1,10 @@
 #pragma once
 // Shared helpers of the extremes suite: linear laws for hand-built models, workflow loading,
 // and finiteness checks of path results.
-#include <oristudio/design.h>
+#include "design/design.h"
 #include <oristudio/law.h>
-#include <oristudio/model.h>
-#include <oristudio/solver.h>
+#include "model/model.h"
+#include "path/solver.h"
 
 #include <cmath>
 #include <memory>
@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "../core/test_laws.h"
-#include "workflow.h"
+#include "support/test_laws.h"
+#include "workflow/workflow.h"
 
 namespace oristudio::extremes {
 

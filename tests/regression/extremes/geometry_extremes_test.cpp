@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include <oristudio/elements.h>
-#include <oristudio/model_builder.h>
-#include <oristudio/solver.h>
+#include "model/elements.h"
+#include "model/model_builder.h"
+#include "path/solver.h"
 
 #include "extremes_common.h"
 

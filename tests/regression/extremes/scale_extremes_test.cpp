@@ -5,10 +5,10 @@
 #include <cmath>
 #include <sstream>
 
-#include <oristudio/design.h>
-#include <oristudio/solver.h>
+#include "design/design.h"
+#include "path/solver.h"
 
-#include "../studio/one_crease_closed_form.h"
+#include "support/one_crease_closed_form.h"
 #include "extremes_common.h"
 
 using namespace oristudio;

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <sstream>
 
-#include <oristudio/design.h>
-#include <oristudio/solver.h>
+#include "design/design.h"
+#include "path/solver.h"
 
 #include "extremes_common.h"
 

@@ -24,10 +24,10 @@
 #include <string>
 #include <vector>
 
-#include "../core/test_laws.h"
-#include "oristudio/elements.h"
-#include "oristudio/model.h"
-#include "oristudio/model_builder.h"
+#include "support/test_laws.h"
+#include "model/elements.h"
+#include "model/model.h"
+#include "model/model_builder.h"
 #include "oristudio/plugin.h"
 
 #include <nlohmann/json.hpp>

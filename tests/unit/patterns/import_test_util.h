@@ -9,10 +9,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "../core/test_laws.h"
-#include "oristudio/model_builder.h"
+#include "support/test_laws.h"
+#include "model/model_builder.h"
 #include "oristudio/plugin.h"
-#include "oristudio/solver.h"
+#include "path/solver.h"
 
 namespace oristudio::test {
 

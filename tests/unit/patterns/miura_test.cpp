@@ -7,7 +7,7 @@
 //    hinge orientation triangulate() uses), and the two generators agree.
 #include <catch2/catch.hpp>
 
-#include "../reference_csv.h"
+#include "support/reference_csv.h"
 #include "pattern_test_util.h"
 
 #include <cmath>
@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "oristudio/elements.h"
-#include "oristudio/model_builder.h"
+#include "model/elements.h"
+#include "model/model_builder.h"
 #include "oristudio/plugin.h"
 
 #ifndef ORISTUDIO_REFERENCE_DIR

@@ -14,8 +14,8 @@
 #include <variant>
 #include <vector>
 
-#include "oristudio/elements.h"
-#include "oristudio/model_builder.h"
+#include "model/elements.h"
+#include "model/model_builder.h"
 #include "oristudio/plugin.h"
 
 namespace oristudio {

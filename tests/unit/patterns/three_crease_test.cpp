@@ -4,7 +4,7 @@
 //    atan2), for random symmetric deformations, in both the half (symmetric: true) and the full
 //    model; the full model also equals the element-wise sum for asymmetric deformations;
 //  * jacobian() equals central differences of generate(), also for the 3D strip "three-crease-3d";
-//  * bifurcation diagrams (core/include_private/oristudio/bifurcation.h) with the paper's Fig. 7(a)
+//  * bifurcation diagrams (core/src/path/bifurcation.h) with the paper's Fig. 7(a)
 //    parameters: the branch structure observed (docs/three-crease.md), stability labels against
 //    eigenvalues of a finite-difference Hessian of Model::energy (dense Eigen solver), and the
 //    effect of K_spr2 and K_b (the paper's Fig. 7 claim, as it holds in this model).
@@ -20,8 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "oristudio/bifurcation.h"
-#include "oristudio/model_builder.h"
+#include "path/bifurcation.h"
+#include "model/model_builder.h"
 #include "oristudio/plugin.h"
 #include "pattern_test_util.h"
 

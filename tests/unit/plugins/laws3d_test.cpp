@@ -7,7 +7,7 @@
 //  * parameter declarations and constructor checks.
 #include <catch2/catch.hpp>
 
-#include "../reference_csv.h"
+#include "support/reference_csv.h"
 
 #include <cmath>
 #include <fstream>

@@ -17,11 +17,11 @@ add_executable(render_tests
   display_test.cpp
   atomic_test.cpp
   export_read_test.cpp)
-# The exports are the studio's (studio/export_mesh.h); VTK's readers check them here.
+# The exports are the studio's (studio/outputs/export_mesh.h); VTK's readers check them here.
 target_link_libraries(render_tests PRIVATE oristudio_render oristudio_studio Catch2::Catch2 ${VTK_LIBRARIES})
 # The no-display test asks the vtkRenderWindow factory which implementation it would get.
 vtk_module_autoinit(TARGETS render_tests MODULES ${VTK_LIBRARIES})
 
 include(Catch)
 # Each case is its own ctest entry, so every rendering case starts (and must stop) its own Xvfb.
-catch_discover_tests(render_tests TEST_PREFIX "render.")
+catch_discover_tests(render_tests TEST_PREFIX "render." PROPERTIES LABELS render)

@@ -10,9 +10,9 @@
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 
-#include "export_mesh.h"
-#include "log.h"
-#include "outputs.h"
+#include "outputs/export_mesh.h"
+#include "common/log.h"
+#include "outputs/outputs.h"
 #include "test_util.h"
 
 using namespace oristudio::studio;

@@ -1,2 +1,2 @@
-#include "oristudio/text.h"
+#include "base/text.h"
 #include "oristudio/pattern_plugin.h"

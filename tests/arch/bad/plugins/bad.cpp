@@ -1,3 +1,3 @@
-#include "../core/src/newton.h"
-#include <oristudio/solver.h>
+#include "../core/src/path/newton.h"
+#include "path/solver.h"
 #include <oristudio/objective_plugin.h>

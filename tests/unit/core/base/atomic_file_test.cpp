@@ -1,4 +1,4 @@
-// The project's one atomic file writer (core/src/atomic_file.cpp), used by the render layer and
+// The project's one atomic file writer (core/src/base/atomic_file.cpp), used by the render layer and
 // the studio: a file appears complete or not at all, failures name the file and leave no
 // temporary behind, make_dirs creates missing parents and refuses a file in the way.
 #include <catch2/catch.hpp>
@@ -10,7 +10,7 @@
 #include <fstream>
 #include <sstream>
 
-#include <oristudio/atomic_file.h>
+#include "base/atomic_file.h"
 
 namespace fs = std::filesystem;
 using namespace oristudio;

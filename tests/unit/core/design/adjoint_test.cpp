@@ -4,10 +4,10 @@
 
 #include <memory>
 
-#include <oristudio/adjoint.h>
-#include <oristudio/solver.h>
+#include "design/adjoint.h"
+#include "path/solver.h"
 
-#include "test_arch.h"
+#include "support/test_arch.h"
 
 using namespace oristudio;
 using test::arch_bc;

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <memory>
 
-#include "oristudio/model_builder.h"
+#include "model/model_builder.h"
 #include "oristudio/objective_context.h"
-#include "oristudio/solver.h"
-#include "test_arch.h"
-#include "two_quads.h"
+#include "path/solver.h"
+#include "support/test_arch.h"
+#include "support/two_quads.h"
 
 using namespace oristudio;
 

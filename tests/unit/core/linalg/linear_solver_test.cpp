@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include <oristudio/linear_solver.h>
+#include "linalg/linear_solver.h"
 
 using namespace oristudio;
 

@@ -1,4 +1,4 @@
-// Bar areas calibrated from the sheet (ModelOptions::bar_areas, core/src/model_builder.cpp):
+// Bar areas calibrated from the sheet (ModelOptions::bar_areas, core/src/model/model_builder.cpp):
 //  * a W x H rectangle under N5B8 gets Filipov et al.'s closed-form areas (1e-12);
 //  * a calibrated panel stretched by a small strain has the plate's Young's modulus and
 //    Poisson's ratio (N5B8 rectangles exactly; other panels to the tolerance stated);
@@ -9,9 +9,9 @@
 #include <memory>
 #include <stdexcept>
 
-#include "oristudio/model_builder.h"
-#include "oristudio/solver.h"
-#include "test_laws.h"
+#include "model/model_builder.h"
+#include "path/solver.h"
+#include "support/test_laws.h"
 
 using namespace oristudio;
 

@@ -1,4 +1,4 @@
-// Tests of oristudio::dihedral_angle (core/src/dihedral.cpp):
+// Tests of oristudio::dihedral_angle (core/src/model/dihedral.cpp):
 //  * against MERLIN's FoldKe evaluations (merlin/table_dihedral.csv): theta, J and H within
 //    1e-9, absolute for entries of magnitude <= 1 and relative above (|a-b| <= 1e-9 max(1,|b|));
 //  * against forward-over-forward automatic differentiation (nested Eigen AutoDiffScalar) of an
@@ -8,7 +8,7 @@
 //    under reordering, and invariance under rigid motions.
 #include <catch2/catch.hpp>
 
-#include "../reference_csv.h"
+#include "support/reference_csv.h"
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "oristudio/elements.h"
+#include "model/elements.h"
 
 #ifndef ORISTUDIO_REFERENCE_DIR
 #error "ORISTUDIO_REFERENCE_DIR must point at shared/reference"

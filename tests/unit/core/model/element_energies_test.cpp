@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "oristudio/element_energies.h"
-#include "two_quads.h"
+#include "model/element_energies.h"
+#include "support/two_quads.h"
 
 using namespace oristudio;
 

@@ -1,4 +1,4 @@
-// MERLIN2's 'auto' calibration (studio/merlin2_auto.h, a SheetCalibrator of the core's model builder):
+// MERLIN2's 'auto' calibration (core/src/model/merlin2_auto.h, a SheetCalibrator of the core's model builder):
 //  * areas and stiffnesses against the formulas of MERLIN2's PrepareData.m: a rectangle (where
 //    they equal Filipov's closed form and the minimum-norm areas), a general non-planar quad with
 //    its centre on the shorter diagonal, a triangle, and a slim panel the minimum-norm
@@ -15,13 +15,13 @@
 #include <memory>
 #include <random>
 
-#include "oristudio/model_builder.h"
-#include "../core/test_laws.h"
-#include "merlin2_auto.h"
+#include "model/model_builder.h"
+#include "support/test_laws.h"
+#include "model/merlin2_auto.h"
 
 using namespace oristudio;
-using studio::Merlin2Auto;
-using studio::Merlin2AutoOptions;
+using oristudio::Merlin2Auto;
+using oristudio::Merlin2AutoOptions;
 
 namespace {
 

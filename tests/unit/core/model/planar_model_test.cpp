@@ -10,11 +10,11 @@
 #include <random>
 
 #include <oristudio/boundary.h>
-#include <oristudio/elements.h>
-#include <oristudio/model.h>
+#include "model/elements.h"
+#include "model/model.h"
 
-#include "test_arch.h"
-#include "test_laws.h"
+#include "support/test_arch.h"
+#include "support/test_laws.h"
 
 using namespace oristudio;
 

@@ -1,4 +1,4 @@
-// Tests of oristudio::triangulate and pattern_families (core/src/triangulate.cpp):
+// Tests of oristudio::triangulate and pattern_families (core/src/model/triangulate.cpp):
 //  * the Miura 5 x 5 sheet (nodes from MERLIN's own run) gives MERLIN's bars and hinges one to
 //    one as sets: bars as unordered node pairs with L0 (1e-9), hinges as axis pair + wing pair
 //    with theta0 within 1e-9 (after accounting for the orientation MERLIN lists them in);
@@ -8,7 +8,7 @@
 //  * degenerate faces rejected with the face index in the message.
 #include <catch2/catch.hpp>
 
-#include "../reference_csv.h"
+#include "support/reference_csv.h"
 
 #include <Eigen/Geometry>
 
@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "oristudio/elements.h"
-#include "oristudio/model_builder.h"
+#include "model/elements.h"
+#include "model/model_builder.h"
 
 #ifndef ORISTUDIO_REFERENCE_DIR
 #error "ORISTUDIO_REFERENCE_DIR must point at shared/reference"
@@ -571,7 +571,7 @@ TEST_CASE("a face of more than 1000 vertices is refused before it is split", "[t
   // fuzz_svg found an SVG file (fuzz/regressions/fuzz_svg/huge-arc-face-timeout.svg) whose arc
   // flattened into a face of 12 291 vertices: splitting it ran past the fuzzer's
   // 20 s limit. The limit is checked first, so the refusal itself is immediate.
-  const Pattern big = polygon_pattern(1001);  // core/src/triangulate.cpp, kMaxFaceVertices
+  const Pattern big = polygon_pattern(1001);  // core/src/model/triangulate.cpp, kMaxFaceVertices
   try {
     oristudio::triangulate(big, PanelScheme::N4B5);
     FAIL("a face of " << big.faces[0].size() << " vertices was triangulated");

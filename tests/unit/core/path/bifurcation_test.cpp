@@ -1,4 +1,4 @@
-// Bifurcation diagrams (core/src/bifurcation.cpp) on a model with a known pitchfork: a straight
+// Bifurcation diagrams (core/src/path/bifurcation.cpp) on a model with a known pitchfork: a straight
 // two-bar column with a rotational spring at its middle joint, compressed by moving its end.
 //
 // Closed form: on the straight branch each bar has length l = L - u/2 and force k_b (l - L); the
@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
-#include <oristudio/bifurcation.h>
-#include <oristudio/model.h>
+#include "path/bifurcation.h"
+#include "model/model.h"
 
-#include "test_arch.h"
-#include "test_laws.h"
+#include "support/test_arch.h"
+#include "support/test_laws.h"
 
 using namespace oristudio;
 

@@ -6,10 +6,10 @@
 #include <memory>
 #include <stdexcept>
 
-#include <oristudio/path_method.h>
-#include <oristudio/solver.h>
+#include "path/path_method.h"
+#include "path/solver.h"
 
-#include "test_arch.h"
+#include "support/test_arch.h"
 
 using namespace oristudio;
 

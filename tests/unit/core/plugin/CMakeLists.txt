@@ -1,6 +1,8 @@
 # Plugin loader tests: real plugin libraries built with oristudio_add_plugin() into separate
 # folders under ${CMAKE_BINARY_DIR}/test-plugins/<case>/ (ORISTUDIO_TEST_PLUGIN_DIR in the test).
 set(_tp "${CMAKE_BINARY_DIR}/test-plugins")
+# The test plugins share the tests' laws (support/test_laws.h).
+include_directories(${ORISTUDIO_TESTS_DIR})
 set(_p "${CMAKE_CURRENT_SOURCE_DIR}/plugins")
 
 # good/: a valid pattern plugin and, next to it, a bar law that must stay unopened.
@@ -41,7 +43,7 @@ file(MAKE_DIRECTORY "${_tp}/broken")
 string(REPEAT "this is not a shared library, just garbage text standing in for a corrupt download\n" 8 _garbage)
 file(WRITE "${_tp}/broken/ori-broken.so" "${_garbage}")
 
-oristudio_test_executable(loader_tests SANITIZE SOURCES loader_test.cpp LIBS oristudio_core_internal)
+oristudio_test_executable(loader_tests KIND unit SANITIZE SOURCES loader_test.cpp LIBS oristudio_core_internal)
 add_dependencies(loader_tests ori-test-good ori-test-other ori-test-misnamed ori-test-badver ori-test-dupa ori-test-dupb
   ori-test-same ori-test-noentry ori-test-ctor ori-test-ctor-badver)
 # The built-in plugins are on the default search path of the test executable (build tree).
@@ -50,7 +52,9 @@ foreach(_builtin ori-one-crease ori-linear-bar ori-linear-spring ori-stored-ener
     add_dependencies(loader_tests ${_builtin})
   endif()
 endforeach()
-# The CLI tests in tests/studio/ also use the bad-version plugin through a workflow's plugin_paths.
-if(TARGET studio_tests)
-  add_dependencies(studio_tests ori-test-badver ori-test-good ori-test-fragile-spring)
-endif()
+# The studio, regression and CLI tests also use some of these through a workflow's plugin_paths.
+foreach(_t studio_tests regression_tests cli_tests extremes_tests)
+  if(TARGET ${_t})
+    add_dependencies(${_t} ori-test-badver ori-test-good ori-test-fragile-spring)
+  endif()
+endforeach()

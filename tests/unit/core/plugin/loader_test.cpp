@@ -1,5 +1,5 @@
-// Tests of oristudio::PluginLoader (core/src/plugin_loader.cpp) with real plugin libraries built
-// by tests/loader/CMakeLists.txt into ORISTUDIO_TEST_PLUGIN_DIR/<case>/:
+// Tests of oristudio::PluginLoader (core/src/plugin/plugin_loader.cpp) with real plugin libraries built
+// by tests/unit/core/plugin/CMakeLists.txt into ORISTUDIO_TEST_PLUGIN_DIR/<case>/:
 //   good/     ori-test-good.so (pattern) and ori-test-other.so (bar law)
 //   badver/   ori-test-badver.so, built with API_VERSION 999
 //   dup-a/    ori-test-dupa.so registering "test-dupa" and "test-dup"

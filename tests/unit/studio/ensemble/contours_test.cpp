@@ -1,10 +1,10 @@
-// Marching-squares contours of a gridded field (studio/contours.h), for the barrier contours of an
+// Marching-squares contours of a gridded field (studio/ensemble/contours.h), for the barrier contours of an
 // ensemble's verdict map.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "contours.h"
+#include "ensemble/contours.h"
 
 using namespace oristudio::studio;
 

@@ -1,13 +1,13 @@
-// Seeded random numbers and samples of ensembles (studio/sampling.h), and the cases an ensemble
-// block plans (studio/ensemble.h).
+// Seeded random numbers and samples of ensembles (studio/common/sampling.h), and the cases an ensemble
+// block plans (studio/ensemble/ensemble.h).
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdint>
 #include <set>
 
-#include "ensemble.h"
-#include "sampling.h"
+#include "ensemble/ensemble.h"
+#include "common/sampling.h"
 
 using namespace oristudio::studio;
 

@@ -11,12 +11,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include <oristudio/elements.h>
-#include <oristudio/model_builder.h>
+#include "model/elements.h"
+#include "model/model_builder.h"
 
-#include "cli_util.h"
-#include "export_mesh.h"
-#include "workflow.h"
+#include "support/cli_util.h"
+#include "outputs/export_mesh.h"
+#include "workflow/workflow.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -7,8 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "cli_util.h"
-#include "png_pixels.h"
+#include "support/cli_util.h"
+#include "support/png_pixels.h"
 
 using namespace clitest;
 

@@ -1,4 +1,4 @@
-// No output file holds NaN or inf (issue 10, item 9; studio/finite.h): an overflow is an error
+// No output file holds NaN or inf (issue 10, item 9; studio/common/finite.h): an overflow is an error
 // naming the increment and the element; a column with no value is empty, not `nan`.
 #include <catch2/catch.hpp>
 
@@ -7,9 +7,9 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "cli_util.h"
-#include "csv.h"
-#include "finite.h"
+#include "support/cli_util.h"
+#include "common/csv.h"
+#include "common/finite.h"
 
 using namespace clitest;
 using namespace oristudio::studio;

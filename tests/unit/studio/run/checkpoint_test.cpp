@@ -1,4 +1,4 @@
-// The resume checkpoint (studio/checkpoint.h): every number of a stage's optimization reads back
+// The resume checkpoint (studio/run/checkpoint.h): every number of a stage's optimization reads back
 // bitwise, whatever it is; a file that is not a checkpoint is refused with the reason; the
 // fingerprint tells computations apart.
 #include <catch2/catch.hpp>
@@ -7,8 +7,8 @@
 #include <cstring>
 #include <limits>
 
-#include "checkpoint.h"
-#include "cli_util.h"
+#include "run/checkpoint.h"
+#include "support/cli_util.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

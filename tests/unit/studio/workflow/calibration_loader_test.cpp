@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "workflow.h"
-#include "workflow_options.h"
+#include "workflow/workflow.h"
+#include "workflow/workflow_options.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

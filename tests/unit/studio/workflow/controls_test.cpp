@@ -1,11 +1,11 @@
 // The `displacement` columns, plot axes and frame titles show the prescribed displacement as the
-// workflow writes it (issue 9, section 5; studio/controls.h): per control, signed, t times the
+// workflow writes it (issue 9, section 5; studio/workflow/controls.h): per control, signed, t times the
 // value; under load control the monitored node and component.
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
 
-#include "cli_util.h"
+#include "support/cli_util.h"
 
 using namespace clitest;
 using json = nlohmann::json;

@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "workflow.h"
-#include "workflow_options.h"
+#include "workflow/workflow.h"
+#include "workflow/workflow_options.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;

@@ -1,6 +1,6 @@
 // test-ctor, test-ctor-badver: a pattern plugin whose static constructor writes the file
 // TEST_CTOR_MARKER (a compile definition) when the library is loaded, so a test can tell whether
-// the loader ran any of the library's code. Built twice (tests/loader/CMakeLists.txt): with this
+// the loader ran any of the library's code. Built twice (tests/unit/core/plugin/CMakeLists.txt): with this
 // OriStudio's API version, and with API version 999 (which must be refused before it runs).
 #include <oristudio/plugin.h>
 

@@ -1,11 +1,11 @@
 // test-fragile-spring: a linear rotational spring that breaks once its stiffness exceeds
 // k_break (its energy becomes non-finite, as a law evaluated outside its range would), so a
-// staged run that schedules k past k_break has a diverging stage (tests/studio/cli_errors_test.cpp).
+// staged run that schedules k past k_break has a diverging stage (tests/cli/cli_errors_test.cpp).
 #include <oristudio/plugin.h>
 
 #include <limits>
 
-#include "../../core/test_laws.h"
+#include "support/test_laws.h"
 
 namespace {
 // The linear spring of the core tests, broken above k_break.

@@ -1,7 +1,7 @@
 // test-other: a bar law living next to test-good, to check that only requested libraries open.
 #include <oristudio/plugin.h>
 
-#include "../../core/test_laws.h"
+#include "support/test_laws.h"
 
 namespace {
 // The linear bar of the core tests, with a declared stiffness.
