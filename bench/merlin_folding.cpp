@@ -74,7 +74,8 @@ Args parse(int argc, char** argv) {
   app.add_option_function<std::string>(
       "--labels",
       [&a](const std::string& v) {
-        if (!parse_stability_labels(v, &a.labels)) throw CLI::ValidationError("--labels", "one of auto, eigenvalues, inertia");
+        if (!parse_stability_labels(v, &a.labels))
+          throw CLI::ValidationError("--labels", "one of auto, eigenvalues, inertia");
         a.stability = true;
       },
       "stability labels: auto, eigenvalues or inertia (implies --stability)");
@@ -187,13 +188,15 @@ void print_flops(const PathTimings& t, double peak_gflops, double cpu_share) {
   const int n_ldl = t.indefinite_factorizations, n_llt = t.factorizations - t.fallbacks - n_ldl;
   auto rate = [](double f, double s) { return s > 0 ? 1e-9 * f / s : 0.0; };
   auto each = [](double f, int k) { return k > 0 ? 1e-9 * f / k : 0.0; };
-  std::printf("     flops: %.3g GFLOP (LLT %.3g in %d, %.3g each; LDL' %.3g in %d, %.3g each); GFLOP/s LLT %.3g, "
-              "LDL' %.3g per wall s, %.3g, %.3g per CPU s",
-              1e-9 * t.factorization_flops, 1e-9 * llt, n_llt, each(llt, n_llt), 1e-9 * ldl, n_ldl, each(ldl, n_ldl),
-              rate(llt, llt_s), rate(ldl, ldl_s), rate(llt, llt_s * cpu_share), rate(ldl, ldl_s * cpu_share));
+  std::printf(
+      "     flops: %.3g GFLOP (LLT %.3g in %d, %.3g each; LDL' %.3g in %d, %.3g each); GFLOP/s LLT %.3g, "
+      "LDL' %.3g per wall s, %.3g, %.3g per CPU s",
+      1e-9 * t.factorization_flops, 1e-9 * llt, n_llt, each(llt, n_llt), 1e-9 * ldl, n_ldl, each(ldl, n_ldl),
+      rate(llt, llt_s), rate(ldl, ldl_s), rate(llt, llt_s * cpu_share), rate(ldl, ldl_s * cpu_share));
   if (peak_gflops > 0)
     std::printf("; bound flops/peak %.3g s (factorizations %.3g s wall, %.3g s CPU)",
-                1e-9 * t.factorization_flops / peak_gflops, t.factorization_seconds, t.factorization_seconds * cpu_share);
+                1e-9 * t.factorization_flops / peak_gflops, t.factorization_seconds,
+                t.factorization_seconds * cpu_share);
   std::printf("\n");
 }
 
@@ -219,8 +222,9 @@ int main(int argc, char** argv) {
   if (args.peak) {
     const bench::BlasPeak p = bench::blas_peak();
     peak = p.gflops_cpu;
-    std::printf("peak: dgemm 2000 x 2000, 1 thread: %.2f GFLOP/s by CPU time, %.2f by wall time (the bound uses CPU)\n\n",
-                p.gflops_cpu, p.gflops_wall);
+    std::printf(
+        "peak: dgemm 2000 x 2000, 1 thread: %.2f GFLOP/s by CPU time, %.2f by wall time (the bound uses CPU)\n\n",
+        p.gflops_cpu, p.gflops_wall);
   }
 #endif
   std::fflush(stdout);

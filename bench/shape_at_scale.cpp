@@ -44,9 +44,9 @@ double cpu(F&& f) {
 }
 
 struct Split {
-  double build = 1e300, path = 1e300, newton = 1e300;             // scene, path, one Newton iteration
-  double partials = 1e300, adjoint = 1e300, chain = 1e300;        // the gradient's parts
-  double fresh = 1e300, matrix = 1e300;                            // the same without the path's factorization
+  double build = 1e300, path = 1e300, newton = 1e300;       // scene, path, one Newton iteration
+  double partials = 1e300, adjoint = 1e300, chain = 1e300;  // the gradient's parts
+  double fresh = 1e300, matrix = 1e300;                     // the same without the path's factorization
   AdjointStats stats;
   int iterations = 0, free = 0;
   double gradient() const { return partials + adjoint + chain; }
@@ -107,8 +107,8 @@ int main(int argc, char** argv) {
               increments);
   std::printf("design: z of every interior node, %zu variables; minimum of %d runs (process CPU time)\n\n", vars.size(),
               repeat);
-  std::printf("%-32s %5s %6s %8s %8s %8s | %8s %8s %8s %8s %7s | %8s %8s\n", "objective", "free", "Newton", "scene", "path",
-              "iter", "grad", "partial", "adjoint", "dJ/dp", "grad/it", "fresh", "dX0/dp");
+  std::printf("%-32s %5s %6s %8s %8s %8s | %8s %8s %8s %8s %7s | %8s %8s\n", "objective", "free", "Newton", "scene",
+              "path", "iter", "grad", "partial", "adjoint", "dJ/dp", "grad/it", "fresh", "dX0/dp");
   for (const auto& c : cases) {
     // Named copies, not structured bindings: lambdas below capture them (C++17, clang 14).
     const auto& label = c.first;
@@ -158,9 +158,9 @@ int main(int argc, char** argv) {
                }));
       keep_min(s.matrix, cpu([&] { geometry_jacobian(builder, vars, p, nullptr).transpose() * dJdX; }));
     }
-    std::printf("%-32s %5d %6d %8.2f %8.2f %8.3f | %8.3f %8.3f %8.3f %8.3f %7.2f | %8.3f %8.3f\n", label.c_str(), s.free,
-                s.iterations, 1e3 * s.build, 1e3 * s.path, 1e3 * s.newton, 1e3 * s.gradient(), 1e3 * s.partials, 1e3 * s.adjoint,
-                1e3 * s.chain, s.gradient() / s.newton, 1e3 * s.fresh, 1e3 * s.matrix);
+    std::printf("%-32s %5d %6d %8.2f %8.2f %8.3f | %8.3f %8.3f %8.3f %8.3f %7.2f | %8.3f %8.3f\n", label.c_str(),
+                s.free, s.iterations, 1e3 * s.build, 1e3 * s.path, 1e3 * s.newton, 1e3 * s.gradient(), 1e3 * s.partials,
+                1e3 * s.adjoint, 1e3 * s.chain, s.gradient() / s.newton, 1e3 * s.fresh, 1e3 * s.matrix);
     std::printf("%-32s adjoint: %d solves, %d with the path's factorization (%d refinement steps), %d factorizations\n",
                 "", s.stats.solves, s.stats.reused, s.stats.refinement_steps, s.stats.factorizations);
   }

@@ -112,8 +112,9 @@ void read_node_group(LoadState& s, const YAML::Node& e, const std::string& path)
   for (const char* key : {"initial", "name"})
     if (e[key]) {
       s.r.error(e[key], path + "." + key,
-                std::string(key) + " does not go with nodes: each variable starts at its node's coordinate and is "
-                "named nodeN.c");
+                std::string(key) +
+                    " does not go with nodes: each variable starts at its node's coordinate and is "
+                    "named nodeN.c");
       return;
     }
   if (!e["component"]) {
@@ -282,7 +283,8 @@ void expand_node_designs(LoadState& s, const Pattern& pattern) {
   std::set<std::pair<int, int>> driven_coords;
   for (const auto& v : s.w.design)
     for (const auto& l : v.coordinates) driven_coords.insert({l.node, l.component});
-  const double tol = 1e-9 * std::max(1.0, (pattern.nodes.colwise().maxCoeff() - pattern.nodes.colwise().minCoeff()).norm());
+  const double tol =
+      1e-9 * std::max(1.0, (pattern.nodes.colwise().maxCoeff() - pattern.nodes.colwise().minCoeff()).norm());
   // From the last group: the positions of the earlier ones stay valid.
   for (auto g = s.node_designs.rbegin(); g != s.node_designs.rend(); ++g) {
     std::vector<int> selected;
@@ -293,8 +295,9 @@ void expand_node_designs(LoadState& s, const Pattern& pattern) {
       continue;
     }
     if (g->component >= pattern.dim) {
-      s.r.error(g->node["component"], g->path + ".component", "the pattern's nodes are " +
-                std::to_string(pattern.dim) + "D: no component " + std::string(1, "xyz"[g->component]));
+      s.r.error(g->node["component"], g->path + ".component",
+                "the pattern's nodes are " + std::to_string(pattern.dim) + "D: no component " +
+                    std::string(1, "xyz"[g->component]));
       continue;
     }
     std::vector<DesignVariable> vars;

@@ -132,9 +132,9 @@ std::optional<NodeSelector> read_nodes(LoadState& s, const YAML::Node& n, const 
     return sel;
   }
   if (!n.IsMap()) {
-    s.r.error(
-        n, path,
-        "expected a node selection (a node set, a list of ids, all, boundary, interior, or a mapping), got " + Reader::shown(n));
+    s.r.error(n, path,
+              "expected a node selection (a node set, a list of ids, all, boundary, interior, or a mapping), got " +
+                  Reader::shown(n));
     return std::nullopt;
   }
   const auto keys = s.r.keys(n, path, {"ids", "set", "nearest", "below", "above", "axis"});

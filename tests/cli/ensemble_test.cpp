@@ -209,8 +209,8 @@ TEST_CASE("sweep: a multi-start of a two-storey Kresling design finds both of it
 TEST_CASE("sweep: imperfect copies near the bistability boundary give P(bistable) with its sample size",
           "[cli][ensemble][imperfections]") {
   const fs::path dir = scratch("ensemble_imperfections");
-  const std::string y = map_with(
-      "ensemble:\n  seed: 3\n  imperfections: {copies: 16, amplitude: 0.01}\noutput: {dir: out/imp}\n");
+  const std::string y =
+      map_with("ensemble:\n  seed: 3\n  imperfections: {copies: 16, amplitude: 0.01}\noutput: {dir: out/imp}\n");
   spit(dir / "imp.yaml", y);
   // At k = 0.031 the nominal truss is near its bistability boundary (bistable at 0.030, not at 0.035).
   REQUIRE(run({"sweep", "imp.yaml", "-q", "--set", "materials.spring.k=0.031"}, dir) == 0);

@@ -15,9 +15,9 @@ namespace {
 // workflows/miura10x10-shape.yaml's analysis on a 5 x 5 sheet (node (i, j) has id 11 i + j): the
 // scaling benchmark's path at n = 5.
 Workflow five_by_five(PluginLoader& loader, std::vector<std::string> more = {}) {
-  std::vector<std::string> s = {"pattern.params.x_divs=5", "pattern.params.y_divs=5", "supports.0.nodes=[0]",
-                                "supports.1.nodes=[2, 4, 6, 8, 10]", "supports.2.nodes=[110]",
-                                "supports.3.nodes=[112, 114, 116, 118, 120]"};
+  std::vector<std::string> s = {"pattern.params.x_divs=5", "pattern.params.y_divs=5",
+                                "supports.0.nodes=[0]",    "supports.1.nodes=[2, 4, 6, 8, 10]",
+                                "supports.2.nodes=[110]",  "supports.3.nodes=[112, 114, 116, 118, 120]"};
   s.insert(s.end(), more.begin(), more.end());
   return load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/miura10x10-shape.yaml", s, loader);
 }
@@ -31,11 +31,9 @@ TEST_CASE("acceleration keys: declared, off by default, checked", "[newton][acce
   CHECK(plain.path.newton.acceleration.reuse_below == 0);
   CHECK(!plain.path.newton.acceleration.secant_predictor);
   CHECK(!plain.path.load.acceleration.predicted_stop);
-  const Workflow fast =
-      five_by_five(loader, {"analysis.newton.acceleration.predicted_stop=true",
-                            "analysis.newton.acceleration.reuse_below=0.01",
-                            "analysis.newton.acceleration.secant_predictor=true",
-                            "analysis.load.acceleration.reuse_below=0.02"});
+  const Workflow fast = five_by_five(
+      loader, {"analysis.newton.acceleration.predicted_stop=true", "analysis.newton.acceleration.reuse_below=0.01",
+               "analysis.newton.acceleration.secant_predictor=true", "analysis.load.acceleration.reuse_below=0.02"});
   CHECK(fast.path.newton.acceleration.predicted_stop);
   CHECK(fast.path.newton.acceleration.reuse_below == 0.01);
   CHECK(fast.path.newton.acceleration.secant_predictor);

@@ -223,8 +223,8 @@ TEST_CASE("MERLIN2 unit cell, N5B8 'auto' (workflow) against MERLIN2's run with 
       INFO(kColumns[c]);
       CHECK(d.worst(c) <= kSameRestTolerance[c]);
       WARN("largest relative difference of " << kColumns[c] << " from MERLIN2 with ZeroBend 'Flat'"
-                                              << (edits.empty() ? "" : " (bend_rest: flat)") << ": " << d.worst(c)
-                                              << " (step 1: " << d.step[1][c] << ")");
+                                             << (edits.empty() ? "" : " (bend_rest: flat)") << ": " << d.worst(c)
+                                             << " (step 1: " << d.step[1][c] << ")");
     }
   }
 }

@@ -19,8 +19,12 @@ namespace {
 
 // The workflow on a 3 x 3 sheet (node (i, j) has id 7 i + j): its supports moved to that size.
 std::vector<std::string> small_sheet(std::vector<std::string> more) {
-  std::vector<std::string> s = {"pattern.params.x_divs=3", "pattern.params.y_divs=3", "supports.0.nodes=[0]",
-                                "supports.1.nodes=[2, 4, 6]", "supports.2.nodes=[42]", "supports.3.nodes=[44, 46, 48]",
+  std::vector<std::string> s = {"pattern.params.x_divs=3",
+                                "pattern.params.y_divs=3",
+                                "supports.0.nodes=[0]",
+                                "supports.1.nodes=[2, 4, 6]",
+                                "supports.2.nodes=[42]",
+                                "supports.3.nodes=[44, 46, 48]",
                                 "analysis.newton.residual_tolerance=1e-13",
                                 "analysis.newton.correction_tolerance=1e-13"};
   s.insert(s.end(), more.begin(), more.end());
@@ -64,9 +68,10 @@ TEST_CASE("design nodes: one z variable per interior node, or per mirror orbit",
   CHECK(links == 25);
 }
 
-TEST_CASE("design nodes: a mirror along the designed component or without images, no bounds, a second claim "
-          "are refused",
-          "[design][nodes]") {
+TEST_CASE(
+    "design nodes: a mirror along the designed component or without images, no bounds, a second claim "
+    "are refused",
+    "[design][nodes]") {
   PluginLoader loader;
   CHECK_THROWS_WITH(load(loader, small_sheet({"design.0.mirror=[z]"})), Catch::Contains("design[0].mirror[0]"));
   // The Miura zigzag is not symmetric about its mid-plane normal to y.
@@ -74,7 +79,7 @@ TEST_CASE("design nodes: a mirror along the designed component or without images
   CHECK_THROWS_WITH(load(loader, small_sheet({"design.0.move=-1"})), Catch::Contains("move must be positive"));
   CHECK_THROWS_WITH(load(loader, small_sheet({"design.0.lower=0"})), Catch::Contains("by move"));
   CHECK_THROWS_WITH(load(loader, small_sheet({"design=[{nodes: interior, component: z, move: 0.5}, "
-                                                  "{node: 8, component: z, lower: -1, upper: 2}]"})),
+                                              "{node: 8, component: z, lower: -1, upper: 2}]"})),
                     Catch::Contains("already a design variable"));
 }
 
@@ -92,8 +97,8 @@ TEST_CASE("adjoint vs FD: every interior z of a Miura sheet, stored energy and a
     return std::shared_ptr<const Objective>(loader.make_objective("stored-energy", ps));
   };
   // E(state 2) - E(end): the energy-barrier objective's two adjoint terms (peak, valley).
-  const std::vector<std::vector<WeightedObjective>> cases = {{{"E", 1.0, stored(-1), ""}},
-                                                             {{"peak", 1.0, stored(2), ""}, {"end", -1.0, stored(-1), ""}}};
+  const std::vector<std::vector<WeightedObjective>> cases = {
+      {{"E", 1.0, stored(-1), ""}}, {{"peak", 1.0, stored(2), ""}, {"end", -1.0, stored(-1), ""}}};
   for (const auto& obj : cases) {
     const DesignEvaluation ev = evaluate_design(sb, w.design, obj, w.path, p, true);
     REQUIRE(ev.ok);

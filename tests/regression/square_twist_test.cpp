@@ -45,12 +45,12 @@ struct State {
   Eigen::VectorXd u;
   EnergySplit energy;
   double min_eigenvalue = 0;
-  double max_fold_deg = 0;    // the most folded crease, degrees (0 flat, 180 folded onto itself)
-  double min_fold_deg = 180;  // the least folded one
-  int reversed = 0;           // creases folded against their assignment (their rest fold's sense)
-  int reversed_valleys = 0;   // ... of them valleys
-  double corner_distance = 0; // |S2 - S0| in the plane
-  double square_angle = 0;    // direction of C0 -> C2 against S0 -> S2, degrees
+  double max_fold_deg = 0;     // the most folded crease, degrees (0 flat, 180 folded onto itself)
+  double min_fold_deg = 180;   // the least folded one
+  int reversed = 0;            // creases folded against their assignment (their rest fold's sense)
+  int reversed_valleys = 0;    // ... of them valleys
+  double corner_distance = 0;  // |S2 - S0| in the plane
+  double square_angle = 0;     // direction of C0 -> C2 against S0 -> S2, degrees
 };
 
 State measure(const SceneInstance& sc, const Eigen::VectorXd& u) {

@@ -181,9 +181,7 @@ static const T& typed(const std::map<std::string, ParamValue>& m, const std::str
 
 long ParamSet::integer(const std::string& n) const { return typed<long>(values_, n, "an integer"); }
 bool ParamSet::boolean(const std::string& n) const { return typed<bool>(values_, n, "a boolean"); }
-const std::string& ParamSet::string(const std::string& n) const {
-  return typed<std::string>(values_, n, "a string");
-}
+const std::string& ParamSet::string(const std::string& n) const { return typed<std::string>(values_, n, "a string"); }
 const std::vector<double>& ParamSet::real_list(const std::string& n) const {
   return typed<std::vector<double>>(values_, n, "a list of reals");
 }

@@ -24,10 +24,10 @@ struct AdjointResult {
 
 /// What the adjoint solves cost (AdjointSolver::stats()).
 struct AdjointStats {
-  int solves = 0;             ///< adjoint systems K_ff lambda = dJ/du_f solved
-  int factorizations = 0;     ///< numeric factorizations done by the adjoint
-  int reused = 0;             ///< systems solved with the path's own last factorization
-  int refinement_steps = 0;   ///< iterative-refinement steps of those
+  int solves = 0;            ///< adjoint systems K_ff lambda = dJ/du_f solved
+  int factorizations = 0;    ///< numeric factorizations done by the adjoint
+  int reused = 0;            ///< systems solved with the path's own last factorization
+  int refinement_steps = 0;  ///< iterative-refinement steps of those
 };
 
 /// The adjoint systems of one design, for every objective of it: one assembly pattern, one
@@ -60,7 +60,7 @@ class AdjointSolver {
   SymmetricSolver own_solver_;
   Assembler* A_ = nullptr;
   SymmetricSolver* S_ = nullptr;
-  int factored_state_ = -1;  // state whose exact tangent S_ holds (-1: none)
+  int factored_state_ = -1;          // state whose exact tangent S_ holds (-1: none)
   bool path_factorization_ = false;  // S_ holds the path's last factorization
   AdjointStats stats_;
 };

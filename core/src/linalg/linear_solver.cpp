@@ -91,7 +91,7 @@ struct Cholmod {
   cholmod_common c;
   cholmod_factor* llt = nullptr;
   cholmod_factor* ldl = nullptr;
-  cholmod_factor* last = nullptr;  // the factor of the last successful factorization
+  cholmod_factor* last = nullptr;       // the factor of the last successful factorization
   double llt_flops = 0, ldl_flops = 0;  // Common::fl of each factor's analysis
   Cholmod() {
     cholmod_start(&c);

@@ -53,8 +53,7 @@ struct SolveContext {
   void report(PathTimings& t) const;
   /// Ends a path: its summary (termination, message, iterations) and timings.
   /// A completed path with `keep` hands A and S over to res.factorization (this context is done).
-  void finish(PathResult& res, Termination termination, const std::string& message, int iterations,
-              bool keep = false);
+  void finish(PathResult& res, Termination termination, const std::string& message, int iterations, bool keep = false);
 
  private:
   long factorized_ = -1;  // A.hessian_evaluations() of the tangent S holds (-1: none)

@@ -88,7 +88,6 @@ struct PathFactorization {
   bool holds_factorization = false;
 };
 
-
 struct PathResult {
   std::vector<PathState> states;  ///< states[0] is the undeformed state
   std::vector<PathEvent> events;

@@ -190,7 +190,8 @@ TEST_CASE("svg-file: curves become polylines within the curve tolerance", "[svg-
   CHECK(svg("curves.svg", {{"curve_tolerance", 0.1}}).num_nodes() > svg("curves.svg").num_nodes());
 }
 
-TEST_CASE("svg-file: flattening is bounded by a budget of points for the whole drawing, naming the element", "[svg-file]") {
+TEST_CASE("svg-file: flattening is bounded by a budget of points for the whole drawing, naming the element",
+          "[svg-file]") {
   // The circle of radius 50 at 1e-9 would take its four cubic pieces to the depth limit (2^18
   // points); the budget is 1e5, so the circle is refused by name before its points are made.
   CHECK_THAT(svg_error("curves.svg", {{"curve_tolerance", 1e-9}}),
@@ -337,7 +338,8 @@ TEST_CASE("svg-file: SVG -> pattern -> FOLD -> fold-file gives the same graph", 
   fs::remove_all(dir);
 }
 
-TEST_CASE("svg-file: degenerate elliptical arcs follow SVG's rules (coincident ends: omitted; a zero radius: a line)", "[svg-file]") {
+TEST_CASE("svg-file: degenerate elliptical arcs follow SVG's rules (coincident ends: omitted; a zero radius: a line)",
+          "[svg-file]") {
   const Pattern p = svg("degenerate_arcs.svg");
   for (int v = 0; v < p.num_nodes(); ++v) REQUIRE(p.nodes.row(v).allFinite());
   node_at(p, 0, 0);

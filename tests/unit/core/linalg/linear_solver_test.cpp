@@ -116,8 +116,7 @@ TEST_CASE("linear solvers: MUMPS takes 2x2 pivots where the diagonal vanishes (s
   CHECK(relative_residual(K, x, b) < 1e-10);
 }
 
-TEST_CASE("linear solvers: the factorization flop count of a dense SPD matrix is about n^3/3",
-          "[linear-solver]") {
+TEST_CASE("linear solvers: the factorization flop count of a dense SPD matrix is about n^3/3", "[linear-solver]") {
   // A dense n x n SPD matrix has no ordering to save fill: LLT / LDL' take n^3/3 + O(n^2)
   // flops (LAPACK's count, n^3/3 + n^2/2 + n/6 for dpotrf); every counting backend must say
   // so within 30 %, an indefinite shift of it too (the LDL' paths), and sum over calls.
