@@ -11,6 +11,7 @@
 #include "ensemble/mpi_session.h"
 #include "common/output_folder.h"
 #include "common/pattern_report.h"
+#include "run/check_gradient.h"
 #include "run/run.h"
 #include "workflow/workflow.h"
 #include "workflow/workflow_options.h"
@@ -42,6 +43,49 @@ int print_plugins(PluginLoader& loader, const std::vector<std::string>& extra) {
   }
   for (const auto& e : errors) std::cerr << "oristudio: error: " << e << "\n";
   return errors.empty() ? kExitOk : kExitBadInput;
+}
+
+// `oristudio validate`: what the workflow is, its warnings; writes nothing.
+int validate_command(const std::string& file, const Workflow& w) {
+  if (!w.pattern_report.figures.empty())
+    std::cout << file << ": pattern " << w.scene.pattern << ": " << pattern_report_text(w.pattern_report) << "\n";
+  for (const auto& m : w.warnings) std::cerr << "oristudio: warning: " << m << "\n";
+  std::cout << file << ": valid ("
+            << (w.optimize ? "optimization of " + std::to_string(w.design.size()) + " variable(s)" : "analysis only")
+            << ")\n";
+  return kExitOk;
+}
+
+// `oristudio check-gradient`: 0 when the adjoint gradient agrees with central differences, 3
+// when a component differs or a design does not evaluate, 2 without design variables.
+int check_gradient_command(const std::string& file, const Workflow& w, PluginLoader& loader,
+                           const GradientCheckOptions& o) {
+  if (w.design.empty()) {
+    std::cerr << file << ": check-gradient: the workflow has no design variables (a `design:` block)\n";
+    return kExitBadInput;
+  }
+  for (const auto& m : w.warnings) std::cerr << "oristudio: warning: " << m << "\n";
+  const GradientCheck c = check_gradient(w, loader, o);
+  std::cout << gradient_check_text(c);
+  return c.ok ? kExitOk : kExitSolver;
+}
+
+// Loads the workflow; on bad input prints every message and returns false with *code set.
+bool load_or_report(const std::string& file, const std::vector<std::string>& sets, PluginLoader& loader,
+                    const MpiSession* mpi, Workflow* w, int* code) {
+  try {
+    *w = load_workflow(file, sets, loader);
+    return true;
+  } catch (const WorkflowError& e) {
+    *code = kExitBadInput;
+    if (mpi && mpi->rank() != 0) return false;  // rank 0 says it
+    for (const auto& m : e.messages()) std::cerr << m << "\n";
+    std::cerr << "oristudio: " << e.messages().size() << " error(s) in " << file << "; nothing was written\n";
+  } catch (const PluginError& e) {
+    *code = kExitBadInput;
+    std::cerr << file << ": " << e.what() << "\noristudio: nothing was written\n";
+  }
+  return false;
 }
 
 }  // namespace
@@ -99,6 +143,15 @@ int main(int argc, char** argv) {
   auto* validate = app.add_subcommand("validate", "Check a workflow against the plugins' declarations; write nothing");
   validate->add_option("FILE", file, "workflow YAML file")->required();
   add_edits(validate);
+  auto* check = app.add_subcommand("check-gradient",
+                                   "Check the adjoint design gradient against central differences at the start design");
+  check->add_option("FILE", file, "workflow YAML file with a design block")->required();
+  add_edits(check);
+  GradientCheckOptions gc;
+  check->add_option("--step", gc.step, "relative central-difference step (of each variable's range or size)")
+      ->check(CLI::PositiveNumber);
+  check->add_option("--tolerance", gc.tolerance, "largest error, relative to the largest gradient component")
+      ->check(CLI::PositiveNumber);
   auto* plugins = app.add_subcommand("plugins", "List every plugin on the search path with its parameters");
   plugins->add_option("--path", plugin_dirs, "extra plugin folder (repeatable)");
   bool markdown = false;
@@ -135,27 +188,10 @@ int main(int argc, char** argv) {
       return kExitOk;
     }
     Workflow w;
-    try {
-      w = load_workflow(file, sets, loader);
-    } catch (const WorkflowError& e) {
-      if (mpi && mpi->rank() != 0) return kExitBadInput;  // rank 0 says it
-      for (const auto& m : e.messages()) std::cerr << m << "\n";
-      std::cerr << "oristudio: " << e.messages().size() << " error(s) in " << file << "; nothing was written\n";
-      return kExitBadInput;
-    } catch (const PluginError& e) {
-      std::cerr << file << ": " << e.what() << "\noristudio: nothing was written\n";
-      return kExitBadInput;
-    }
-    if (*validate) {
-      if (!w.pattern_report.figures.empty())
-        std::cout << file << ": pattern " << w.scene.pattern << ": " << pattern_report_text(w.pattern_report) << "\n";
-      for (const auto& m : w.warnings) std::cerr << "oristudio: warning: " << m << "\n";
-      std::cout << file << ": valid ("
-                << (w.optimize ? "optimization of " + std::to_string(w.design.size()) + " variable(s)"
-                               : "analysis only")
-                << ")\n";
-      return kExitOk;
-    }
+    int code = kExitOk;
+    if (!load_or_report(file, sets, loader, mpi.get(), &w, &code)) return code;
+    if (*validate) return validate_command(file, w);
+    if (*check) return check_gradient_command(file, w, loader, gc);
     if (*sweep) {
       if (!w.has_ensemble) {
         std::cerr << file << ": sweep: the workflow has no ensemble block (docs/ensembles.md); nothing was written\n";

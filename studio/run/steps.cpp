@@ -14,6 +14,7 @@
 #include "common/output_folder.h"
 #include "common/pattern_report.h"
 #include "outputs/summary_json.h"
+#include "workflow/design_problem.h"
 
 namespace oristudio::studio {
 
@@ -26,14 +27,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 RunContext::RunContext(const Workflow& workflow, PluginLoader& loader, Log& l, OutputFiles& o, Writers& ws)
     : w(workflow), log(l), out(o), writers(ws), scene(loader, workflow.scene), path(workflow.path) {
   // Objectives are plugins named by the workflow (already loaded by validation).
-  for (size_t k = 0; k < w.objective_names.size(); ++k) {
-    WeightedObjective wo;
-    wo.name = w.objective_names[k].first;
-    wo.weight = w.objective_names[k].second;
-    wo.objective = std::shared_ptr<const Objective>(loader.make_objective(wo.name, w.objective_params[k]));
-    if (k < w.objective_where.size()) wo.where = w.objective_where[k];
-    objectives.push_back(wo);
-  }
+  objectives = workflow_objectives(w, loader);
   // Every converged increment of every solve is a boundary at which a signal stops the run.
   path.progress = [this](const PathProgress& p) {
     check_interrupt();

@@ -2,6 +2,7 @@
 target_sources(oristudio_studio PRIVATE
   calibration.cpp
   controls.cpp
+  design_problem.cpp
   design_sections.cpp
   ensemble_options.cpp
   options_reference.cpp

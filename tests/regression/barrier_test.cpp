@@ -9,7 +9,7 @@
 #include "design/stages.h"
 
 #include "workflow/workflow.h"
-#include "support/workflow_problem.h"
+#include "workflow/design_problem.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;
@@ -23,7 +23,7 @@ struct BarrierRun {
   DesignProblem P;
   explicit BarrierRun(const std::vector<std::string>& sets = {}) {
     w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/one-crease-barrier.yaml", sets, loader);
-    P = test::workflow_problem(w, loader);
+    P = design_problem(w, loader);
   }
   DesignEvaluation at(const SceneBuilder& sb, double h0) const {
     return evaluate_design(sb, P.variables, P.objectives, P.path, Eigen::VectorXd::Constant(1, h0), false);

@@ -6,7 +6,7 @@
 #include "design/stages.h"
 
 #include "workflow/workflow.h"
-#include "support/workflow_problem.h"
+#include "workflow/design_problem.h"
 
 using namespace oristudio;
 using namespace oristudio::studio;
@@ -19,7 +19,7 @@ struct Staged {
   DesignProblem P;
   explicit Staged(const std::string& file) {
     w = load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + file, {}, loader);
-    P = test::workflow_problem(w, loader);
+    P = design_problem(w, loader);
   }
 };
 

@@ -25,6 +25,8 @@ add_custom_command(TARGET ori-test-same POST_BUILD
   VERBATIM)
 # fragile/: a spring law that breaks above a stiffness (a diverging stage in the CLI tests).
 oristudio_add_plugin(test-fragile-spring SOURCES ${_p}/fragile.cpp OUTPUT_DIRECTORY "${_tp}/fragile")
+# wrong-gradient/: an objective whose explicit dJ/dX0 is off by a factor (check-gradient refuses it).
+oristudio_add_plugin(test-wrong-gradient SOURCES ${_p}/wrong_gradient.cpp OUTPUT_DIRECTORY "${_tp}/wrong-gradient")
 # ctor/, ctor-badver/: a plugin whose static constructor writes <folder>/constructor-ran, built
 # with this API version and with API version 999 (refused before any of its code runs).
 oristudio_add_plugin(test-ctor SOURCES ${_p}/ctor.cpp OUTPUT_DIRECTORY "${_tp}/ctor")
@@ -55,6 +57,6 @@ endforeach()
 # The studio, regression and CLI tests also use some of these through a workflow's plugin_paths.
 foreach(_t studio_tests regression_tests cli_tests extremes_tests)
   if(TARGET ${_t})
-    add_dependencies(${_t} ori-test-badver ori-test-good ori-test-fragile-spring)
+    add_dependencies(${_t} ori-test-badver ori-test-good ori-test-fragile-spring ori-test-wrong-gradient)
   endif()
 endforeach()

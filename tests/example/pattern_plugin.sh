@@ -3,40 +3,10 @@
 # zigzag.yaml (a planar pattern, analysis) and kresling-storey.yaml (a face-based 3D pattern, a design
 # with the plugin's exact node Jacobian, checked against central differences first).
 #
-# usage: build_and_run.sh CLI EXAMPLE_SRC ORISTUDIO_DIR WORK CMAKE GENERATOR CXX CC [NEEDED_FILE...]
-#   CLI            the oristudio executable
-#   EXAMPLE_SRC    examples/pattern-plugin
-#   ORISTUDIO_DIR  folder holding OriStudioConfig.cmake (a build tree or <prefix>/lib/cmake/OriStudio)
-#   WORK           scratch folder (wiped first)
-#   NEEDED_FILE    files that must exist first (the core, the built-in plugins the workflow uses)
+# usage: pattern_plugin.sh CLI EXAMPLE_SRC ORISTUDIO_DIR WORK CMAKE GENERATOR CXX CC [NEEDED_FILE...]
+#   (example_common.sh says what they are)
 set -u
-if [ $# -lt 8 ]; then
-  echo "usage: $0 CLI EXAMPLE_SRC ORISTUDIO_DIR WORK CMAKE GENERATOR CXX CC [NEEDED_FILE...]" >&2
-  exit 2
-fi
-cli=$1 src=$2 pkg=$3 work=$4 cmake=$5 gen=$6 cxx=$7 cc=$8
-shift 8
-
-fail() { echo "FAIL: $*" >&2; exit 1; }
-step() { echo; echo "=== $*"; }
-
-for f in "$cli" "$@"; do
-  [ -e "$f" ] || fail "$f does not exist: build OriStudio first (cmake --build <build folder>), then run ctest"
-done
-[ -f "$pkg/OriStudioConfig.cmake" ] || [ -f "$pkg/oristudio-config.cmake" ] || fail "no OriStudioConfig.cmake in $pkg"
-
-unset ORISTUDIO_PLUGIN_PATH
-rm -rf "$work"
-mkdir -p "$work"
-# The workflow's `plugin_paths: [build/plugins]` is relative to the workflow file: build next to a copy.
-cp "$src/zigzag.yaml" "$work/zigzag.yaml" || fail "cannot copy $src/zigzag.yaml"
-cp "$src/kresling-storey.yaml" "$work/kresling-storey.yaml" || fail "cannot copy $src/kresling-storey.yaml"
-
-step "configure the example against $pkg"
-"$cmake" -S "$src" -B "$work/build" -G "$gen" -DOriStudio_DIR="$pkg" -DCMAKE_BUILD_TYPE=Release \
-  -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_C_COMPILER="$cc" || fail "configuring $src against $pkg failed"
-step "build the example"
-"$cmake" --build "$work/build" -j2 || fail "building $src failed"
+source "$(dirname "$0")/example_common.sh"
 plugin="$work/build/plugins/ori-zigzag.so"
 [ -f "$plugin" ] || fail "the build did not produce $plugin"
 [ -f "$work/build/plugins/ori-kresling-storey.so" ] || fail "the build did not produce $work/build/plugins/ori-kresling-storey.so"
