@@ -55,14 +55,19 @@ class SquareTwist : public oristudio::PatternGenerator {
     p.real("rest_fold", 0.0, "natural fold angle of every crease, degrees (valleys +, mountains -; 0 = flat)")
         .at_least(0)
         .less_than(180);
-    p.boolean("folded", false, "place the sheet flat-folded (every crease at 180 degrees, layers `gap` apart) instead of flat");
+    p.boolean("folded", false,
+              "place the sheet flat-folded (every crease at 180 degrees, layers `gap` apart) instead of flat");
     p.real("gap", 0.02, "folded: the lift between the stacked layers (Q_k and S_k above C_k and P_k)").at_least(0);
     return p;
   }
 
   explicit SquareTwist(const oristudio::ParamSet& p)
-      : size_(p.real("size")), twist_(p.real("twist")), width_(p.real("width")), rest_(p.real("rest_fold")),
-        folded_(p.boolean("folded")), gap_(p.real("gap")) {
+      : size_(p.real("size")),
+        twist_(p.real("twist")),
+        width_(p.real("width")),
+        rest_(p.real("rest_fold")),
+        folded_(p.boolean("folded")),
+        gap_(p.real("gap")) {
     if (!(size_ > 0 && width_ > 0)) throw std::invalid_argument("square-twist: size and width must be > 0");
     if (!(twist_ > 0 && twist_ < 45)) throw std::invalid_argument("square-twist: twist must lie in (0, 45) degrees");
     if (!(rest_ >= 0 && rest_ < 180))

@@ -29,7 +29,6 @@ using oristudio::patterns::message_number;
 using oristudio::patterns::SvgStroke;
 using Vec2 = Eigen::Vector2d;
 
-
 std::string hex(const SvgStroke& s) {
   char buf[8];
   std::snprintf(buf, sizeof buf, "#%02x%02x%02x", s.r, s.g, s.b);

@@ -15,6 +15,7 @@ PKGS=(
   xvfb xauth mesa-utils libgl1-mesa-dri
   ffmpeg
   clang libclang-rt-14-dev llvm
+  clang-format                      # ctest arch:format checks the layout of every C++ file
   # chromium   # optional, not for CI: scripts/check-origami-simulator.sh opens FOLD exports in Origami Simulator
 )
 missing=()

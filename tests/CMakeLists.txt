@@ -74,7 +74,7 @@ add_dependencies(studio_tests oristudio)
 # regression/: the paper's, MERLIN's, the generators' and the extremes' reproductions, workflows
 # run through the library exactly as a user runs them.
 file(GLOB _regression_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*_test.cpp")
-oristudio_test_executable(regression_tests KIND regression SOURCES ${_regression_tests} LIBS oristudio_studio)
+oristudio_test_executable(regression_tests KIND regression SANITIZE SOURCES ${_regression_tests} LIBS oristudio_studio)
 add_dependencies(regression_tests oristudio)
 add_subdirectory(regression/extremes)
 
@@ -131,3 +131,11 @@ add_test(NAME arch:sizes-finds-violations
 set_tests_properties(arch:sizes-finds-violations PROPERTIES
   PASS_REGULAR_EXPRESSION "studio/sizes.cpp:22: function \\(13 lines\\) int long_function\\(int x\\): more than 12 lines\nstudio/sizes.cpp:1: file \\(43 lines\\)")
 
+# Layout (docs/architecture.md): every tracked C++ file is clang-formatted; the checker finds the
+# unformatted file planted in tests/arch/bad/format.
+add_test(NAME arch:format COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/format.sh" "${CMAKE_SOURCE_DIR}")
+set_tests_properties(arch:format PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME arch:format-finds-violations
+         COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/arch/format.sh" "${CMAKE_SOURCE_DIR}" tests/arch/bad/format/unformatted.cpp)
+set_tests_properties(arch:format-finds-violations PROPERTIES
+  PASS_REGULAR_EXPRESSION "tests/arch/bad/format/unformatted.cpp: not clang-formatted")

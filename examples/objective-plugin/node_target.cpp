@@ -32,8 +32,8 @@ class NodeTarget : public oristudio::Objective {
     const int dim = ctx.dim();
     if (k < 0 || k >= n) {
       v.status = oristudio::ObjectiveStatus::Error;
-      v.message = "node-target: state " + std::to_string(state_) + " is not a state of a path of " +
-                  std::to_string(n) + " states";
+      v.message = "node-target: state " + std::to_string(state_) + " is not a state of a path of " + std::to_string(n) +
+                  " states";
       return v;
     }
     if ((node_ + 1) * dim > ctx.num_dofs()) {

@@ -6,8 +6,8 @@
 #include "support/cli_defects.h"
 
 using namespace cli_test;
-using clitest::workflow;
 using Catch::Matchers::Contains;
+using clitest::workflow;
 
 TEST_CASE("cli: check-gradient agrees on the paper's designs", "[cli][check-gradient]") {
   const fs::path dir = scratch("check-gradient-ok");
