@@ -39,6 +39,7 @@
 #include "path/solver.h"
 #include "design/stages.h"
 
+#include "workflow/design_problem.h"
 #include "workflow/workflow.h"
 
 #ifdef ORISTUDIO_BENCH_HAVE_RENDER
@@ -224,18 +225,13 @@ PathRun run_path(const Workflow& w, int min_reps = 1) {
 
 std::vector<WeightedObjective> objectives(const Workflow& w) {
   std::vector<WeightedObjective> out;
-  if (w.objective_names.empty()) {
+  if (w.objectives.empty()) {
     ParamSet p;
     out.push_back(
         {"stored-energy", 1.0, std::shared_ptr<const Objective>(loader().make_objective("stored-energy", p))});
     return out;
   }
-  for (size_t i = 0; i < w.objective_names.size(); ++i) {
-    ParamSet p = i < w.objective_params.size() ? w.objective_params[i] : ParamSet{};
-    out.push_back({w.objective_names[i].first, w.objective_names[i].second,
-                   std::shared_ptr<const Objective>(loader().make_objective(w.objective_names[i].first, p))});
-  }
-  return out;
+  return workflow_objectives(w, loader());
 }
 
 struct GradRun {

@@ -145,8 +145,7 @@ std::vector<std::string> run_inputs(const Workflow& w, PluginLoader& loader) {
     }
     add(*law, m.params);
   }
-  for (size_t k = 0; k < w.objective_names.size(); ++k)
-    add(loader.get(PluginKind::Objective, w.objective_names[k].first), w.objective_params[k]);
+  for (const ObjectiveSpec& o : w.objectives) add(loader.get(PluginKind::Objective, o.plugin), o.params);
   return files;
 }
 

@@ -6,14 +6,9 @@ namespace oristudio::studio {
 
 std::vector<WeightedObjective> workflow_objectives(const Workflow& w, PluginLoader& loader) {
   std::vector<WeightedObjective> objectives;
-  for (size_t k = 0; k < w.objective_names.size(); ++k) {
-    WeightedObjective wo;
-    wo.name = w.objective_names[k].first;
-    wo.weight = w.objective_names[k].second;
-    wo.objective = std::shared_ptr<const Objective>(loader.make_objective(wo.name, w.objective_params[k]));
-    if (k < w.objective_where.size()) wo.where = w.objective_where[k];
-    objectives.push_back(wo);
-  }
+  for (const ObjectiveSpec& o : w.objectives)
+    objectives.push_back(
+        {o.plugin, o.weight, std::shared_ptr<const Objective>(loader.make_objective(o.plugin, o.params)), o.where});
   return objectives;
 }
 

@@ -38,9 +38,7 @@ void read_objective(LoadState& s) {
       const LoadedPlugin& lp = s.loader.get(PluginKind::Objective, *name);
       auto ps = s.r.params(n.IsMap() ? n : YAML::Node(), path, lp, entry_keys("objective"), n);
       if (!ps) continue;
-      s.w.objective_names.push_back({*name, *weight});
-      s.w.objective_params.push_back(*ps);
-      s.w.objective_where.push_back(s.r.where(n, path));
+      s.w.objectives.push_back({*name, *weight, *ps, s.r.where(n, path)});
     } catch (const PluginError& e) {
       s.r.error(at, name_path, e.what());
     }

@@ -72,7 +72,7 @@ void check_combinations(LoadState& s) {
             w.calibration.enabled() ? "model.calibration" : "model.bar_areas",
             "calibrated bar areas follow the panel geometry, which a shape design changes, and the design "
             "gradient does not differentiate them: give the bar law's area (e.g. ogden-bar A) for an optimization");
-  if (w.optimize && w.objective_names.empty() && !root["objective"])
+  if (w.optimize && w.objectives.empty() && !root["objective"])
     r.error(root, "objective", "design variables are given but no objective");
   if (w.staged && !w.optimize) r.error(root["stages"], "stages", "stages need design variables (a design block)");
   if (!w.constraints.empty() && !w.optimize)

@@ -63,6 +63,14 @@ struct OutputOptions {
   bool IsValid(std::string* error) const { return Declared().check(*this, error); }
 };
 
+/// One `objective` entry: the plugin, its weight and parameters, and where it was written.
+struct ObjectiveSpec {
+  std::string plugin;
+  double weight = 1;
+  ParamSet params;
+  std::string where;  ///< "file:line:col: key.path", for messages
+};
+
 struct Workflow {
   std::string file;
   std::string name;
@@ -86,11 +94,14 @@ struct Workflow {
   /// (path.load.monitored_dof is set from them); node -1: the dof of the largest load.
   int monitor_node = -1;
   int monitor_component = 2;
-  std::vector<std::pair<std::string, double>> objective_names;  ///< (plugin, weight)
-  std::vector<ParamSet> objective_params;
-  std::vector<std::string> objective_where;  ///< "file:line:col: key.path" of each objective
+  std::vector<ObjectiveSpec> objectives;  ///< the `objective` entries, in order
   std::vector<DesignVariable> design;
   std::vector<ConstraintSpec> constraints;
+  // A block's switch and its settings are kept side by side (optimize + optimizer, staged +
+  // stages, bifurcation + bifurcation_options, has_ensemble + ensemble), not as std::optional:
+  // each switch is a declared key of its own (`stages: false`, `bifurcation: true`; a mapping
+  // turns it on), and the settings under it keep their declared defaults, which `settings` in
+  // summary.json and `oristudio options` report whether or not the block is on.
   bool optimize = false;
   OptimizerOptions optimizer;
   bool staged = false;

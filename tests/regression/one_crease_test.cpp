@@ -9,6 +9,7 @@
 #include "design/stages.h"
 
 #include "support/one_crease_closed_form.h"
+#include "workflow/design_problem.h"
 #include "workflow/workflow.h"
 
 using namespace oristudio;
@@ -24,10 +25,7 @@ struct Loaded {
   std::vector<WeightedObjective> objectives;
   explicit Loaded(const std::vector<std::string>& sets) {
     w = load_workflow(kWorkflow, sets, loader);
-    for (size_t k = 0; k < w.objective_names.size(); ++k)
-      objectives.push_back(
-          {w.objective_names[k].first, w.objective_names[k].second,
-           std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
+    objectives = studio::workflow_objectives(w, loader);
   }
 };
 

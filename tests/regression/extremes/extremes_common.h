@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/test_laws.h"
+#include "workflow/design_problem.h"
 #include "workflow/workflow.h"
 
 namespace oristudio::extremes {
@@ -65,10 +66,7 @@ struct LoadedWorkflow {
   std::vector<WeightedObjective> objectives;
   LoadedWorkflow(const std::string& file, const std::vector<std::string>& sets) {
     w = studio::load_workflow(std::string(ORISTUDIO_SOURCE_DIR) + "/workflows/" + file, sets, loader);
-    for (size_t k = 0; k < w.objective_names.size(); ++k)
-      objectives.push_back(
-          {w.objective_names[k].first, w.objective_names[k].second,
-           std::shared_ptr<const Objective>(loader.make_objective(w.objective_names[k].first, w.objective_params[k]))});
+    objectives = studio::workflow_objectives(w, loader);
   }
 };
 
