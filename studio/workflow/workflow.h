@@ -99,9 +99,10 @@ struct Workflow {
   std::vector<ConstraintSpec> constraints;
   // A block's switch and its settings are kept side by side (optimize + optimizer, staged +
   // stages, bifurcation + bifurcation_options, has_ensemble + ensemble), not as std::optional:
-  // each switch is a declared key of its own (`stages: false`, `bifurcation: true`; a mapping
-  // turns it on), and the settings under it keep their declared defaults, which `settings` in
-  // summary.json and `oristudio options` report whether or not the block is on.
+  // `stages` and `bifurcation` are declared keys of their own (`stages: false`, `bifurcation:
+  // true`; a mapping turns them on), optimize and has_ensemble say whether a design or ensemble
+  // block is given, and the settings under each keep their declared defaults, which `settings`
+  // in summary.json and `oristudio options` report whether or not the block is on.
   bool optimize = false;
   OptimizerOptions optimizer;
   bool staged = false;
