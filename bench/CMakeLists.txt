@@ -33,7 +33,7 @@ if(BLAS_FOUND)
   target_compile_definitions(oristudio_bench_merlin PRIVATE ORISTUDIO_BENCH_HAVE_BLAS)
 endif()
 
-# Frames per second of the PNG frame writer (issue 14, docs/outputs.md); its Miura scenes need
+# Frames per second of the PNG frame writer (docs/outputs.md, "Speed"); its Miura scenes need
 # the same plugins as the MERLIN comparison.
 if(TARGET oristudio_render)
   add_executable(oristudio_bench_render render_sequence.cpp)
@@ -45,9 +45,10 @@ if(TARGET oristudio_render)
 endif()
 
 # Node-coordinate shape design at scale: the adjoint gradient's cost against a Newton iteration
-# (issue 11, docs/performance.md).
+# (docs/performance.md, "Shape design at scale").
 oristudio_bench(oristudio_bench_shape shape_at_scale.cpp ${_miura_plugins} ori-stored-energy ori-energy-barrier)
 
-# Origami Simulator's box-pleat tessellation (bench/data) pushed with stability labels (issue 11).
+# Origami Simulator's box-pleat tessellation (bench/data) pushed with stability labels
+# (docs/performance.md, "Against MERLIN").
 oristudio_bench(oristudio_bench_tessellation tessellation.cpp ori-fold-file ori-ogden-bar ori-enhanced-linear-spring)
 target_compile_definitions(oristudio_bench_tessellation PRIVATE ORISTUDIO_BENCH_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -1,5 +1,5 @@
-// oristudio_bench_merlin: the studio's side of the MERLIN comparison (issue 11,
-// docs/performance.md "Against MERLIN").
+// oristudio_bench_merlin: the studio's side of the MERLIN comparison
+// (docs/performance.md "Against MERLIN").
 //
 // MERLIN v1's Miura folding example (Miura_Folding.m) at n x n cells: ConfigMiura(n,n,60,2,2,15),
 // E0 = 1e6, A = 0.1, K_f = 0.1, K_b = 1e4 (K_f * 1e5), linear range 0.1..359.9 degrees; node 1
@@ -7,7 +7,7 @@
 // in z; F_x = -1 at every node of that edge; MGDCM with b_lambda = 0.5, 20 increments; MERLIN's
 // convergence test |du| <= 1e-6 (absolute). Prints, per n: free dofs, iterations,
 // factorizations, process CPU time and wall time, where the time went, and the ratio to
-// MERLIN's figures measured under GNU Octave 7.3 on this machine (quoted from issue 11).
+// MERLIN's figures measured under GNU Octave 7.3 on this machine (docs/performance.md says how).
 //
 //   oristudio_bench_merlin [--n 5,10,20,40] [--solver auto|simplicial|cholmod|mumps] [--threads N]
 //                          [--increments 20] [--default-tolerances] [--predicted-stop]
@@ -121,7 +121,7 @@ SceneDescription folding_scene(int n) {
 }
 
 // MERLIN v1 under GNU Octave 7.3 on this machine, median process time, reference BLAS and
-// OpenBLAS (issue 11, "Real sheets at real size"); 0: not measured.
+// OpenBLAS (docs/performance.md, "Against MERLIN"); 0: not measured.
 struct MerlinFigure {
   int n;
   double reference_blas, openblas;
@@ -281,7 +281,7 @@ int main(int argc, char** argv) {
   std::printf(
       "\n(asm = element loops, anl = symbolic analyses, llt = factorizations of positive definite tangents,\n"
       " ldl = of indefinite ones (a failed LLT and its LDL'), slv = triangular solves, lab = stability labels;\n"
-      " MERLIN = MERLIN v1 under GNU Octave 7.3 with OpenBLAS on this machine, process seconds (issue 11);\n"
+      " MERLIN = MERLIN v1 under GNU Octave 7.3 with OpenBLAS on this machine, process seconds;\n"
       " ratio = MERLIN / this run's process CPU time)\n");
   return failures ? 1 : 0;
 }

@@ -1,4 +1,4 @@
-// oristudio_bench_render: frames per second of the PNG frame writer (issue 14, docs/outputs.md).
+// oristudio_bench_render: frames per second of the PNG frame writer (docs/outputs.md, "Speed").
 //
 // A Miura-ori sheet of n x n cells (ConfigMiura(n, n, theta, 2, 2, 15)) folded rigidly from
 // theta = 80 to 20 degrees by the pattern generator itself, drawn as the studio draws a path:
@@ -10,7 +10,7 @@
 //
 //   oristudio_bench_render [--n 10,36] [--frames 100] [--size 800x600] [--color FIELD|none]
 //
-// n = 10: 800 triangles (the issue's "Miura 10 x 10"); n = 36: 10 368 triangles.
+// n = 10: 800 triangles (the 10 x 10 sheet of the frame-rate goal, docs/outputs.md); n = 36: 10 368 triangles.
 #include <unistd.h>
 
 #include <chrono>

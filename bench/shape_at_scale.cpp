@@ -1,4 +1,5 @@
-// oristudio_bench_shape: node-coordinate shape design at scale (issue 11).
+// oristudio_bench_shape: node-coordinate shape design at scale (docs/performance.md,
+// "Shape design at scale").
 //
 // A Miura sheet of n x n cells (the scaling benchmark's scene, bench/miura_sheet.h: centre node
 // pushed down by 1 in 5 increments) designed over the z of every interior node ((2n - 1)^2
@@ -6,7 +7,7 @@
 // barrier-shaped objective E(peak state) - E(last state) (the energy-barrier objective's two
 // adjoint terms), prints the time of one analysis, of one Newton iteration and of one design
 // gradient by the adjoint, split into the objective's partial derivatives, the adjoint solves with
-// lambda^T dR/dX0, and d(X0)/dp. The issue's goal: one gradient <= 1.5 Newton iterations.
+// lambda^T dR/dX0, and d(X0)/dp. The goal: one gradient <= 1.5 Newton iterations.
 //
 //   oristudio_bench_shape [--n 10] [--repeat 5] [--increments 5]
 //
@@ -167,7 +168,7 @@ int main(int argc, char** argv) {
   std::printf(
       "\n(process CPU ms, minimum of the runs. scene = its build; path = the analysis; iter = path / Newton\n"
       " iterations; grad = partial (the objectives' dJ/du, dJ/dX0) + adjoint (AdjointSolver from the path's\n"
-      " factorization: the solves and lambda^T dR/dX0) + dJ/dp (design_gradient); grad/it = the issue's ratio,\n"
+      " factorization: the solves and lambda^T dR/dX0) + dJ/dp (design_gradient); grad/it = gradient / iteration,\n"
       " goal <= 1.5. fresh = the adjoint without the path's factorization; dX0/dp = the dense\n"
       " geometry_jacobian route to dJ/dp.)\n");
   return 0;

@@ -1,5 +1,5 @@
 // oristudio_bench_tessellation: a real Origami Simulator tessellation pushed with stability
-// labels (issue 11's goal: the 4-step push under 5 s; docs/performance.md "Against MERLIN").
+// labels (the goal: the 4-step push under 5 s; docs/performance.md "Against MERLIN").
 //
 // bench/data/BoxPleatTessellation.fold (5 776 vertices, 5 625 square faces, flat) through the
 // fold-file pattern as a workflow reads it (rest_angles geometry, N4B5 panels, folds resting

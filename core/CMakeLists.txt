@@ -1,7 +1,7 @@
 # The core: mechanics, solvers, optimization and the plugin API. Knows nothing of VTK, YAML or the CLI.
 find_package(NLopt REQUIRED)
 # The core's folders (docs/architecture.md, "Layers"), lowest first: a folder may include only the
-# folders before it in this list (tests/arch/folders.sh). Each folder's CMakeLists.txt adds its
+# folders before it in this list (tests/arch/layers.sh). Each folder's CMakeLists.txt adds its
 # sources; ORISTUDIO_CORE_EXTRA_SOURCES adds more (development only).
 set(ORISTUDIO_CORE_FOLDERS base linalg plugin model path design)
 add_library(oristudio_core SHARED ${ORISTUDIO_CORE_EXTRA_SOURCES})

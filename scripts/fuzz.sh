@@ -57,8 +57,8 @@ seeds() {
 # libFuzzer reports problems itself, on stderr, and keeps the input: no SANITIZER_LOG_DIR.
 unset SANITIZER_LOG_DIR
 source scripts/sanitizers/env.sh
-# Fork mode: a worker's exit-time leak check is off. Three times (sessions 7 and 8, after 0.9e6,
-# 0.44e6 and 0.75e6 executions) LeakSanitizer's own tracer took a segmentation fault in that
+# Fork mode: a worker's exit-time leak check is off. Three times (2026-12-16 and 2026-12-17, after
+# 0.9e6, 0.44e6 and 0.75e6 executions) LeakSanitizer's own tracer took a segmentation fault in that
 # check as a worker exited ("Tracer caught signal 11"; the saved unit is empty and replays
 # clean), which ends the run as a crash. Leaks an input causes are still found: libFuzzer checks
 # for them after any input whose mallocs and frees do not balance (-detect_leaks, on by default).

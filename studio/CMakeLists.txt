@@ -2,7 +2,7 @@
 # A run is a pipeline of steps (run/steps.cpp, run/staged_step.cpp) whose outputs are written by
 # one writer per format (outputs/outputs.h); the writers backed by the render layer are compiled only with it.
 # The studio's folders, lowest first: a folder may include only the folders before it in this list
-# (tests/arch/folders.sh); each folder's CMakeLists.txt adds its sources. main.cpp (the CLI) sits
+# (tests/arch/layers.sh); each folder's CMakeLists.txt adds its sources. main.cpp (the CLI) sits
 # above them all.
 set(_studio_folders common workflow outputs run ensemble)
 add_library(oristudio_studio STATIC)

@@ -1,4 +1,4 @@
-# Shape optimization at scale (issue 11): a Miura sheet of 10 x 10 cells (MERLIN's ConfigMiura
+# Shape optimization at scale: a Miura sheet of 10 x 10 cells (MERLIN's ConfigMiura
 # (10,10,60,2,2,30), the materials and supports of workflows/merlin-miura5x5.yaml for n = 10, as
 # bench/scaling.cpp builds it) has its centre node pushed down by 1 in 5 increments; the design
 # is the undeformed z of every interior node (361 variables, each within 0.5 of the pattern's

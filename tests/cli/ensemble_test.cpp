@@ -1,4 +1,4 @@
-// Ensembles through the CLI (issue 15; studio/ensemble/ensemble.h, docs/ensembles.md): `oristudio sweep`
+// Ensembles through the CLI (studio/ensemble/ensemble.h, docs/ensembles.md): `oristudio sweep`
 // runs every case as a full run in cases/NNNN/, records a failing case and goes on, resumes an
 // interrupted ensemble, multi-starts an optimization (the three-crease structure's distinct
 // optima), reports P(bistable) of imperfect copies, and writes the same ensemble.csv, byte for

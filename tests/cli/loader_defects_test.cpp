@@ -1,7 +1,7 @@
-// Issue 10's loader defects, each example a regression test through the CLI: integers read as
-// 64-bit and checked against what they index (items 1, 2), bad input that used to be an
-// internal error (6), contradictions (7), quoted numbers and booleans (8), misleading messages
-// (11), an empty objective list (4). Every case is exit 2 with a `file:...: key.path: message`
+// The loader's handling of bad input, each example a regression test through the CLI: integers
+// read as 64-bit and checked against what they index, bad input that is never an internal
+// error, contradictions, quoted numbers and booleans, messages that name the real cause, an
+// empty objective list. Every case is exit 2 with a `file:...: key.path: message`
 // line, and nothing written.
 #include "support/cli_defects.h"
 
@@ -34,7 +34,7 @@ void refused(const std::string& name, const std::string& workflow, const std::st
 
 }  // namespace
 
-TEST_CASE("loader: integers are 64-bit and checked against what they index (issue 10, items 1-2)", "[cli][loader]") {
+TEST_CASE("loader: integers are 64-bit and checked against what they index", "[cli][loader]") {
   SECTION("a design node beyond int (a segfault before)") {
     refused("design-node", "miura-unit-staged.yaml", "--set design.0.node=2147483648", "design[0].node",
             {"(--set)", "node 2147483648 does not exist", "9 nodes, 0..8"});
@@ -86,8 +86,7 @@ TEST_CASE("loader: an objective's state of 2^32 + 1 is not state 1", "[cli][load
   CHECK_FALSE(fs::exists(dir / "out" / "summary.json"));
 }
 
-TEST_CASE("loader: bad input is exit 2 with its location, never an internal error (issue 10, item 6)",
-          "[cli][loader]") {
+TEST_CASE("loader: bad input is exit 2 with its location, never an internal error", "[cli][loader]") {
   SECTION("a list in a list of components") {
     refused("fix-nested", "one-crease.yaml", "--set 'supports.0.fix=[[x]]'", "supports[0].fix[0]",
             {"expected one of: x, y, z, got a list"});
@@ -116,7 +115,7 @@ TEST_CASE("loader: bad input is exit 2 with its location, never an internal erro
   }
 }
 
-TEST_CASE("loader: contradictions are refused naming both places (issue 10, item 7)", "[cli][loader]") {
+TEST_CASE("loader: contradictions are refused naming both places", "[cli][loader]") {
   SECTION("one dof prescribed twice with different values") {
     const fs::path dir = scratch("two-values");
     const fs::path file = dir / "two.yaml";
@@ -152,8 +151,7 @@ TEST_CASE("loader: contradictions are refused naming both places (issue 10, item
   }
 }
 
-TEST_CASE("loader: quoted numbers and booleans are strings, refused where numbers are expected (issue 10, item 8)",
-          "[cli][loader]") {
+TEST_CASE("loader: quoted numbers and booleans are strings, refused where numbers are expected", "[cli][loader]") {
   refused("quoted-int", "one-crease.yaml", "--set 'analysis.increments=\"20\"'", "analysis.increments",
           {"expected an integer, got the quoted string \"20\"", "write 20 without"});
   refused("quoted-bool", "one-crease.yaml", "--set 'output.png=\"false\"'", "output.png",
@@ -167,7 +165,7 @@ TEST_CASE("loader: quoted numbers and booleans are strings, refused where number
       0);
 }
 
-TEST_CASE("loader: messages name the real cause (issue 10, item 11)", "[cli][loader]") {
+TEST_CASE("loader: messages name the real cause", "[cli][loader]") {
   SECTION("infinity") {
     refused("inf", "one-crease.yaml", "--set analysis.newton.residual_tolerance=.inf",
             "analysis.newton.residual_tolerance", {"value .inf is infinite: only finite numbers are accepted"});
@@ -196,8 +194,7 @@ TEST_CASE("loader: messages name the real cause (issue 10, item 11)", "[cli][loa
   }
 }
 
-TEST_CASE("loader: an empty objective list with a design is an error, not a converged optimization (issue 10, item 4)",
-          "[cli][loader]") {
+TEST_CASE("loader: an empty objective list with a design is an error, not a converged optimization", "[cli][loader]") {
   refused("empty-objective", "one-crease.yaml", "--set 'objective=[]'", "objective",
           {"an empty list names no objective"});
 }

@@ -1,5 +1,5 @@
 // The output folder's life cycle (studio/common/output_folder.h, docs/reliability.md), through the CLI:
-// each example of issue 10, item 3, as a regression test. Runs are spawned as child processes;
+// each way a folder could be lost or left half-written, as a regression test. Runs are spawned as child processes;
 // signals are sent by the test (or, where the moment matters, by the run itself at a named
 // point, ORISTUDIO_TEST_SIGNAL, so that nothing depends on timing).
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Resume (issue 10; studio/run/checkpoint.h, docs/reliability.md "Resume"): a staged run killed or
+// Resume (studio/run/checkpoint.h, docs/reliability.md "Resume"): a staged run killed or
 // interrupted after its stage 4, or killed during stage 5, continues with `oristudio run FILE
 // --resume` and ends with the files of an uninterrupted run, bitwise (the three-crease staged
 // workflow, 11 stages).

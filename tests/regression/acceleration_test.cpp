@@ -1,4 +1,4 @@
-// Fewer factorizations (issue 11): analysis.newton.acceleration / analysis.load.acceleration are
+// Fewer factorizations (docs/solver.md): analysis.newton.acceleration / analysis.load.acceleration are
 // declared options, off by default; on, the path equals the full-Newton path within the Newton
 // tolerance with fewer factorizations.
 #include <catch2/catch.hpp>

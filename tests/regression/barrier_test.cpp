@@ -1,6 +1,6 @@
 // Maximising the energy barrier (workflows/one-crease-barrier.yaml) against a brute-force sweep
 // of the design variable with the same model; an objective that is undefined at a design or
-// cannot fit the path (issue 9 section 5, issue 10 item 4).
+// cannot fit the path is an infeasible design or bad input, never a converged optimum.
 #include <catch2/catch.hpp>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// Issue 4 acceptance: exact design gradients (adjoint) against central finite differences on
+// Exact design gradients (adjoint) against central finite differences on
 // planar and 3D scenes and for every objective plugin; the staged schedule of eq. (26); the
 // developability constraint; a failing stage.
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-// Real sheets at real size (issue 11), checked on MERLIN's folding path (workflows/merlin-folding.yaml,
+// Real sheets at real size (docs/performance.md), checked on MERLIN's folding path (workflows/merlin-folding.yaml,
 // 5 x 5 cells, MGDCM; past the load limit the tangent is indefinite) and on its pop-through
 // (merlin-miura5x5.yaml): the default tolerances converge at the residual's round-off floor,
 // stability labels by the inertia agree with the eigenvalue labels,

@@ -58,7 +58,7 @@ TEST_CASE("one-crease: optimum h0* = 0.7396 (paper) from h0 = 1", "[one-crease][
   CHECK(os.history.back().first_order_optimality < 1e-6);
 }
 
-// Issue 10 item 4: the units must not decide where the optimizer stops. With both stiffnesses
+// The units must not decide where the optimizer stops. With both stiffnesses
 // x1e-12 the gradient is ~1e-12, under an absolute optimality tolerance of 1e-10 at the start:
 // without scaling the optimizer "converged" at h0 = 1. Lengths x1e-6 with the bar stiffness
 // x1e12 store the same energies (1/2 k d^2), so h0* must scale with the lengths.
@@ -190,7 +190,7 @@ TEST_CASE("one-crease on the 3D model agrees with the planar model", "[one-creas
   CHECK(std::abs(o3.objective - o2.objective) <= 1e-5 * o2.objective);
 }
 
-// Issue 10 item 4: one increment gives two states, no interior minimum can show: the verdict is
+// One increment gives two states, no interior minimum can show: the verdict is
 // undecided (null in summary.json), not "not bistable". The same design on 60 increments is
 // bistable (h0 = 0.7396, the paper's optimum), so the test can fail.
 TEST_CASE("one-crease: a path too coarse to decide gives no bistability verdict", "[one-crease][bistable]") {

@@ -1,4 +1,4 @@
-// Node-coordinate design at scale (issue 11): design[].nodes declares one variable per node (or
+// Node-coordinate design at scale (docs/performance.md): design[].nodes declares one variable per node (or
 // per mirror orbit), and the adjoint gradient of such a many-variable design, started from the
 // path's own factorization, equals central differences. workflows/miura10x10-shape.yaml on a
 // 3 x 3 sheet so the test stays fast (bench/shape_at_scale.cpp measures the 10 x 10 one).

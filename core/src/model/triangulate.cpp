@@ -12,9 +12,9 @@
 //    the node ids of fold hinges instead (an orientation that varies from hinge to hinge);
 //    a hinge listed in the reversed orientation has angle 2pi - theta, the same physical fold.
 //  * Edges: a face edge gets its assignment from pattern.edges (unlisted: 'U'). Interior
-//    edges with M, V, U, C, J become fold hinges (rest angle pi - foldAngle when the edge has
-//    one, else NaN = from geometry); 'F' edges and the diagonals/spokes made here become bend
-//    hinges; 'B' edges and edges of a single triangle are bars only. pattern.edges entries
+//    edges with M, V, U, C become fold hinges (rest angle pi - foldAngle when the edge has
+//    one, else NaN = from geometry); 'F' and 'J' edges and the diagonals/spokes made here become
+//    bend hinges; 'B' edges and edges of a single triangle are bars only. pattern.edges entries
 //    that are not face edges are validated but otherwise ignored (explicit elements belong in
 //    pattern.bars / pattern.hinges).
 //  * N5B8 needs the crossing of a quad's diagonals inside the quad; triangles, polygons with

@@ -430,7 +430,7 @@ TEST_CASE("fold-file: every problem names the file, the field and the index", "[
       {"z_in_2d.fold", {"vertices_coords[2] has z = 0.25 but frame_attributes says \"2D\""}, {}},
       {"bad_faces_edges.fold", {"faces_edges[1][2] = 1 is edge 1-2, but side 2 of faces_vertices[1] joins 5-2"}, {}},
       {"does_not_exist.fold", {"cannot open"}, {}},
-      // Issue 10, item 11: a number too large for a double names its field (no bare
+      // A number too large for a double names its field (no bare
       // "[json.exception.out_of_range.406]"); a bow-tie face is called self-intersecting.
       {"number_overflow.fold", {"vertices_coords[2][1]: the number 1e999 is too large for a double"}, {}},
       {"bowtie_face.fold", {"faces_vertices[0] is self-intersecting", "bow-tie"}, {}},

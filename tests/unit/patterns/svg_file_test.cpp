@@ -312,7 +312,8 @@ TEST_CASE("svg-file: SVG -> pattern -> FOLD -> fold-file gives the same graph", 
   for (const std::string file : {"elements.svg", "hole.svg", "cut.svg", "origami-simulator/miura-ori.svg"}) {
     INFO(file);
     const Pattern p = svg(file);
-    // A minimal FOLD writer (the outputs issue will add the studio's own export).
+    // A minimal FOLD writer: the plugin tests do not link the studio (its export, output.fold, is
+    // checked in tests/unit/studio/outputs/export_test.cpp).
     nlohmann::json j;
     j["file_spec"] = 1.1;
     for (int v = 0; v < p.num_nodes(); ++v)

@@ -22,7 +22,7 @@ TEST_CASE("energy barrier: a peak and a later interior local minimum", "[barrier
 }
 
 TEST_CASE("energy barrier: the last state is a valley only where the energy stopped falling", "[barrier]") {
-  // The profile of the issue: up, then down to the end of the path with no interior minimum.
+  // A profile that rises, then falls to the end of the path with no interior minimum.
   const std::vector<double> E = {0.0, 2.0, 5.0, 4.0, 3.0};
   SECTION("still falling at the end (reaction < 0): no barrier, and the message says so") {
     const EnergyBarrier b = find_energy_barrier(E, {0, 1, 1, -1, -0.5}, 1);

@@ -352,9 +352,7 @@ TEST_CASE("a missing plugin: the search path, `oristudio plugins` and a near nam
   CHECK_THAT(builtin, Contains("did you mean 'linear-bar'"));
 }
 
-TEST_CASE(
-    "a library named after no plugin it declares says so from its manifest, suggesting no name (issue 10, item 11)",
-    "[loader]") {
+TEST_CASE("a library named after no plugin it declares says so from its manifest, suggesting no name", "[loader]") {
   EnvGuard env;
   PluginLoader L;
   L.prepend_path(dir("misnamed"));

@@ -1,4 +1,4 @@
-// No output file holds NaN or inf (issue 10, item 9; studio/common/finite.h): an overflow is an error
+// No output file holds NaN or inf (studio/common/finite.h): an overflow is an error
 // naming the increment and the element; a column with no value is empty, not `nan`.
 #include <catch2/catch.hpp>
 

@@ -1,5 +1,5 @@
 // The `displacement` columns, plot axes and frame titles show the prescribed displacement as the
-// workflow writes it (issue 9, section 5; studio/workflow/controls.h): per control, signed, t times the
+// workflow writes it (studio/workflow/controls.h): per control, signed, t times the
 // value; under load control the monitored node and component.
 #include <catch2/catch.hpp>
 

@@ -1,4 +1,4 @@
-// Issue 9, section 1: every core option is declared once, and that one declaration is what the
+// Every core option is declared once, and that one declaration is what the
 // loader, IsValid(), the key reference (docs/workflow-keys.md) and summary.json's settings use.
 #include <catch2/catch.hpp>
 
@@ -187,7 +187,7 @@ TEST_CASE("options: docs/workflow-keys.md is the generated reference", "[options
       "docs/workflow-keys.md is stale: regenerate it with\n  build/studio/oristudio options --markdown > "
       "docs/workflow-keys.md");
   CHECK(committed == options_reference(true));
-  // Every declared and every structured key is in it, the undocumented ones of issue 11 included.
+  // Every declared and every structured key is in it.
   for (const auto& o : workflow_options().options()) CHECK_THAT(committed, Catch::Contains("| `" + o.key() + "` |"));
   for (const auto& s : structured_keys()) CHECK_THAT(committed, Catch::Contains("| `" + s.key + "` |"));
   for (const char* k :
